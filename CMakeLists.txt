@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.20)
+project(mobman VERSION 0.1.0 LANGUAGES CXX)
+
+# Build pieces: the C++ library is always built; the Python extension when
+# scikit-build-core drives the build (pip install .); tests and benchmarks on
+# request (make test builds them in build/).
+if(DEFINED SKBUILD)
+  set(MOBMAN_PYTHON_DEFAULT ON)
+else()
+  set(MOBMAN_PYTHON_DEFAULT OFF)
+endif()
+option(MOBMAN_BUILD_PYTHON "Build the Python extension mobman._core" ${MOBMAN_PYTHON_DEFAULT})
+option(MOBMAN_BUILD_TESTS "Build the GoogleTest suite (ctest)" OFF)
+option(MOBMAN_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+# Opt-in for local benchmarks only: the wheel stays portable. Eigen's maximum
+# alignment is pinned to 16 bytes so that Eigen objects keep the same layout
+# and allocator as in Debian's generically built KDL (DESIGN.md, build traps).
+option(MOBMAN_NATIVE "Compile with -march=native (local benchmarks only)" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(orocos_kdl REQUIRED)
+find_package(urdfdom REQUIRED)
+
+include(GNUInstallDirs)
+
+# ---------------------------------------------------------------- core library
+file(GLOB_RECURSE MOBMAN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cpp/src/*.cpp)
+add_library(mobman_core STATIC ${MOBMAN_SOURCES})
+add_library(mobman::core ALIAS mobman_core)
+set_target_properties(mobman_core PROPERTIES EXPORT_NAME core OUTPUT_NAME mobman)
+target_include_directories(mobman_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(mobman_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(mobman_core PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} PRIVATE ${urdfdom_LIBRARIES})
+target_compile_options(mobman_core PRIVATE -Wall -Wextra)
+if(MOBMAN_NATIVE)
+  target_compile_options(mobman_core PUBLIC -march=native)
+  target_compile_definitions(mobman_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+endif()
+
+# ------------------------------------------------------------ Python extension
+if(MOBMAN_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB MOBMAN_BINDINGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/bindings/*.cpp)
+  pybind11_add_module(_core ${MOBMAN_BINDINGS})
+  target_link_libraries(_core PRIVATE mobman_core)
+  install(TARGETS _core DESTINATION mobman)
+endif()
+
+# ------------------------------------------------ install: mobman::core package
+if(SKBUILD)
+  # pip install: headers, library and CMake package go to the environment's
+  # prefix (e.g. .venv/include, .venv/lib/cmake/mobman).
+  set(MOBMAN_PREFIX ${SKBUILD_DATA_DIR}/)
+else()
+  set(MOBMAN_PREFIX "")  # relative: honours cmake --install --prefix
+endif()
+set(MOBMAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mobman)
+install(TARGETS mobman_core EXPORT mobmanTargets
+  ARCHIVE DESTINATION ${MOBMAN_PREFIX}${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY cpp/include/mobman DESTINATION ${MOBMAN_PREFIX}${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES python/mobman/data/lwa3.urdf DESTINATION ${MOBMAN_PREFIX}${CMAKE_INSTALL_DATADIR}/mobman)
+install(EXPORT mobmanTargets NAMESPACE mobman:: DESTINATION ${MOBMAN_PREFIX}${MOBMAN_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/mobmanConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/mobmanConfig.cmake INSTALL_DESTINATION ${MOBMAN_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/mobmanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/mobmanConfig.cmake ${PROJECT_BINARY_DIR}/mobmanConfigVersion.cmake
+  DESTINATION ${MOBMAN_PREFIX}${MOBMAN_CMAKE_DIR})
+
+# ------------------------------------------------------------------ tests/bench
+if(MOBMAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+if(MOBMAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

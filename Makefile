@@ -1,0 +1,55 @@
+# make demo: set up everything, then run every seed experiment into mobman-out/.
+# make test: set up everything, then ctest (C++) and pytest (Python).
+# Set-up: Debian packages (when missing), .venv, the package with its test extras.
+SHELL := /bin/bash
+PY ?= python3
+VENV := .venv
+BUILD := build/cpp
+JOBS ?= $(shell nproc)
+DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev liburdfdom-dev \
+                libgtest-dev libbenchmark-dev python3-pykdl python3-venv
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: all demo test system-deps venv install cpp-test py-test bench clean
+
+all: test
+
+system-deps:
+	@missing=$$(for p in $(DEB_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:" $$missing; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+
+$(VENV)/bin/python:
+	$(PY) -m venv $(VENV)
+	$(VENV)/bin/pip install -q --upgrade pip
+
+venv: system-deps $(VENV)/bin/python
+
+install: venv
+	$(VENV)/bin/pip install -q ".[test]"
+	@# PyKDL (Debian's python3-pykdl) is used as an oracle and a peer in tests and bench/.
+	@site=$$($(VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["platlib"])'); \
+	for f in /usr/lib/python3/dist-packages/PyKDL*.so; do [ -e "$$f" ] && ln -sf "$$f" "$$site/"; done; true
+
+demo: install
+	$(VENV)/bin/mobman demo --out mobman-out
+
+cpp-test: system-deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON
+	cmake --build $(BUILD) -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+py-test: install
+	$(VENV)/bin/python -m pytest -q
+
+test: install cpp-test py-test
+
+bench: install
+	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_BENCH=ON
+	cmake --build build/bench -j $(JOBS)
+	$(VENV)/bin/python bench/compare.py
+
+clean:
+	rm -rf build $(VENV) mobman-out

@@ -1,0 +1,31 @@
+#pragma once
+// URDF in and out (configuration time; throws ModelError with a clear message).
+//
+// Loading takes the serial chain from base_link to tip_link: revolute and
+// continuous joints become model joints (continuous: no position limits),
+// fixed joints are folded into the placements, and the inertials of links
+// rigidly attached to a moving body (also through fixed side branches) are
+// merged into it. Joint axes are rotated onto the local z axis of the joint
+// frame, so link inertials are re-expressed in that frame. Refused: prismatic,
+// floating, planar and mimic joints on the path, side branches that contain a
+// moving joint, unknown links, a tip that is not below the base, a moving body
+// without an <inertial>, and malformed XML. What hangs below tip_link is not
+// part of the model.
+//
+// URDF carries one effort limit (used as both peak and nominal torque) and no
+// acceleration limit (+inf); a velocity or effort of 0 (urdfdom's value when
+// the attribute is absent) means "unknown" (+inf).
+#include <string>
+
+#include "mobman/model/arm_model.hpp"
+
+namespace mobman {
+
+ArmModel load_urdf_file(const std::string& path, const std::string& base_link, const std::string& tip_link);
+ArmModel load_urdf_string(const std::string& xml, const std::string& base_link, const std::string& tip_link);
+
+// URDF text of the model: one link per body (frames as in ArmModel, axes z),
+// doubles written with 17 significant digits so that loading gives the model back.
+std::string to_urdf(const ArmModel& model);
+
+}  // namespace mobman

@@ -1,0 +1,127 @@
+#pragma once
+// ArmModel: the constant description of a serial chain of revolute joints
+// (geometry, inertial parameters, limits). Built and validated once at
+// configuration time; every kernel takes it by const reference.
+//
+// Convention. Joint i (1-based) rotates link i relative to link i-1 (link 0 is
+// the base) about the z axis of its joint frame. With P_i the constant
+// placement of joint i+1's frame in link i (P_0 in the base, P_n = tip),
+//   T_tip(q) = P_0 Rz(q_1) P_1 Rz(q_2) ... Rz(q_n) P_n.
+// Link i's body frame is P_0 Rz(q_1) ... P_{i-1} Rz(q_i); its centre of mass
+// and inertia tensor are expressed in it. For a standard DH table,
+// P_0 = I and P_i = Tz(d_i) Tx(a_i) Rx(alpha_i): joint frame i+1 is DH frame i.
+#include <Eigen/Core>
+#include <array>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mobman/model/pose.hpp"
+
+namespace mobman {
+
+// Largest number of joints a chain may have; all per-joint vectors are
+// stack-allocated with this capacity so that kernels never touch the heap.
+inline constexpr int kMaxDof = 12;
+
+using VectorJ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
+using MatrixJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;
+
+// Thrown at configuration time; the message names the field, the value and
+// the allowed range. Python sees it as ValueError.
+class ModelError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct Inertial {
+  double mass = 0.0;                                      // [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();          // centre of mass in the link frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      // about the CoM, link-frame axes [kg m^2]
+};
+
+struct JointLimits {
+  double lower = -std::numeric_limits<double>::infinity();   // [rad]
+  double upper = std::numeric_limits<double>::infinity();    // [rad]
+  double velocity = std::numeric_limits<double>::infinity(); // [rad/s]
+  double acceleration = std::numeric_limits<double>::infinity(); // [rad/s^2]
+  double torque_nominal = std::numeric_limits<double>::infinity(); // continuous [N m]
+  double torque_peak = std::numeric_limits<double>::infinity();    // peak [N m]
+};
+
+struct Joint {
+  std::string name;
+  std::string link_name;  // the link this joint moves
+  Pose placement;         // P_{i-1}: this joint's frame in the previous link's frame
+  JointLimits limits;
+  Inertial link;          // inertial parameters of the link this joint moves
+};
+
+// One row of a standard DH table (Tz(d) Tx(a) Rx(alpha) after Rz(theta + offset)).
+struct DHRow {
+  double d = 0.0, a = 0.0, alpha = 0.0, theta_offset = 0.0;
+};
+
+class ArmModel {
+ public:
+  // Validates every field; throws ModelError naming the first bad one.
+  ArmModel(std::string name, std::string base_link, std::string tip_link, std::vector<Joint> joints,
+           Pose tip_placement);
+
+  // Standard DH chain: joints[i].placement is overwritten from dh[i-1]
+  // (P_0 = I), the tip placement is the last row's offset. The table is kept
+  // so that it can be reported (mobman info).
+  static ArmModel from_dh(std::string name, const std::vector<DHRow>& dh, std::vector<Joint> joints,
+                          std::string base_link = "base_link", std::string tip_link = "flange");
+
+  int dof() const noexcept { return static_cast<int>(joints_.size()); }
+  const std::string& name() const noexcept { return name_; }
+  const std::string& base_link() const noexcept { return base_link_; }
+  const std::string& tip_link() const noexcept { return tip_link_; }
+  const std::vector<Joint>& joints() const noexcept { return joints_; }
+  const Joint& joint(int i) const noexcept { return joints_[static_cast<size_t>(i)]; }
+  const Pose& tip_placement() const noexcept { return tip_; }
+  const std::optional<std::vector<DHRow>>& dh() const noexcept { return dh_; }
+
+  double total_mass() const noexcept { return total_mass_; }
+  // Sum of the distances between consecutive joint origins and the tip: the
+  // base-to-tip distance when the chain is stretched along a line.
+  double stretched_reach() const noexcept;
+
+  VectorJ lower_limits() const;
+  VectorJ upper_limits() const;
+  VectorJ velocity_limits() const;
+  VectorJ acceleration_limits() const;
+  VectorJ torque_limits() const;          // peak
+  VectorJ nominal_torque_limits() const;  // continuous
+
+ private:
+  void validate() const;
+
+  std::string name_, base_link_, tip_link_;
+  std::vector<Joint> joints_;
+  Pose tip_;
+  std::optional<std::vector<DHRow>> dh_;
+  double total_mass_ = 0.0;
+};
+
+// Physical validity of a rigid body's inertial parameters: finite, m > 0,
+// inertia symmetric positive definite satisfying the triangle inequalities
+// (I_xx + I_yy >= I_zz and permutations, on the principal moments).
+// Throws ModelError naming `field`.
+void validate_inertial(const Inertial& in, const std::string& field);
+
+// Inertial of a solid cylinder of the given mass, diameter and length whose
+// axis is the local z axis, centred at `com`.
+Inertial solid_cylinder(double mass, double diameter, double length, const Eigen::Vector3d& com);
+
+// Sum of two bodies expressed in the same frame (parallel-axis theorem).
+Inertial combine(const Inertial& a, const Inertial& b);
+
+// The same body seen from a frame in which the body's frame has pose X.
+Inertial transform(const Inertial& in, const Pose& X);
+
+}  // namespace mobman

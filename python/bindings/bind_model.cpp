@@ -1,0 +1,191 @@
+// Construction, URDF in/out and the model's constant properties.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "binders.hpp"
+#include "mobman/io/urdf.hpp"
+
+namespace mobman::py_bind {
+namespace {
+
+Eigen::Matrix3d matrix3(py::handle h, const std::string& name) {
+  const Batch b = as_batch(h, name.c_str(), {3, 3});
+  if (!b.batch_shape.empty()) throw py::value_error(name + ": expected shape (3,3)");
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(b.array.data());
+}
+
+Eigen::Vector3d vector3(py::handle h, const std::string& name) {
+  const Batch b = as_batch(h, name.c_str(), {3});
+  if (!b.batch_shape.empty()) throw py::value_error(name + ": expected shape (3,)");
+  return Eigen::Map<const Eigen::Vector3d>(b.array.data());
+}
+
+double number(const py::dict& d, const char* key, const std::string& where, double fallback) {
+  if (!d.contains(key)) return fallback;
+  const py::handle v = d[key];
+  if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
+    throw py::value_error(where + "." + key + ": expected a number");
+  return v.cast<double>();
+}
+
+// A joint from a dict with keys name, link, mass, com (3,), inertia (3,3) and
+// optional limits lower, upper, velocity, acceleration, torque_nominal, torque_peak.
+Joint joint_from_dict(const py::dict& d, size_t i) {
+  const std::string where = "joints[" + std::to_string(i) + "]";
+  static const char* known[] = {"name", "link", "mass", "com", "inertia", "lower", "upper", "velocity",
+                                "acceleration", "torque_nominal", "torque_peak"};
+  for (const auto& [k, _] : d) {
+    const std::string key = py::str(k);
+    bool ok = false;
+    for (const char* kn : known) ok = ok || key == kn;
+    if (!ok) throw py::value_error(where + ": unknown key '" + key + "'");
+  }
+  for (const char* req : {"name", "link", "mass", "com", "inertia"})
+    if (!d.contains(req)) throw py::value_error(where + ": missing key '" + std::string(req) + "'");
+  Joint j;
+  j.name = py::str(d["name"]);
+  j.link_name = py::str(d["link"]);
+  j.link.mass = number(d, "mass", where, 0.0);
+  j.link.com = vector3(d["com"], where + ".com");
+  j.link.inertia = matrix3(d["inertia"], where + ".inertia");
+  const JointLimits def;
+  j.limits.lower = number(d, "lower", where, def.lower);
+  j.limits.upper = number(d, "upper", where, def.upper);
+  j.limits.velocity = number(d, "velocity", where, def.velocity);
+  j.limits.acceleration = number(d, "acceleration", where, def.acceleration);
+  j.limits.torque_peak = number(d, "torque_peak", where, def.torque_peak);
+  j.limits.torque_nominal = number(d, "torque_nominal", where, j.limits.torque_peak);
+  return j;
+}
+
+Array limits_array(const VectorJ& v) {
+  Array out(std::vector<py::ssize_t>{v.size()});
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+  return out;
+}
+
+Array matrix4(const Pose& P) {
+  Array out(std::vector<py::ssize_t>{4, 4});
+  Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(out.mutable_data()) = P.matrix();
+  return out;
+}
+
+}  // namespace
+
+void bind_model(py::module_& m, PyArm& arm) {
+  arm.def(py::init([](const ArmModel& other) { return other; }), py::arg("model"),
+          "Copy of another model (used by subclasses' factories).")
+      .def_static(
+          "from_dh_table",
+          [](const std::string& name, py::handle dh, const py::list& joints, const std::string& base_link,
+             const std::string& tip_link) {
+            const Batch t = as_batch(dh, "dh", {4});
+            if (t.batch_shape.size() != 1) throw py::value_error("dh: expected shape (n,4): d, a, alpha, theta_offset");
+            std::vector<DHRow> rows;
+            for (py::ssize_t i = 0; i < t.count; ++i) {
+              const double* r = t.item(i, 4);
+              rows.push_back(DHRow{r[0], r[1], r[2], r[3]});
+            }
+            std::vector<Joint> js;
+            for (size_t i = 0; i < joints.size(); ++i) {
+              if (!py::isinstance<py::dict>(joints[i])) throw py::value_error("joints: expected a list of dicts");
+              js.push_back(joint_from_dict(joints[i].cast<py::dict>(), i));
+            }
+            return ArmModel::from_dh(name, rows, std::move(js), base_link, tip_link);
+          },
+          py::arg("name"), py::arg("dh"), py::arg("joints"), py::arg("base_link") = "base_link",
+          py::arg("tip_link") = "flange",
+          "Model from a standard DH table (rows d [m], a [m], alpha [rad], theta_offset [rad]) and one dict per "
+          "joint: name, link, mass [kg], com (3,) [m] and inertia (3,3) [kg m^2] about the CoM in the link frame, "
+          "optional lower, upper [rad], velocity [rad/s], acceleration [rad/s^2], torque_nominal, torque_peak [N m].")
+      .def_static("from_urdf_file", &load_urdf_file, py::arg("path"), py::arg("base_link"), py::arg("tip_link"))
+      .def_static("from_urdf_string", &load_urdf_string, py::arg("xml"), py::arg("base_link"), py::arg("tip_link"))
+      .def("to_urdf", &to_urdf, "URDF text of this model (17 significant digits: loading it gives the model back).")
+      .def_property_readonly("name", &ArmModel::name)
+      .def_property_readonly("base_link", &ArmModel::base_link)
+      .def_property_readonly("tip_link", &ArmModel::tip_link)
+      .def_property_readonly("dof", &ArmModel::dof, "Number of joints.")
+      .def_property_readonly("mass", &ArmModel::total_mass, "Total mass of the moving links [kg].")
+      .def_property_readonly("stretched_reach", &ArmModel::stretched_reach,
+                             "Base-to-tip distance with the chain stretched along a line [m].")
+      .def_property_readonly(
+          "joint_names",
+          [](const ArmModel& a) {
+            std::vector<std::string> v;
+            for (const Joint& j : a.joints()) v.push_back(j.name);
+            return v;
+          })
+      .def_property_readonly(
+          "link_names",
+          [](const ArmModel& a) {
+            std::vector<std::string> v;
+            for (const Joint& j : a.joints()) v.push_back(j.link_name);
+            return v;
+          })
+      .def_property_readonly(
+          "joint_limits", [](const ArmModel& a) { return py::make_tuple(limits_array(a.lower_limits()), limits_array(a.upper_limits())); },
+          "(lower, upper) joint position limits [rad].")
+      .def_property_readonly("velocity_limits", [](const ArmModel& a) { return limits_array(a.velocity_limits()); },
+                             "Joint speed limits [rad/s] (inf: unknown).")
+      .def_property_readonly("acceleration_limits",
+                             [](const ArmModel& a) { return limits_array(a.acceleration_limits()); },
+                             "Joint acceleration limits [rad/s^2] (inf: unknown).")
+      .def_property_readonly("torque_limits", [](const ArmModel& a) { return limits_array(a.torque_limits()); },
+                             "Peak joint torques [N m].")
+      .def_property_readonly("nominal_torque_limits",
+                             [](const ArmModel& a) { return limits_array(a.nominal_torque_limits()); },
+                             "Continuous (nominal) joint torques [N m].")
+      .def_property_readonly(
+          "dh",
+          [](const ArmModel& a) -> py::object {
+            if (!a.dh()) return py::none();
+            const auto& rows = *a.dh();
+            Array out(std::vector<py::ssize_t>{static_cast<py::ssize_t>(rows.size()), 4});
+            double* o = out.mutable_data();
+            for (size_t i = 0; i < rows.size(); ++i) {
+              o[4 * i] = rows[i].d;
+              o[4 * i + 1] = rows[i].a;
+              o[4 * i + 2] = rows[i].alpha;
+              o[4 * i + 3] = rows[i].theta_offset;
+            }
+            return std::move(out);
+          },
+          "DH table (n,4): d [m], a [m], alpha [rad], theta_offset [rad]; None if not built from DH.")
+      .def_property_readonly(
+          "placements",
+          [](const ArmModel& a) {
+            py::list out;
+            for (const Joint& j : a.joints()) out.append(matrix4(j.placement));
+            out.append(matrix4(a.tip_placement()));
+            return out;
+          },
+          "Constant placements P_0..P_n (4x4): joint i+1's frame in link i's frame, the last one the tip's.")
+      .def_property_readonly(
+          "link_inertials",
+          [](const ArmModel& a) {
+            py::list out;
+            for (const Joint& j : a.joints())
+              out.append(py::dict(py::arg("mass") = j.link.mass, py::arg("com") = Eigen::Vector3d(j.link.com),
+                                  py::arg("inertia") = Eigen::Matrix3d(j.link.inertia)));
+            return out;
+          },
+          "Per link: mass [kg], com (3,) [m] in the link frame, inertia (3,3) about the CoM [kg m^2].");
+  m.def("solid_cylinder_inertia",
+        [](double mass, double diameter, double length) {
+          for (double v : {mass, diameter, length})
+            if (!(v > 0.0) || !std::isfinite(v)) throw py::value_error("solid_cylinder_inertia: mass, diameter and length must be finite and > 0");
+          return Eigen::Matrix3d(solid_cylinder(mass, diameter, length, Eigen::Vector3d::Zero()).inertia);
+        },
+        py::arg("mass"), py::arg("diameter"), py::arg("length"),
+        "Inertia (3,3) [kg m^2] about the centre of a solid cylinder whose axis is z.");
+  m.def("validate_inertia", [](double mass, py::handle com, py::handle inertia) {
+    Inertial in;
+    in.mass = mass;
+    in.com = vector3(com, "com");
+    in.inertia = matrix3(inertia, "inertia");
+    validate_inertial(in, "inertial");
+  }, py::arg("mass"), py::arg("com"), py::arg("inertia"),
+        "Raise ValueError unless (mass, com, inertia) is a physically valid rigid body.");
+}
+
+}  // namespace mobman::py_bind

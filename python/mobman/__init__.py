@@ -1,0 +1,10 @@
+"""mobman: models, simulation, identification and adaptive control of a
+nonholonomic mobile manipulator (Schunk LWA3 arm on a Segway RMP400 base).
+
+Units are SI and angles radians at every interface.
+"""
+from mobman._core import ModelError
+from mobman.arm import Arm
+
+__all__ = ["Arm", "ModelError"]
+__version__ = "0.1.0"

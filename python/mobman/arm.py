@@ -1,0 +1,117 @@
+"""The arm model seen from Python: mobman.Arm.
+
+The kinematics methods (fk, frames, jacobian, com) are the C++ kernels of
+mobman._core, bound directly; this module adds the constructors that read
+files.
+"""
+from __future__ import annotations
+
+import os
+import tomllib
+from importlib import resources
+
+import numpy as np
+
+from mobman import _core
+
+DATA = resources.files("mobman") / "data"
+
+
+class Arm(_core.Arm):
+    """Serial chain of revolute joints: geometry, inertial parameters, limits.
+
+    Frames: every pose and vector is in the base frame unless a method says
+    otherwise. Arrays in, arrays out; batches are leading dimensions
+    (``arm.fk(Q)`` with ``Q`` of shape (N, dof) gives (N, 4, 4)).
+    """
+
+    @classmethod
+    def lwa3(cls) -> "Arm":
+        """The Schunk LWA3 of the seed (data/lwa3.toml: Tables 2.2-2.8, 3.1)."""
+        with (DATA / "lwa3.toml").open("rb") as f:
+            return cls.from_dh_config(tomllib.load(f))
+
+    @classmethod
+    def from_dh_config(cls, cfg: dict) -> "Arm":
+        """Model from a DH configuration laid out as data/lwa3.toml."""
+        return cls(_dh_model_from_config(cfg))
+
+    @classmethod
+    def from_urdf(cls, path: str | os.PathLike, base_link: str, tip_link: str) -> "Arm":
+        """Chain between two links of a URDF file (revolute, continuous and fixed joints)."""
+        return cls(_core.Arm.from_urdf_file(os.fspath(path), base_link, tip_link))
+
+    @classmethod
+    def from_urdf_string(cls, xml: str, base_link: str, tip_link: str) -> "Arm":
+        """Chain between two links of a URDF document given as text."""
+        return cls(_core.Arm.from_urdf_string(xml, base_link, tip_link))
+
+    def __repr__(self) -> str:
+        return f"Arm({self.name!r}, dof={self.dof}, mass={self.mass:.3f} kg, {self.base_link!r} -> {self.tip_link!r})"
+
+
+_JOINT_KEYS = {"name", "link", "module", "d", "a", "alpha_deg", "theta_offset_deg", "motor_mass",
+               "connector_mass", "com", "torque_nominal", "torque_peak", "lower", "upper"}
+_MODULE_KEYS = {"diameter", "velocity_deg", "acceleration_deg"}
+_TOP_KEYS = {"name", "base_link", "tip_link", "shape", "modules", "joints"}
+
+
+def _require(table: dict, key: str, where: str):
+    if key not in table:
+        raise ValueError(f"{where}: missing key '{key}'")
+    return table[key]
+
+
+def _number(table: dict, key: str, where: str, default=None) -> float:
+    value = table.get(key, default)
+    if value is None:
+        raise ValueError(f"{where}: missing key '{key}'")
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+        raise ValueError(f"{where}.{key}: expected a finite number, got {value!r}")
+    return float(value)
+
+
+def _unknown(table: dict, allowed: set, where: str) -> None:
+    extra = sorted(set(table) - allowed)
+    if extra:
+        raise ValueError(f"{where}: unknown key(s) {extra}; allowed: {sorted(allowed)}")
+
+
+def _dh_model_from_config(cfg: dict) -> _core.Arm:
+    _unknown(cfg, _TOP_KEYS, "arm")
+    shape = cfg.get("shape", "solid_cylinder_length_equals_diameter")
+    if shape != "solid_cylinder_length_equals_diameter":
+        raise ValueError(f"arm.shape: only 'solid_cylinder_length_equals_diameter' is supported, got {shape!r}")
+    modules = _require(cfg, "modules", "arm")
+    for mname, mod in modules.items():
+        _unknown(mod, _MODULE_KEYS, f"modules.{mname}")
+    dh, joints = [], []
+    for i, j in enumerate(_require(cfg, "joints", "arm")):
+        where = f"joints[{i}]"
+        _unknown(j, _JOINT_KEYS, where)
+        mod_name = _require(j, "module", where)
+        if mod_name not in modules:
+            raise ValueError(f"{where}.module: unknown module {mod_name!r}; known: {sorted(modules)}")
+        mod = modules[mod_name]
+        diameter = _number(mod, "diameter", f"modules.{mod_name}")
+        if diameter <= 0:
+            raise ValueError(f"modules.{mod_name}.diameter: must be > 0 m, got {diameter}")
+        mass = _number(j, "motor_mass", where) + _number(j, "connector_mass", where, 0.0)
+        com = np.asarray(_require(j, "com", where), dtype=float)
+        if com.shape != (3,):
+            raise ValueError(f"{where}.com: expected 3 numbers, got {j['com']!r}")
+        # Solid cylinder, length = diameter, axis along the joint axis (z).
+        inertia = _core.solid_cylinder_inertia(mass, diameter, diameter)
+        dh.append([_number(j, "d", where), _number(j, "a", where, 0.0),
+                   np.radians(_number(j, "alpha_deg", where)), np.radians(_number(j, "theta_offset_deg", where, 0.0))])
+        joints.append(dict(
+            name=str(_require(j, "name", where)), link=str(_require(j, "link", where)),
+            mass=mass, com=com, inertia=inertia,
+            lower=_number(j, "lower", where, -np.inf), upper=_number(j, "upper", where, np.inf),
+            velocity=np.radians(_number(mod, "velocity_deg", f"modules.{mod_name}", np.inf)),
+            acceleration=np.radians(_number(mod, "acceleration_deg", f"modules.{mod_name}", np.inf)),
+            torque_nominal=_number(j, "torque_nominal", where, np.inf),
+            torque_peak=_number(j, "torque_peak", where, np.inf),
+        ))
+    return _core.Arm.from_dh_table(str(cfg.get("name", "arm")), np.asarray(dh), joints,
+                                   str(cfg.get("base_link", "base_link")), str(cfg.get("tip_link", "flange")))

@@ -1,0 +1,26 @@
+find_package(GTest REQUIRED)
+
+file(GLOB MOBMAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(mobman_tests ${MOBMAN_TEST_SOURCES})
+target_link_libraries(mobman_tests PRIVATE mobman_core GTest::gtest_main)
+target_include_directories(mobman_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_compile_definitions(mobman_tests PRIVATE
+  MOBMAN_LWA3_URDF="${PROJECT_SOURCE_DIR}/python/mobman/data/lwa3.urdf")
+include(GoogleTest)
+gtest_discover_tests(mobman_tests DISCOVERY_TIMEOUT 60)
+
+# The C++ example is built against the installed package (find_package(mobman)),
+# exactly as a user would: install into the build tree, configure, build, run.
+set(MOBMAN_TEST_PREFIX ${PROJECT_BINARY_DIR}/test-install)
+add_test(NAME example_install
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${MOBMAN_TEST_PREFIX})
+add_test(NAME example_configure
+  COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR}/examples/cpp -B ${PROJECT_BINARY_DIR}/example
+          -DCMAKE_PREFIX_PATH=${MOBMAN_TEST_PREFIX} -DCMAKE_BUILD_TYPE=Release)
+add_test(NAME example_build COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}/example)
+add_test(NAME example_run
+  COMMAND ${PROJECT_BINARY_DIR}/example/lwa3_example ${MOBMAN_TEST_PREFIX}/share/mobman/lwa3.urdf)
+set_tests_properties(example_install PROPERTIES FIXTURES_SETUP example_installed)
+set_tests_properties(example_configure PROPERTIES FIXTURES_REQUIRED example_installed FIXTURES_SETUP example_configured)
+set_tests_properties(example_build PROPERTIES FIXTURES_REQUIRED example_configured FIXTURES_SETUP example_built)
+set_tests_properties(example_run PROPERTIES FIXTURES_REQUIRED example_built PASS_REGULAR_EXPRESSION "flange at q=0: +0 +0 +1.2902")

@@ -1,0 +1,54 @@
+#pragma once
+// Shared fixtures of the C++ tests: the packaged LWA3 model and random chains.
+#include <random>
+
+#include "mobman/io/urdf.hpp"
+#include "mobman/model/arm_model.hpp"
+
+namespace mobman::test {
+
+inline const ArmModel& lwa3() {
+  static const ArmModel model = load_urdf_file(MOBMAN_LWA3_URDF, "base_link", "flange");
+  return model;
+}
+
+inline Eigen::VectorXd random_q(const ArmModel& m, std::mt19937& rng) {
+  Eigen::VectorXd q(m.dof());
+  for (int i = 0; i < m.dof(); ++i) {
+    const double lo = std::max(m.joint(i).limits.lower, -M_PI), hi = std::min(m.joint(i).limits.upper, M_PI);
+    q(i) = std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
+  return q;
+}
+
+inline Pose random_pose(std::mt19937& rng, double scale = 0.3) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Pose P;
+  P.R = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+  P.p << scale * n(rng), scale * n(rng), scale * n(rng);
+  return P;
+}
+
+// A random valid chain: random placements, masses, CoMs and principal
+// moments satisfying the triangle inequality, rotated randomly.
+inline ArmModel random_chain(std::mt19937& rng, int dof) {
+  std::uniform_real_distribution<double> u(0.1, 1.0);
+  std::vector<Joint> joints(static_cast<size_t>(dof));
+  for (int i = 0; i < dof; ++i) {
+    Joint& j = joints[static_cast<size_t>(i)];
+    j.name = "j" + std::to_string(i + 1);
+    j.link_name = "l" + std::to_string(i + 1);
+    j.placement = random_pose(rng);
+    j.limits.lower = -3.0;
+    j.limits.upper = 3.0;
+    j.link.mass = u(rng) * 5.0;
+    j.link.com = random_pose(rng, 0.1).p;
+    const double a = u(rng), b = u(rng);
+    const Eigen::Vector3d d(a, b, std::abs(a - b) + u(rng) * std::min(a, b));  // |a-b| <= c <= a+b
+    const Eigen::Matrix3d R = random_pose(rng).R;
+    j.link.inertia = 0.01 * R * d.asDiagonal() * R.transpose();
+  }
+  return ArmModel("random", "base", "tip", joints, random_pose(rng));
+}
+
+}  // namespace mobman::test
