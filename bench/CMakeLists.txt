@@ -1,0 +1,22 @@
+# Google Benchmark programs: every bench/bench_*.cpp is one executable.
+# Pinocchio (the C++ headers of the `pin` wheel) is compiled into the same
+# programs when MOBMAN_PIN_PREFIX points at the wheel's cmeel.prefix, e.g.
+#   -DMOBMAN_PIN_PREFIX=$(.venv/bin/python -c "import cmeel; print(cmeel.__path__[0])")/../cmeel.prefix
+find_package(benchmark REQUIRED)
+set(MOBMAN_PIN_PREFIX "" CACHE PATH "cmeel.prefix of the pin wheel (Pinocchio headers), empty: no Pinocchio")
+
+file(GLOB MOBMAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${MOBMAN_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE mobman_core benchmark::benchmark)
+  target_include_directories(${name} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_compile_definitions(${name} PRIVATE
+    MOBMAN_LWA3_URDF="${PROJECT_SOURCE_DIR}/python/mobman/data/lwa3.urdf")
+  if(MOBMAN_PIN_PREFIX)
+    target_include_directories(${name} SYSTEM PRIVATE ${MOBMAN_PIN_PREFIX}/include)
+    target_compile_definitions(${name} PRIVATE MOBMAN_HAVE_PINOCCHIO
+      BOOST_MPL_LIMIT_LIST_SIZE=30 BOOST_MPL_LIMIT_VECTOR_SIZE=30
+      BOOST_MPL_CFG_NO_PREPROCESSED_HEADERS BOOST_FUSION_INVOKE_MAX_ARITY=12)
+  endif()
+endforeach()
