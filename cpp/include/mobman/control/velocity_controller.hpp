@@ -1,0 +1,93 @@
+#pragma once
+// Dynamic velocity controller of the skid-steer base on the reduced model
+// (3.121): computed torque with PI feedback on the velocity error,
+//   tau = Bbar^-1 [ Mbar (eta_d_dot + K_p e + K_i int e) + Cbar eta + Rbar(eta) ],
+//   e = eta_c - eta,
+// where Mbar, Cbar, Rbar, Bbar are the controller's model (its own
+// BaseParams, which may differ from the plant's). With an exact model the
+// velocity error obeys e_dot + K_p e + K_i int e = eta_c_dot - eta_d_dot,
+// a stable second-order filter. The side torques are turned into current
+// references (3.70), limited by the drive's I^2 t limiter, and into side
+// voltages by the drive's current loop (base/electric_drive.hpp). The
+// integrator is frozen while the current is limited (anti-windup).
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "mobman/base/base_measurement.hpp"
+#include "mobman/base/constrained_dynamics.hpp"
+#include "mobman/base/electric_drive.hpp"
+
+namespace mobman {
+
+struct VelocityControllerGains {
+  double bandwidth = 0;          // K_p = bandwidth [1/s] (both rows)
+  double integral = 0;           // K_i [1/s^2], >= 0
+  double current_bandwidth = 0;  // w_c of the drive's current loop [rad/s]
+  bool model_feedforward = true; // include Cbar eta + Rbar (else pure PI through Mbar)
+  void validate(double dt) const {
+    auto bad = [](const char* k, const std::string& what, double v) {
+      throw ModelError(std::string("controller.") + k + ": " + what + ", got " + std::to_string(v));
+    };
+    if (!(bandwidth > 0 && std::isfinite(bandwidth))) bad("velocity_bandwidth", "must be > 0", bandwidth);
+    if (!(integral >= 0 && std::isfinite(integral))) bad("velocity_integral", "must be >= 0", integral);
+    if (!(current_bandwidth > 0 && std::isfinite(current_bandwidth)))
+      bad("current_bandwidth", "must be > 0", current_bandwidth);
+    // Discrete loops at period dt: keep each bandwidth below the sampling rate.
+    if (!(bandwidth * dt < 0.5)) bad("velocity_bandwidth", "must be < 0.5/dt = " + std::to_string(0.5 / dt), bandwidth);
+    if (!(current_bandwidth * dt < 1.0))
+      bad("current_bandwidth", "must be < 1/dt = " + std::to_string(1.0 / dt), current_bandwidth);
+  }
+};
+
+class VelocityController {
+ public:
+  VelocityController() = default;
+  VelocityController(const BaseParams& model, const VelocityControllerGains& g, double dt)
+      : p_(model), g_(g), dt_(dt), limiter_(model), current_(model, g.current_bandwidth) {
+    p_.validate();
+    if (!(dt > 0 && std::isfinite(dt))) throw ModelError("controller.dt: must be > 0, got " + std::to_string(dt));
+    g_.validate(dt);
+  }
+
+  void reset() noexcept {
+    integral_.setZero();
+    limiter_.reset();
+    current_.reset();
+  }
+
+  // Side voltages [V] for the velocity command eta_c and its feed-forward
+  // acceleration eta_ff, given the measurement. Real-time safe.
+  Eigen::Vector2d step(const BaseMeasurement& m, const Eigen::Vector2d& eta_c, const Eigen::Vector2d& eta_ff) noexcept {
+    const Eigen::Vector2d eta(m.body_velocity(0), m.body_velocity(2));
+    const Eigen::Vector2d e = eta_c - eta;
+    const ReducedDynamics d = reduced_dynamics(p_, eta, p_.x_icr);
+    Eigen::Vector2d rhs = d.M * (eta_ff + g_.bandwidth * e + g_.integral * (integral_ + dt_ * e));
+    if (g_.model_feedforward) rhs += d.C * eta + d.R;
+    tau_ = d.B.inverse() * rhs;  // Bbar is 2x2 and invertible (det = 2c/r^2)
+    // Torque -> current reference (3.70), limited.
+    const Eigen::Vector2d limit = limiter_.limit();
+    const Eigen::Vector2d i_raw = tau_ / (2 * p_.wheel_torque_per_amp());
+    i_ref_ = i_raw.cwiseMax(-limit).cwiseMin(limit);
+    if (i_ref_ == i_raw) integral_ += dt_ * e;
+    const Eigen::Vector2d u = current_.step(i_ref_, m.current, m.wheel_speed, dt_);
+    limiter_.update(m.current, dt_);
+    return u;
+  }
+
+  const Eigen::Vector2d& torque_demand() const noexcept { return tau_; }       // before limiting [N m]
+  const Eigen::Vector2d& current_reference() const noexcept { return i_ref_; } // after limiting [A]
+  Eigen::Vector2d current_limit() const noexcept { return limiter_.limit(); }
+
+ private:
+  BaseParams p_;
+  VelocityControllerGains g_;
+  double dt_ = 0;
+  CurrentLimiter limiter_;
+  CurrentController current_;
+  Eigen::Vector2d integral_ = Eigen::Vector2d::Zero(), tau_ = Eigen::Vector2d::Zero(),
+                  i_ref_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace mobman

@@ -1,0 +1,58 @@
+#pragma once
+// Log: named channels of fixed width, each a preallocated row-major array of
+// `rows` samples. Built (and allocated) at configuration time; put() in the
+// loop only writes into the arrays (noexcept, no allocation). Channels are
+// addressed by the index returned by add() so the loop never looks up names.
+#include <Eigen/Core>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mobman::sim {
+
+class Log {
+ public:
+  struct Channel {
+    std::string name;
+    int width = 1;
+    std::vector<double> data;  // rows x width, row-major
+  };
+
+  explicit Log(int rows) : rows_(rows) {
+    if (rows < 0) throw std::invalid_argument("Log: rows must be >= 0, got " + std::to_string(rows));
+  }
+
+  // Adds a channel of `width` values per sample; returns its index.
+  int add(const std::string& name, int width) {
+    if (width < 1) throw std::invalid_argument("Log: channel '" + name + "' width must be >= 1");
+    for (const Channel& c : channels_)
+      if (c.name == name) throw std::invalid_argument("Log: duplicate channel '" + name + "'");
+    channels_.push_back({name, width, std::vector<double>(static_cast<size_t>(rows_) * width, 0.0)});
+    return static_cast<int>(channels_.size()) - 1;
+  }
+
+  int rows() const noexcept { return rows_; }
+  const std::vector<Channel>& channels() const noexcept { return channels_; }
+  const Channel& channel(const std::string& name) const {
+    for (const Channel& c : channels_)
+      if (c.name == name) return c;
+    throw std::out_of_range("Log: no channel '" + name + "'");
+  }
+
+  double* row(int channel, int k) noexcept {
+    Channel& c = channels_[static_cast<size_t>(channel)];
+    return c.data.data() + static_cast<size_t>(k) * c.width;
+  }
+  void put(int channel, int k, double v) noexcept { row(channel, k)[0] = v; }
+  template <class Derived>
+  void put(int channel, int k, const Eigen::MatrixBase<Derived>& v) noexcept {
+    double* r = row(channel, k);
+    for (Eigen::Index i = 0; i < v.size(); ++i) r[i] = v(i);
+  }
+
+ private:
+  int rows_ = 0;
+  std::vector<Channel> channels_;
+};
+
+}  // namespace mobman::sim

@@ -1,0 +1,82 @@
+#pragma once
+// The one fixed-rate simulation loop (DESIGN.md, "Simulation and scenarios:
+// one mechanism each"). Every experiment -- the base's tracking, the arm's
+// computed torque, MRAC -- is a configuration of run_loop with its own
+// plant, controller, reference and recorder. Everything it calls must be
+// real-time safe: noexcept, no allocation, no I/O.
+//
+// Concepts (C++17: checked by use, documented here):
+//
+//   Plant
+//     using State       = Eigen::Matrix<double, N, 1>;   fixed size
+//     using Input       = a fixed-size Eigen vector (actuator commands)
+//     using Measurement = what the controller sees
+//     static constexpr int kPositions;   leading entries of State integrated
+//                                        from the others (semi-implicit Euler)
+//     State derivative(const State& x, const Input& u, double t) const noexcept;
+//     Measurement measure(const State& x) const noexcept;
+//
+//   Controller
+//     Input step(const Measurement& y, const Reference::Sample& r, double t) noexcept;
+//     (may keep internal state: integrators, filters, estimates)
+//
+//   Reference
+//     Sample sample(double t) const noexcept;   desired state and derivatives
+//                                               (analytic, not differenced)
+//
+//   Recorder (callable)
+//     void operator()(int k, double t, const State& x, const Measurement& y,
+//                     const Sample& r, const Input& u) noexcept;
+//     writes sample k into preallocated storage (sim/log.hpp).
+//
+// Timing: at t_k = t0 + k dt (k = 0 .. steps-1) the loop measures, samples the
+// reference, calls the controller, records, then integrates the plant over
+// [t_k, t_k + dt] with the input held (zero-order hold, as a digital
+// controller does) in `substeps` equal steps of the chosen integrator.
+#include <cmath>
+#include <utility>
+
+#include "mobman/sim/integrators.hpp"
+
+namespace mobman::sim {
+
+struct LoopSettings {
+  double dt = 1e-3;   // control period [s]
+  int steps = 0;      // number of control periods
+  int substeps = 1;   // integration steps per control period
+  Integrator integrator = Integrator::RK4;
+  double t0 = 0.0;
+};
+
+enum class LoopStatus { Ok, NonFinite };
+
+struct LoopResult {
+  LoopStatus status = LoopStatus::Ok;
+  int steps_done = 0;  // samples recorded; < steps when the state became non-finite
+};
+
+template <class Plant, class Controller, class Reference, class Recorder>
+LoopResult run_loop(const Plant& plant, Controller& controller, const Reference& reference,
+                    typename Plant::State& x, const LoopSettings& s, Recorder&& record) noexcept {
+  using State = typename Plant::State;
+  const double h = s.dt / s.substeps;
+  LoopResult res;
+  for (int k = 0; k < s.steps; ++k) {
+    const double t = s.t0 + k * s.dt;
+    const auto y = plant.measure(x);
+    const auto r = reference.sample(t);
+    const auto u = controller.step(y, r, t);
+    record(k, t, x, y, r, u);
+    res.steps_done = k + 1;
+    const auto f = [&](const State& xs, double ts) noexcept { return plant.derivative(xs, u, ts); };
+    for (int j = 0; j < s.substeps; ++j)
+      x = integrate_step<Plant::kPositions>(s.integrator, f, x, t + j * h, h);
+    if (!x.allFinite()) {
+      res.status = LoopStatus::NonFinite;
+      return res;
+    }
+  }
+  return res;
+}
+
+}  // namespace mobman::sim
