@@ -5,6 +5,7 @@ Units are SI and angles radians at every interface.
 """
 from mobman._core import ModelError
 from mobman.arm import Arm
+from mobman.base import SkidSteer
 
-__all__ = ["Arm", "ModelError"]
+__all__ = ["Arm", "ModelError", "SkidSteer"]
 __version__ = "0.1.0"

@@ -63,16 +63,17 @@ class CurrentLimiter {
 };
 
 // Current loop of the drive amplifier: PI on the current error with the
-// resistive drop and the back-EMF as feed-forward, gains placed for a
-// first-order closed loop of bandwidth w_c (pole-zero cancellation of the
-// armature's L/R pole): K_p = 2 L_a w_c, K_i = 2 R_a w_c. Output clamped to
-// the battery (integrator frozen while clamped: anti-windup).
+// back-EMF as feed-forward, gains placed for a first-order closed loop of
+// bandwidth w_c (the PI zero cancels the armature's L/R pole):
+// K_p = 2 L_a w_c, K_i = 2 R_a w_c. No resistive feed-forward: with it the
+// sampled loop overshoots a current step by ~15 % at 1 kHz (the integral
+// already supplies R i). Output clamped to the battery (integrator frozen
+// while clamped: anti-windup).
 class CurrentController {
  public:
   CurrentController() = default;
   CurrentController(const BaseParams& p, double bandwidth) noexcept
-      : r_(2 * p.armature_resistance),
-        emf_(2 * p.back_emf_constant * p.gear_ratio),
+      : emf_(2 * p.back_emf_constant * p.gear_ratio),
         kp_(2 * p.armature_inductance * bandwidth),
         ki_(2 * p.armature_resistance * bandwidth),
         u_max_(side_voltage_limit(p)) {}
@@ -85,7 +86,7 @@ class CurrentController {
     Eigen::Vector2d u;
     for (int s = 0; s < 2; ++s) {
       const double e = i_ref(s) - i(s);
-      const double raw = r_ * i_ref(s) + emf_ * w(s) + kp_ * e + ki_ * (integral_(s) + dt * e);
+      const double raw = emf_ * w(s) + kp_ * e + ki_ * (integral_(s) + dt * e);
       u(s) = std::clamp(raw, -u_max_, u_max_);
       if (u(s) == raw) integral_(s) += dt * e;
     }
@@ -93,7 +94,7 @@ class CurrentController {
   }
 
  private:
-  double r_ = 0, emf_ = 0, kp_ = 0, ki_ = 0, u_max_ = 0;
+  double emf_ = 0, kp_ = 0, ki_ = 0, u_max_ = 0;
   Eigen::Vector2d integral_ = Eigen::Vector2d::Zero();
 };
 

@@ -1,0 +1,258 @@
+// The skid-steer base (mobman._core.SkidSteer): parameters, kinematics
+// helpers, plant derivatives and the tracking simulation.
+#include <pybind11/stl.h>
+
+#include "binders.hpp"
+#include "mobman/base/skid_steer_kinematics.hpp"
+#include "mobman/sim/base_tracking.hpp"
+
+namespace mobman::py_bind {
+namespace {
+
+// ---- dict helpers (errors name "<where>.<key>")
+void refuse_unknown(const py::dict& d, std::initializer_list<const char*> known, const std::string& where) {
+  for (const auto& [k, _] : d) {
+    const std::string key = py::str(k);
+    bool ok = false;
+    std::string allowed;
+    for (const char* kn : known) ok = ok || key == kn, allowed += (allowed.empty() ? "" : ", ") + std::string(kn);
+    if (!ok) throw py::value_error(where + "." + key + ": unknown key; allowed: " + allowed);
+  }
+}
+
+py::handle require(const py::dict& d, const char* key, const std::string& where) {
+  if (!d.contains(key)) throw py::value_error(where + "." + key + ": missing");
+  return d[key];
+}
+
+double number(const py::dict& d, const char* key, const std::string& where) {
+  const py::handle v = require(d, key, where);
+  if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
+    throw py::value_error(where + "." + key + ": expected a number, got " + py::repr(v).cast<std::string>());
+  return v.cast<double>();
+}
+
+bool boolean(const py::dict& d, const char* key, const std::string& where) {
+  const py::handle v = require(d, key, where);
+  if (!py::isinstance<py::bool_>(v)) throw py::value_error(where + "." + key + ": expected true or false");
+  return v.cast<bool>();
+}
+
+Eigen::Vector2d vec2(py::handle v, const std::string& name) {
+  const Batch b = as_batch(v, name.c_str(), {2});
+  if (!b.batch_shape.empty()) throw py::value_error(name + ": expected 2 numbers");
+  return {b.array.data()[0], b.array.data()[1]};
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> vecN(py::handle v, const std::string& name) {
+  const Batch b = as_batch(v, name.c_str(), {N});
+  if (!b.batch_shape.empty()) throw py::value_error(name + ": expected " + std::to_string(N) + " numbers");
+  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(b.array.data());
+}
+
+BaseParams params_from_dict(const py::dict& d) {
+  std::map<std::string, double> values;
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k);
+    if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
+      throw py::value_error("base parameter '" + key + "': expected a number, got " +
+                            py::repr(v).cast<std::string>());
+    values[key] = v.cast<double>();
+  }
+  return BaseParams::from_values(values);
+}
+
+py::dict params_to_dict(const BaseParams& p) {
+  py::dict d;
+  for (const auto& [k, member] : BaseParams::fields()) d[k.c_str()] = p.*member;
+  return d;
+}
+
+// ---- references
+BaseTrajectory reference_from_dict(const py::dict& d, double x_icr) {
+  const std::string w = "reference";
+  const py::handle kind_h = require(d, "type", w);
+  if (!py::isinstance<py::str>(kind_h)) throw py::value_error("reference.type: expected a string");
+  const std::string kind = kind_h.cast<std::string>();
+  BaseTrajectory r = [&] {
+    if (kind == "line") {
+      refuse_unknown(d, {"type", "start", "heading", "speed"}, w);
+      return BaseTrajectory::line(vec2(require(d, "start", w), "reference.start"), number(d, "heading", w),
+                                  number(d, "speed", w));
+    }
+    if (kind == "circle") {
+      refuse_unknown(d, {"type", "centre", "radius", "speed", "phase", "ccw"}, w);
+      return BaseTrajectory::circle(vec2(require(d, "centre", w), "reference.centre"), number(d, "radius", w),
+                                    number(d, "speed", w), number(d, "phase", w), boolean(d, "ccw", w));
+    }
+    if (kind == "figure_eight") {
+      refuse_unknown(d, {"type", "centre", "amplitude", "period"}, w);
+      return BaseTrajectory::figure_eight(vec2(require(d, "centre", w), "reference.centre"),
+                                          number(d, "amplitude", w), number(d, "period", w));
+    }
+    if (kind == "sine") {
+      refuse_unknown(d, {"type", "start", "speed", "amplitude", "wavenumber"}, w);
+      return BaseTrajectory::sine(vec2(require(d, "start", w), "reference.start"), number(d, "speed", w),
+                                  number(d, "amplitude", w), number(d, "wavenumber", w));
+    }
+    if (kind == "waypoints") {
+      refuse_unknown(d, {"type", "t", "points", "start_velocity", "end_velocity", "min_speed"}, w);
+      const Batch t = as_batch(require(d, "t", w), "reference.t", {});
+      const Batch p = as_batch(require(d, "points", w), "reference.points", {2});
+      if (t.batch_shape.size() != 1) throw py::value_error("reference.t: expected a list of times");
+      if (p.batch_shape.size() != 1) throw py::value_error("reference.points: expected a list of [x, y]");
+      std::vector<double> tv(t.array.data(), t.array.data() + t.count);
+      std::vector<Eigen::Vector2d> pv;
+      for (py::ssize_t i = 0; i < p.count; ++i) pv.emplace_back(p.item(i, 2)[0], p.item(i, 2)[1]);
+      return BaseTrajectory::waypoints(tv, pv, vec2(require(d, "start_velocity", w), "reference.start_velocity"),
+                                       vec2(require(d, "end_velocity", w), "reference.end_velocity"),
+                                       number(d, "min_speed", w));
+    }
+    throw py::value_error("reference.type: unknown '" + kind +
+                          "'; allowed: line, circle, figure_eight, sine, waypoints");
+  }();
+  r.with_x_icr(x_icr);
+  return r;
+}
+
+py::dict reference_samples(const BaseTrajectory& ref, py::handle t_h) {
+  const Batch t = as_batch(t_h, "t", {});
+  Array q = new_output(t.batch_shape, {3}), qd = new_output(t.batch_shape, {3}), qdd = new_output(t.batch_shape, {3}),
+        eta = new_output(t.batch_shape, {2}), etad = new_output(t.batch_shape, {2});
+  for (py::ssize_t k = 0; k < t.count; ++k) {
+    const BaseReferenceSample s = ref.sample(t.array.data()[k]);
+    for (int i = 0; i < 3; ++i) {
+      q.mutable_data()[3 * k + i] = s.q(i);
+      qd.mutable_data()[3 * k + i] = s.q_dot(i);
+      qdd.mutable_data()[3 * k + i] = s.q_ddot(i);
+    }
+    for (int i = 0; i < 2; ++i) eta.mutable_data()[2 * k + i] = s.eta(i), etad.mutable_data()[2 * k + i] = s.eta_dot(i);
+  }
+  py::dict out;
+  out["q"] = q, out["q_dot"] = qd, out["q_ddot"] = qdd, out["eta"] = eta, out["eta_dot"] = etad;
+  return out;
+}
+
+// ---- batched map of (..., n_in) -> (..., n_out)
+template <int NIn, int NOut, class F>
+Array map_rows(py::handle x, const char* name, F&& f) {
+  const Batch b = as_batch(x, name, {NIn});
+  Array out = new_output(b.batch_shape, {NOut});
+  for (py::ssize_t k = 0; k < b.count; ++k) {
+    const Eigen::Matrix<double, NOut, 1> y = f(Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(b.item(k, NIn)));
+    std::copy(y.data(), y.data() + NOut, out.mutable_data() + k * NOut);
+  }
+  return out;
+}
+
+sim::Integrator integrator_from(const std::string& s) {
+  if (s == "rk4") return sim::Integrator::RK4;
+  if (s == "semi_implicit_euler") return sim::Integrator::SemiImplicitEuler;
+  throw py::value_error("simulation.integrator: unknown '" + s + "'; allowed: rk4, semi_implicit_euler");
+}
+
+sim::BasePlantKind plant_from(const std::string& s) {
+  if (s == "free_body") return sim::BasePlantKind::FreeBody;
+  if (s == "constrained") return sim::BasePlantKind::Constrained;
+  throw py::value_error("simulation.plant: unknown '" + s + "'; allowed: free_body, constrained");
+}
+
+py::dict simulate(const BaseParams& plant, const BaseParams& model, const py::dict& reference, const py::dict& gains,
+                  double duration, double dt, int substeps, const std::string& integrator, const std::string& plant_kind,
+                  py::handle initial_pose, py::handle initial_velocity) {
+  const std::string w = "controller";
+  refuse_unknown(gains, {"k_x", "k_y", "k_theta", "velocity_bandwidth", "velocity_integral", "current_bandwidth",
+                         "model_feedforward"}, w);
+  const KinematicTrackingGains kg{number(gains, "k_x", w), number(gains, "k_y", w), number(gains, "k_theta", w)};
+  const VelocityControllerGains vg{number(gains, "velocity_bandwidth", w), number(gains, "velocity_integral", w),
+                                   number(gains, "current_bandwidth", w), boolean(gains, "model_feedforward", w)};
+  if (!(dt > 0 && std::isfinite(dt))) throw py::value_error("simulation.dt: must be > 0, got " + std::to_string(dt));
+  if (!(duration >= dt && std::isfinite(duration)))
+    throw py::value_error("simulation.duration: must be >= dt, got " + std::to_string(duration));
+  const BaseTrajectory ref = reference_from_dict(reference, model.x_icr);
+  sim::BaseTrackingSettings s;
+  s.loop.dt = dt;
+  s.loop.steps = static_cast<int>(std::llround(duration / dt));
+  s.loop.substeps = substeps;
+  s.loop.integrator = integrator_from(integrator);
+  s.plant = plant_from(plant_kind);
+  s.initial_pose = vecN<3>(initial_pose, "initial_pose");
+  s.initial_body_velocity = vecN<3>(initial_velocity, "initial_velocity");
+  sim::BaseTrackingResult r = [&] {
+    py::gil_scoped_release release;
+    return sim::run_base_tracking(plant, model, kg, vg, ref, s);
+  }();
+  py::dict out;
+  for (const sim::Log::Channel& c : r.log.channels()) {
+    const py::ssize_t n = r.loop.steps_done;
+    Array a = c.width == 1 ? Array(std::vector<py::ssize_t>{n}) : Array(std::vector<py::ssize_t>{n, c.width});
+    std::copy(c.data.begin(), c.data.begin() + n * c.width, a.mutable_data());
+    out[c.name.c_str()] = a;
+  }
+  out["status"] = r.loop.status == sim::LoopStatus::Ok ? "ok" : "non_finite";
+  return out;
+}
+
+}  // namespace
+
+void bind_base(py::module_& m) {
+  py::class_<BaseParams> cls(m, "SkidSteer",
+                             "Skid-steering base (seed §3.3): constant parameters and the C++ kernels. Body frame: "
+                             "origin at the CoM, x forward, y left; world frame: X, Y, heading theta.");
+  cls.def(py::init(&params_from_dict), py::arg("params"),
+          "From a dict of parameters (keys: see `keys`); unknown, missing or invalid keys raise ValueError.")
+      .def(py::init([](const BaseParams& other) { return other; }), py::arg("model"), "Copy of another model.")
+      .def_static("keys", [] {
+        std::vector<std::string> k;
+        for (const auto& [key, _] : BaseParams::fields()) k.push_back(key);
+        return k;
+      }, "The parameter names.")
+      .def_property_readonly("params", &params_to_dict, "The parameters as a dict (SI units).")
+      .def_property_readonly("peak_wheel_torque", &BaseParams::peak_wheel_torque,
+                             "n k_t i_peak: peak torque of one wheel [N m] (Table 2.10).")
+      .def_property_readonly("continuous_wheel_torque", &BaseParams::continuous_wheel_torque,
+                             "n k_t i_cont: continuous torque of one wheel [N m] (Table 2.10).")
+      .def_property_readonly("normal_loads", [](const BaseParams& p) {
+        const Eigen::Vector4d N = wheel_normal_loads(p);
+        Array a(std::vector<py::ssize_t>{4});
+        std::copy(N.data(), N.data() + 4, a.mutable_data());
+        return a;
+      }, "Static normal loads of wheels 1-4 (3.94) [N].")
+      .def("_wheel_speeds", [](const BaseParams& p, py::handle eta) {
+        return map_rows<2, 2>(eta, "eta", [&](const auto& e) -> Eigen::Vector2d { return wheel_speeds(p, e(0), e(1)); });
+      })
+      .def("_body_velocity", [](const BaseParams& p, py::handle w) {
+        return map_rows<2, 2>(w, "wheel_speeds", [&](const auto& s) -> Eigen::Vector2d { return body_velocity(p, s(0), s(1)); });
+      })
+      .def_static("_icr", [](py::handle v) {
+        return map_rows<3, 2>(v, "body_velocity", [](const auto& b) -> Eigen::Vector2d { return icr(b(0), b(1), b(2)); });
+      })
+      .def("_lateral_slip", [](const BaseParams& p, py::handle v) {
+        return map_rows<3, 4>(v, "body_velocity", [&](const auto& b) -> Eigen::Vector4d {
+          return wheel_contact_velocities(p, b(0), b(1), b(2)).row(1).transpose();
+        });
+      })
+      .def("free_body_derivative", [](const BaseParams& p, py::handle x, py::handle u) {
+        const FreeBodyPlant plant(p);
+        const Eigen::Vector2d uv = vec2(u, "voltage");
+        return map_rows<8, 8>(x, "state", [&](const auto& s) -> FreeBodyPlant::State { return plant.derivative(s, uv, 0.0); });
+      }, py::arg("state"), py::arg("voltage"),
+         "Time derivative of the free-body plant's state [X, Y, theta, X_dot, Y_dot, theta_dot, i_L, i_R] "
+         "(batch (..., 8)) for side voltages [u_L, u_R] [V].")
+      .def("free_body_energy", [](const BaseParams& p, py::handle x) {
+        const FreeBodyPlant plant(p);
+        return map_rows<8, 1>(x, "state", [&](const auto& s) { return Eigen::Matrix<double, 1, 1>(plant.energy(s)); });
+      }, py::arg("state"), "Kinetic + magnetic energy of free-body plant states (..., 8) -> (..., 1) [J].")
+      .def("_reference", [](const BaseParams& p, const py::dict& ref, py::handle t) {
+        return reference_samples(reference_from_dict(ref, p.x_icr), t);
+      })
+      .def("_simulate", &simulate, py::arg("model"), py::arg("reference"), py::arg("gains"), py::arg("duration"),
+           py::arg("dt"), py::arg("substeps"), py::arg("integrator"), py::arg("plant"), py::arg("initial_pose"),
+           py::arg("initial_velocity"));
+  m.def("turning_radius", [](double vo, double vi, double track) { return turning_radius(vo, vi, track); },
+        py::arg("v_outer"), py::arg("v_inner"), py::arg("track"),
+        "Turning radius (3.62, corrected: (V_o+V_i)/(V_o-V_i) d/2) [m]; inf for a straight line.");
+}
+
+}  // namespace mobman::py_bind

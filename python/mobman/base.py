@@ -1,0 +1,162 @@
+"""The skid-steering base seen from Python: mobman.SkidSteer.
+
+The kernels (kinematics, plants, the tracking simulation) are C++ in
+mobman._core; this module adds the constructors that read data files and
+the array conveniences. Frames: world (X, Y, heading theta); body frame at
+the centre of mass, x forward, y left; wheels 1 rear-left, 2 front-left,
+3 front-right, 4 rear-right (seed Fig 3.16). Units SI, angles radians.
+"""
+from __future__ import annotations
+
+import os
+import tomllib
+from importlib import resources
+
+import numpy as np
+
+from mobman import _core
+
+DATA = resources.files("mobman") / "data"
+_SECTIONS = {"geometry", "friction", "drive"}
+
+#: Default gains of the motion controller (seed Fig 3.23): Kanayama's law
+#: (k_x [1/s], k_y [1/m^2], k_theta [1/m]) and the velocity/current loops.
+DEFAULT_GAINS = dict(k_x=2.0, k_y=50.0, k_theta=10.0, velocity_bandwidth=20.0, velocity_integral=100.0,
+                     current_bandwidth=300.0, model_feedforward=True)
+
+
+def flatten_params(cfg: dict, where: str = "rmp400") -> dict:
+    """The key = value pairs of a vehicle file's [geometry], [friction], [drive] tables."""
+    flat = {}
+    for section, table in cfg.items():
+        if section not in _SECTIONS:
+            raise ValueError(f"{where}: unknown table [{section}]; allowed: {sorted(_SECTIONS)}")
+        if not isinstance(table, dict):
+            raise ValueError(f"{where}.{section}: expected a table")
+        for key, value in table.items():
+            if key in flat:
+                raise ValueError(f"{where}.{section}.{key}: given twice")
+            flat[key] = value
+    return flat
+
+
+class SkidSteer(_core.SkidSteer):
+    """Four-wheel skid-steering base (Segway RMP400 by default).
+
+    ``wheel_speeds``/``body_velocity`` convert between eta = [v_x, omega]
+    and the left/right wheel angular speeds (3.86); ``icr`` gives the
+    instantaneous centre of rotation in the body frame; ``simulate`` runs the
+    closed-loop tracking experiment and returns numpy logs.
+    """
+
+    @classmethod
+    def rmp400(cls) -> "SkidSteer":
+        """The Segway RMP400 of the seed (data/rmp400.toml: Tables 2.9-2.10 and stated assumptions)."""
+        with (DATA / "rmp400.toml").open("rb") as f:
+            return cls.from_config(tomllib.load(f), "rmp400.toml")
+
+    @classmethod
+    def from_toml(cls, path: str | os.PathLike) -> "SkidSteer":
+        """A base from a TOML file laid out as data/rmp400.toml."""
+        try:
+            with open(path, "rb") as f:
+                cfg = tomllib.load(f)
+        except OSError as e:
+            raise ValueError(f"{path}: cannot read: {e}") from None
+        except tomllib.TOMLDecodeError as e:
+            raise ValueError(f"{path}: not valid TOML: {e}") from None
+        return cls.from_config(cfg, os.fspath(path))
+
+    @classmethod
+    def from_config(cls, cfg: dict, where: str = "base") -> "SkidSteer":
+        """A base from the parsed tables of a vehicle file."""
+        return cls(flatten_params(cfg, where))
+
+    def with_params(self, **changes) -> "SkidSteer":
+        """A copy with some parameters changed (validated like a file)."""
+        p = self.params
+        unknown = sorted(set(changes) - set(p))
+        if unknown:
+            raise ValueError(f"base parameter(s) {unknown}: unknown; allowed: {sorted(p)}")
+        p.update(changes)
+        return type(self)(p)
+
+    def wheel_speeds(self, v, w) -> np.ndarray:
+        """Left/right wheel angular speeds [rad/s] for forward speed v [m/s] and yaw rate w [rad/s]
+        (inverse of 3.86); broadcasts, output (..., 2)."""
+        return self._wheel_speeds(_stack(v, w, "v, w"))
+
+    def body_velocity(self, w_left, w_right) -> np.ndarray:
+        """eta = [v_x, omega] (3.86) from the wheel angular speeds; broadcasts, output (..., 2)."""
+        return self._body_velocity(_stack(w_left, w_right, "w_left, w_right"))
+
+    @staticmethod
+    def icr(v_x, v_y, omega) -> np.ndarray:
+        """ICR (x_ICR, y_ICR) in the body frame of the motion (v_x, v_y, omega) (3.81 corrected:
+        v_x / y_ICR = -v_y / x_ICR = omega); NaN where omega == 0. Output (..., 2)."""
+        return _core.SkidSteer._icr(_stack3(v_x, v_y, omega))
+
+    def lateral_slip(self, body_velocity) -> np.ndarray:
+        """Lateral velocity [m/s] of each wheel's contact point (wheels 1-4) for body velocities
+        (..., 3) = [v_x, v_y, omega]; output (..., 4)."""
+        return self._lateral_slip(body_velocity)
+
+    def reference(self, reference: dict, t) -> dict:
+        """Samples of a reference trajectory (dict as in data/base_tracking.toml's [reference]) at times t:
+        q, q_dot, q_ddot (CoM pose, world frame), eta = [v_d, omega_d], eta_dot."""
+        return self._reference(dict(reference), t)
+
+    def simulate(self, reference: dict, duration: float, dt: float = 1e-3, *, gains: dict | None = None,
+                 model: "SkidSteer | None" = None, plant: str = "free_body", integrator: str = "rk4",
+                 substeps: int = 1, initial_pose=(0.0, 0.0, 0.0), initial_velocity=(0.0, 0.0, 0.0)) -> dict:
+        """Closed-loop trajectory tracking (seed Fig 3.23) for `duration` s at period `dt`.
+
+        This base is the true vehicle; `model` (default: the same) is the controller's model of it.
+        `plant` is "free_body" (friction plant, 3.94-3.117) or "constrained" (3.121); `integrator`
+        "rk4" or "semi_implicit_euler". Returns a dict of numpy arrays, one row per control period:
+        t, pose (world [X, Y, theta]), body_velocity ([v_x, v_y, omega]), current, wheel_speed,
+        reference_pose, reference_eta, velocity_command, tracking_error ([e_x, e_y, e_theta], body frame),
+        voltage, side_torque, torque_demand, current_limit (see sim/base_tracking.hpp), plus
+        lateral_slip (..., 4) [m/s], x_icr [m] (NaN while |omega| < 1e-3 rad/s), constraint_residual
+        (v_y + x_icr_model omega, 3.87) [m/s], wheel_torque (per wheel of each side) [N m] and
+        status ("ok" or "non_finite").
+        """
+        g = dict(DEFAULT_GAINS)
+        if gains:
+            unknown = sorted(set(gains) - set(g))
+            if unknown:
+                raise ValueError(f"controller: unknown gain(s) {unknown}; allowed: {sorted(g)}")
+            g.update(gains)
+        m = self if model is None else model
+        if not isinstance(substeps, int) or isinstance(substeps, bool) or substeps < 1:
+            raise ValueError(f"simulation.substeps: must be an integer >= 1, got {substeps!r}")
+        log = self._simulate(m, dict(reference), g, float(duration), float(dt), substeps, integrator, plant,
+                             initial_pose, initial_velocity)
+        v = log["body_velocity"]
+        log["lateral_slip"] = self.lateral_slip(v)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            log["x_icr"] = np.where(np.abs(v[:, 2]) > 1e-3, -v[:, 1] / v[:, 2], np.nan)
+        log["constraint_residual"] = v[:, 1] + m.params["x_icr"] * v[:, 2]
+        log["wheel_torque"] = log["side_torque"] / 2  # the two motors of a side share the current (3.68)-(3.70)
+        return log
+
+    def __repr__(self) -> str:
+        p = self.params
+        return (f"SkidSteer(m={p['mass']} kg, I={p['yaw_inertia']} kg m^2, r={p['wheel_radius']} m, "
+                f"c={p['half_track']} m, a={p['rear_axle']} m, b={p['front_axle']} m)")
+
+
+def _stack(a, b, names: str) -> np.ndarray:
+    try:
+        x, y = np.broadcast_arrays(np.asarray(a), np.asarray(b))
+    except ValueError:
+        raise ValueError(f"{names}: shapes do not broadcast: {np.shape(a)} and {np.shape(b)}") from None
+    return np.stack([x, y], axis=-1)
+
+
+def _stack3(a, b, c) -> np.ndarray:
+    try:
+        x, y, z = np.broadcast_arrays(np.asarray(a), np.asarray(b), np.asarray(c))
+    except ValueError:
+        raise ValueError(f"v_x, v_y, omega: shapes do not broadcast: {np.shape(a)}, {np.shape(b)}, {np.shape(c)}") from None
+    return np.stack([x, y, z], axis=-1)
