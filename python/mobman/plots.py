@@ -55,3 +55,128 @@ def arm_frames(frames: np.ndarray, path: Path) -> Path:
     ax.set_zlim(0, 2 * lim)
     ax.set_title("Joint frames (x red, y green, z blue)")
     return _save(fig, path)
+
+
+# ------------------------------------------------------------ mobile base
+def _unwrap(theta: np.ndarray) -> np.ndarray:
+    return np.unwrap(theta)
+
+
+def base_path(log: dict, path: Path, title: str = "") -> Path:
+    """Desired and actual CoM path in the world plane (seed Fig 3.24)."""
+    fig, ax = plt.subplots(figsize=(9, 4.8))
+    r, q = log["reference_pose"], log["pose"]
+    ax.plot(r[:, 0], r[:, 1], "--", color="0.35", lw=1.6, label="desired")
+    ax.plot(q[:, 0], q[:, 1], color="tab:blue", lw=1.4, label="actual")
+    ax.plot(*r[0, :2], "o", color="0.35", ms=5)
+    ax.plot(*q[0, :2], "o", color="tab:blue", ms=5, label="start")
+    # heading arrows along the actual path
+    n = len(q)
+    for k in np.linspace(0, n - 1, 12).astype(int):
+        ax.annotate("", xy=(q[k, 0] + 0.25 * np.cos(q[k, 2]), q[k, 1] + 0.25 * np.sin(q[k, 2])), xytext=q[k, :2],
+                    arrowprops=dict(arrowstyle="->", color="tab:blue", lw=0.8))
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("X [m] (world)")
+    ax.set_ylabel("Y [m] (world)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best")
+    ax.set_title("RMP400 path" + (f": {title}" if title else "") + " (arrows: heading)")
+    return _save(fig, path)
+
+
+def base_states(log: dict, path: Path) -> Path:
+    """X, Y, theta desired and actual against time (seed Fig 3.25)."""
+    t, r, q = log["t"], log["reference_pose"], log["pose"]
+    fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+    labels = ["X [m]", "Y [m]", "θ [rad]"]
+    for i, ax in enumerate(axes):
+        rd = _unwrap(r[:, i]) if i == 2 else r[:, i]
+        qa = _unwrap(q[:, i]) if i == 2 else q[:, i]
+        if i == 2:  # same branch of the angle for both curves
+            qa = qa + 2 * np.pi * np.round((rd[-1] - qa[-1]) / (2 * np.pi))
+        ax.plot(t, rd, "--", color="0.35", lw=1.5, label="desired")
+        ax.plot(t, qa, color="tab:blue", lw=1.2, label="actual")
+        ax.set_ylabel(labels[i])
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="best")
+    axes[0].set_title("States of the base, desired and actual")
+    axes[-1].set_xlabel("t [s]")
+    return _save(fig, path)
+
+
+def base_errors(log: dict, path: Path, settle_time: float | None = None) -> Path:
+    """Tracking errors (body frame, guide point): linear, and |e| on a log scale."""
+    t, e = log["t"], log["tracking_error"]
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
+    ax = axes[0]
+    ax.plot(t, e[:, 0], label="e_x (along) [m]")
+    ax.plot(t, e[:, 1], label="e_y (lateral) [m]")
+    ax.plot(t, e[:, 2], label="e_θ [rad]")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_ylabel("error")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right")
+    ax.set_title("Tracking errors in the body frame")
+    ax = axes[1]
+    floor = 1e-9
+    ax.semilogy(t, np.maximum(np.hypot(e[:, 0], e[:, 1]), floor), label="position |(e_x, e_y)| [m]")
+    ax.semilogy(t, np.maximum(np.abs(e[:, 2]), floor), label="heading |e_θ| [rad]", alpha=0.8)
+    if settle_time is not None:
+        ax.axvline(settle_time, color="0.5", ls=":", lw=1)
+        ax.text(settle_time, ax.get_ylim()[1], " settle", va="top", fontsize=8, color="0.4")
+    ax.set_ylabel("|error| (log scale)")
+    ax.set_xlabel("t [s]")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(loc="upper right")
+    return _save(fig, path)
+
+
+def base_torques(log: dict, peak: float, continuous: float, torque_per_amp: float, path: Path) -> Path:
+    """Wheel torques (one wheel of each side) with the drive's peak, continuous and I²t limits."""
+    t, tau = log["t"], log["wheel_torque"]
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True, gridspec_kw=dict(height_ratios=[3, 1]))
+    ax = axes[0]
+    ax.plot(t, tau[:, 0], color="tab:blue", lw=1, label="left wheels")
+    ax.plot(t, tau[:, 1], color="tab:orange", lw=1, label="right wheels")
+    lim = torque_per_amp * log["current_limit"][:, 0]
+    ax.plot(t, lim, color="tab:red", lw=0.9, ls="-", alpha=0.6, label="I²t limit")
+    ax.plot(t, -lim, color="tab:red", lw=0.9, ls="-", alpha=0.6)
+    for v, ls, lab in [(peak, "--", f"peak {peak:.0f} N m"), (continuous, ":", f"continuous {continuous:.0f} N m")]:
+        ax.axhline(v, color="k", ls=ls, lw=0.9, label=lab)
+        ax.axhline(-v, color="k", ls=ls, lw=0.9)
+    ax.set_ylabel("wheel torque [N m]")
+    ax.set_ylim(-1.2 * peak, 1.45 * peak)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8, ncol=3)
+    ax.set_title("Wheel torques (Table 2.10 limits: n k_t i)")
+    ax = axes[1]
+    ax.plot(t, log["voltage"][:, 0], color="tab:blue", lw=0.8, label="u_L")
+    ax.plot(t, log["voltage"][:, 1], color="tab:orange", lw=0.8, label="u_R")
+    ax.set_ylabel("side voltage [V]")
+    ax.set_xlabel("t [s]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8)
+    return _save(fig, path)
+
+
+def base_icr(log: dict, a: float, b: float, x_icr_model: float, path: Path) -> Path:
+    """x position of the ICR in the body frame (emerging from friction in the free-body plant)."""
+    t, x, w = log["t"], log["x_icr"], log["body_velocity"][:, 2]
+    fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+    ax = axes[0]
+    turning = np.abs(w) > 0.05
+    ax.plot(t[turning], x[turning], ".", ms=1.5, color="tab:purple", label="x_ICR = -v_y/ω (|ω| > 0.05 rad/s)")
+    ax.axhline(x_icr_model, color="k", lw=0.9, ls="--", label=f"model x_ICR = {x_icr_model:g} m")
+    ax.axhline(b, color="0.5", lw=0.8, ls=":", label=f"front axle b = {b:g} m")
+    ax.axhline(-a, color="0.5", lw=0.8, ls="-.", label=f"rear axle -a = {-a:g} m")
+    ax.set_ylabel("x_ICR [m] (body)")
+    ax.set_ylim(-1.2 * a, 1.2 * b)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8, ncol=2)
+    ax.set_title("Instantaneous centre of rotation, body x coordinate")
+    ax = axes[1]
+    ax.plot(t, w, color="tab:green", lw=1)
+    ax.set_ylabel("ω [rad/s]")
+    ax.set_xlabel("t [s]")
+    ax.grid(alpha=0.3)
+    return _save(fig, path)

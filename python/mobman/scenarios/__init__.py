@@ -14,7 +14,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-_MODULES = ["kinematics"]
+_MODULES = ["kinematics", "base_tracking"]
 
 
 @dataclass
