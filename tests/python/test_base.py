@@ -1,0 +1,176 @@
+"""Skid-steer base from Python: parameters, kinematics, plant invariants,
+references, the tracking simulation and the base-tracking scenario."""
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import mobman
+from mobman import scenarios
+
+SINE = dict(type="sine", start=[0.0, 0.0], speed=0.1, amplitude=1.0, wavenumber=1.0)
+finite = st.floats(-3, 3, allow_nan=False)
+
+
+@pytest.fixture(scope="module")
+def base():
+    return mobman.SkidSteer.rmp400()
+
+
+def test_rmp400_parameters(base):
+    p = base.params
+    assert p["wheel_radius"] == 0.265 and p["half_track"] == 0.31          # Table 2.10
+    assert p["torque_constant"] == 0.071 and p["gear_ratio"] == 24.0
+    assert base.peak_wheel_torque == pytest.approx(0.071 * 24 * 70)
+    assert base.normal_loads.sum() == pytest.approx(p["mass"] * p["gravity"])   # (3.94)
+
+
+@pytest.mark.parametrize("key,value,message", [
+    ("mass", -1.0, "'mass': must be > 0"),
+    ("rear_axle", -0.2, "'rear_axle'"),
+    ("x_icr", 0.5, "'x_icr'"),
+    ("battery_voltage", float("nan"), "'battery_voltage': must be finite"),
+    ("wheel_radius", "big", "'wheel_radius': expected a number"),
+])
+def test_bad_parameters_name_the_key(base, key, value, message):
+    with pytest.raises(ValueError, match=message):
+        base.with_params(**{key: value})
+
+
+def test_bad_files_refused(tmp_path, base):
+    good = (mobman.base.DATA / "rmp400.toml").read_text()
+    f = tmp_path / "v.toml"
+    f.write_text(good.replace("[drive]", "[drive]\nbogus = 1.0"))
+    with pytest.raises(ValueError, match="'bogus': unknown key"):
+        mobman.SkidSteer.from_toml(f)
+    f.write_text(good + "\n[tyres]\nx = 1\n")
+    with pytest.raises(ValueError, match=r"unknown table \[tyres\]"):
+        mobman.SkidSteer.from_toml(f)
+    f.write_text(good.replace("gear_ratio = 24.0", ""))
+    with pytest.raises(ValueError, match="'gear_ratio': missing"):
+        mobman.SkidSteer.from_toml(f)
+    assert mobman.SkidSteer.from_toml(mobman.base.DATA / "rmp400.toml").params == base.params
+
+
+@given(finite, finite)
+def test_wheel_speeds_invert_body_velocity(v, w):
+    base = mobman.SkidSteer.rmp400()
+    ws = base.wheel_speeds(v, w)
+    np.testing.assert_allclose(base.body_velocity(ws[0], ws[1]), [v, w], atol=1e-12)
+
+
+def test_kinematics_broadcast_and_validate(base):
+    assert base.wheel_speeds(np.zeros((4, 5)), 1.0).shape == (4, 5, 2)
+    with pytest.raises(ValueError, match="finite"):
+        base.wheel_speeds(np.nan, 1.0)
+    with pytest.raises(ValueError, match="real numbers"):
+        base.body_velocity("a", 1.0)
+    # A turn on the spot: opposite wheel speeds, ICR at (x_ICR, 0), turning radius 0 (3.62 corrected).
+    wl, wr = base.wheel_speeds(0.0, 1.0)
+    assert wl == pytest.approx(-wr)
+    assert mobman.base._core.turning_radius(wr, wl, 0.62) == 0.0
+    np.testing.assert_allclose(base.icr(0.0, 0.0, 1.0), [0.0, 0.0])
+    np.testing.assert_allclose(base.icr(1.0, -0.1, 0.5), [0.2, 2.0])
+    assert np.isnan(base.icr(1.0, 0.0, 0.0)).all()   # straight line: ICR at infinity
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(-2, 2, allow_nan=False), min_size=8, max_size=8))
+def test_free_body_plant_without_input_only_loses_energy(x):
+    """dE/dt <= 0 at any state with zero voltage: friction and armature resistance only dissipate."""
+    base = mobman.SkidSteer.rmp400()
+    p = base.params
+    s = np.array(x) * [1, 1, 3, 1, 1, 2, 30, 30]
+    d = base.free_body_derivative(s, [0.0, 0.0])
+    dE = (p["mass"] * (s[3] * d[3] + s[4] * d[4]) + p["yaw_inertia"] * s[5] * d[5]
+          + 2 * p["armature_inductance"] * (s[6] * d[6] + s[7] * d[7]))
+    assert dE <= 1e-9
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.floats(0.5, 100.0))
+def test_reference_derivatives_are_analytic(t):
+    base = mobman.SkidSteer.rmp400()
+    ref = dict(type="figure_eight", centre=[0.0, 0.0], amplitude=3.0, period=60.0)
+    h = 1e-5
+    s = base.reference(ref, np.array([t - h, t, t + h]))
+    np.testing.assert_allclose((s["q"][2, :2] - s["q"][0, :2]) / (2 * h), s["q_dot"][1, :2], atol=1e-7)
+    np.testing.assert_allclose((s["q_dot"][2] - s["q_dot"][0]) / (2 * h), s["q_ddot"][1], atol=1e-6)
+    np.testing.assert_allclose((s["eta"][2] - s["eta"][0]) / (2 * h), s["eta_dot"][1], atol=1e-6)
+    assert s["eta"][1, 0] > 0   # v_d > 0 (3.126)
+
+
+def test_straight_driving_has_zero_lateral_slip(base):
+    log = base.simulate(dict(type="line", start=[0, 0], heading=0.3, speed=0.5), 10.0, initial_pose=[0, 0, 0.3])
+    assert log["status"] == "ok"
+    assert np.abs(log["lateral_slip"]).max() < 1e-12
+    assert np.abs(log["body_velocity"][:, 1]).max() < 1e-12
+    assert np.abs(log["tracking_error"][-1]).max() < 1e-6
+
+
+def test_seed_sine_error_converges(base):
+    log = base.simulate(SINE, 100.0, initial_pose=[0.0, -0.2, 0.0])
+    e = np.hypot(*log["tracking_error"][:, :2].T)
+    t = log["t"]
+    assert e[0] == pytest.approx(0.2)
+    assert e[(t >= 10) & (t < 20)].max() < 0.02 * e[0]
+    assert e[t >= 20].max() < 2e-3
+    assert np.abs(log["wheel_torque"]).max() <= base.peak_wheel_torque + 1e-9   # saturation respected
+
+
+def test_simulate_refuses_bad_input(base):
+    with pytest.raises(ValueError, match=r"reference\.(radius|speed|phase|ccw): missing"):
+        base.simulate(dict(type="circle", centre=[0, 0]), 1.0)
+    with pytest.raises(ValueError, match="reference.colour: unknown key"):
+        base.simulate(dict(SINE, colour=1), 1.0)
+    with pytest.raises(ValueError, match="controller: unknown gain"):
+        base.simulate(SINE, 1.0, gains=dict(k_z=1.0))
+    with pytest.raises(ValueError, match="controller.k_y"):
+        base.simulate(SINE, 1.0, gains=dict(k_y=-1.0))
+    with pytest.raises(ValueError, match="simulation.plant"):
+        base.simulate(SINE, 1.0, plant="hovercraft")
+    with pytest.raises(ValueError, match="initial_pose"):
+        base.simulate(SINE, 1.0, initial_pose=[0, 0])
+
+
+def test_base_tracking_scenario(tmp_path):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('duration = 30.0\nsettle_time = 15.0\nreference = "circle"\n[model]\nmass_scale = 1.1\n')
+    result = scenarios.run("base-tracking", config=cfg, out=tmp_path)
+    m = json.loads((tmp_path / "base-tracking" / "metrics.json").read_text())
+    for key in ["rms_position_error_m", "max_position_error_m", "rms_heading_error_rad", "max_wheel_torque_Nm",
+                "max_lateral_slip_mps", "constraint_residual_rms", "wall_time_s"]:
+        assert np.isfinite(m[key]), key
+    assert m["reference"] == "circle"
+    assert m["max_position_error_after_settle_m"] < 0.01
+    assert len(result.figures) == 5 and all((tmp_path / "base-tracking" / f).exists() for f in
+                                            ["base_path.png", "base_states.png", "base_errors.png",
+                                             "base_torques.png", "base_icr.png"])
+
+
+def test_reference_from_file(tmp_path):
+    ref = tmp_path / "ref.toml"
+    ref.write_text('type = "waypoints"\nt = [0.0, 10.0, 20.0]\npoints = [[0.0, 0.0], [2.0, 1.0], [4.0, 0.0]]\n'
+                   'start_velocity = [0.2, 0.0]\nend_velocity = [0.2, 0.0]\nmin_speed = 0.01\n')
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(f'duration = 20.0\nsettle_time = 10.0\nreference = "file"\nreference_file = "{ref}"\n'
+                   'initial_pose = [0.0, 0.0, 0.0]\n')
+    scenarios.run("base-tracking", config=cfg, out=tmp_path)
+    cfg.write_text('duration = 30.0\nreference = "file"\n' f'reference_file = "{ref}"\n')
+    with pytest.raises(ValueError, match="simulation.duration"):
+        scenarios.run("base-tracking", config=cfg, out=tmp_path)
+
+
+@pytest.mark.parametrize("text,message", [
+    ("durration = 1.0\n", "unknown key 'durration'"),
+    ('reference = "spiral"\n', "'reference' must be one of"),
+    ("[controller]\nk_x = -1.0\n", "controller.k_x"),
+    ("[model]\nmass_scale = 0.0\n", "model.mass_scale"),
+    ("[references.circle]\nradius = -2.0\n", None),
+])
+def test_bad_configs_refused(tmp_path, text, message):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(('reference = "circle"\n' if message is None else "") + text)
+    with pytest.raises(ValueError, match=message or "reference.radius"):
+        scenarios.run("base-tracking", config=cfg, out=tmp_path)
