@@ -25,9 +25,9 @@ constexpr double kOnAxis = 1e-12;
 // of ~1e-16 m and d theta_4 / d L is infinite at the stretched pose.)
 constexpr double kStretchedSin = 1e-7;
 
-inline double wrap(double a) noexcept {  // into (-pi, pi]
-  a = std::remainder(a, kTwoPi);
-  return a <= -kPi ? a + kTwoPi : a;
+inline double wrap(double a) noexcept {  // into (-pi, pi] (exact to rounding for |a| << 1e15)
+  a -= kTwoPi * std::nearbyint(a * (1.0 / kTwoPi));
+  return a <= -kPi ? a + kTwoPi : (a > kPi ? a - kTwoPi : a);
 }
 
 std::string fmt(double v) {
@@ -124,7 +124,7 @@ void roots(double al, double be, double ga, double* r, int& n) noexcept {
 
 template <class F>
 double brent_minimise(F&& f, double a, double b, double& x_out) noexcept {
-  constexpr double cg = 0.3819660112501051, tol = 1e-11;
+  constexpr double cg = 0.3819660112501051, tol = 1e-10;
   double x = a + cg * (b - a), w = x, v = x, fx = f(x), fw = fx, fv = fx, d = 0.0, e = 0.0;
   for (int it = 0; it < 100; ++it) {
     const double m = 0.5 * (a + b), tol1 = tol, tol2 = 2.0 * tol1;
@@ -416,7 +416,7 @@ void SrsIk::coefficients(const Pose& T, const Geometry& g, int elbow, Coeffs& k)
 }
 
 // The four (shoulder, wrist) branches of an elbow branch at psi, from the
-// coefficient form (joint values wrapped into (-pi, pi]).
+// coefficient form (joint values not wrapped).
 void SrsIk::evaluate(const Coeffs& k, double psi, std::array<Vector7d, 4>& q, unsigned* singular) const noexcept {
   const double c = std::cos(psi), s = std::sin(psi);
   auto entry = [&](const std::array<Eigen::Matrix3d, 3>& M, int i, int j) {
@@ -441,8 +441,8 @@ void SrsIk::evaluate(const Coeffs& k, double psi, std::array<Vector7d, 4>& q, un
   if (singular) *singular = fl;
   for (int br = 0; br < 4; ++br) {
     const bool sn = br & 2, wn = br & 1;
-    q[br] << wrap(sn ? a + kPi : a), wrap((sn ? -b : b) - shoulder_.lambda), wrap(sn ? cc + kPi : cc), k.q4,
-        wrap(wn ? d + kPi : d), wrap((wn ? -e : e) - wrist_.lambda), wrap(wn ? f + kPi : f);
+    q[br] << (sn ? a + kPi : a), (sn ? -b : b) - shoulder_.lambda, (sn ? cc + kPi : cc), k.q4, (wn ? d + kPi : d),
+        (wn ? -e : e) - wrist_.lambda, (wn ? f + kPi : f);
   }
 }
 
@@ -570,11 +570,6 @@ IkStatus SrsIk::ik_nearest(const Pose& T, const Vector7d& q_ref, const Vector7d&
   if (st != IkStatus::kOk) return st;
   const double psi_ref = arm_angle(q_ref);
 
-  struct Best {
-    double cost = std::numeric_limits<double>::infinity();
-    double psi = 0.0;
-    int branch = -1;
-  } best;
   std::array<Vector7d, 4> q;
   Vector7d rep;
   auto cost = [&](const Vector7d& x, unsigned singular) {
@@ -583,59 +578,98 @@ IkStatus SrsIk::ik_nearest(const Pose& T, const Vector7d& q_ref, const Vector7d&
     if (singular & kIkWristSingular) split_family(4, wrist_.lambda, q_ref, weights, rep);
     return (weights.array() * (rep - q_ref).array().square()).sum();
   };
-  constexpr int kGrid = 36;
+  // Candidates: sampled local minima with their brackets; the best kRefine
+  // are refined by Brent's method.
+  struct Candidate {
+    double cost, psi, a, c;
+    int branch;
+  };
+  constexpr int kGrid = 36, kRefine = 3;
+  std::array<Candidate, kRefine> cand;
+  int nc = 0;
+  auto offer = [&](const Candidate& c) {
+    int pos = nc < kRefine ? nc++ : kRefine;
+    if (pos == kRefine && c.cost >= cand[kRefine - 1].cost) return;
+    if (pos == kRefine) pos = kRefine - 1;
+    while (pos > 0 && cand[pos - 1].cost > c.cost) {
+      cand[pos] = cand[pos - 1];
+      --pos;
+    }
+    cand[pos] = c;
+  };
+  std::array<Coeffs, 2> coeffs;
   for (int e = 0; e < 2; ++e) {
-    Coeffs k;
+    Coeffs& k = coeffs[e];
     coefficients(T, g, e, k);
     std::array<PsiIntervals, 4> iv;
     intervals(k, iv);
+    // The grid once for the four branches of this elbow branch.
+    std::array<std::array<double, kGrid>, 4> grid;
+    for (int t = 0; t < kGrid; ++t) {
+      unsigned sing = 0;
+      evaluate(k, -kPi + kTwoPi * t / kGrid, q, &sing);
+      for (int b = 0; b < 4; ++b) grid[b][t] = iv[b].count ? cost(q[b], sing) : 0.0;
+    }
     for (int b = 0; b < 4; ++b) {
       auto f = [&](double psi) {
-        unsigned singular = 0;
-        evaluate(k, psi, q, &singular);
-        return cost(q[b], singular);
+        unsigned sing = 0;
+        evaluate(k, psi, q, &sing);
+        return cost(q[b], sing);
       };
       for (int j = 0; j < iv[b].count; ++j) {
         const double lo = iv[b].interval[j][0], hi = iv[b].interval[j][1];
-        // Samples: the endpoints, grid points inside, q_ref's arm angle.
-        double xs[kGrid + 3];
+        // Samples: the endpoints, the grid points inside, q_ref's arm angle.
+        double xs[kGrid + 3], fs[kGrid + 3];
         int ns = 0;
-        xs[ns++] = lo;
-        const int g0 = static_cast<int>(std::ceil((lo + kPi) / kTwoPi * kGrid));
-        for (int t = g0; t <= kGrid; ++t) {
+        xs[ns] = lo;
+        fs[ns++] = f(lo);
+        for (int t = std::max(0, static_cast<int>(std::ceil((lo + kPi) / kTwoPi * kGrid))); t < kGrid; ++t) {
           const double x = -kPi + kTwoPi * t / kGrid;
           if (x >= hi) break;
-          if (x > lo) xs[ns++] = x;
-        }
-        xs[ns++] = hi;
-        if (psi_ref > lo && psi_ref < hi) {
-          int pos = ns;
-          while (pos > 0 && xs[pos - 1] > psi_ref) --pos;
-          for (int t = ns; t > pos; --t) xs[t] = xs[t - 1];
-          xs[pos] = psi_ref;
-          ++ns;
-        }
-        double fs[kGrid + 3];
-        for (int t = 0; t < ns; ++t) fs[t] = f(xs[t]);
-        for (int t = 0; t < ns; ++t) {
-          const bool local = (t == 0 || fs[t] <= fs[t - 1]) && (t == ns - 1 || fs[t] <= fs[t + 1]);
-          if (!local) continue;
-          double x = xs[t], fx = fs[t];
-          const double a = xs[t > 0 ? t - 1 : t], c = xs[t + 1 < ns ? t + 1 : t];
-          if (c - a > 1e-12) {
-            double xb;
-            const double fb = brent_minimise(f, a, c, xb);
-            if (fb < fx) {
-              fx = fb;
-              x = xb;
-            }
+          if (x <= lo) continue;
+          if (psi_ref > xs[ns - 1] && psi_ref < x) {
+            xs[ns] = psi_ref;
+            fs[ns++] = f(psi_ref);
           }
-          if (fx < best.cost) best = Best{fx, x, 4 * e + b};
+          xs[ns] = x;
+          fs[ns++] = grid[b][t];
         }
+        if (psi_ref > xs[ns - 1] && psi_ref < hi) {
+          xs[ns] = psi_ref;
+          fs[ns++] = f(psi_ref);
+        }
+        if (hi > xs[ns - 1]) {
+          xs[ns] = hi;
+          fs[ns++] = f(hi);
+        }
+        for (int t = 0; t < ns; ++t)
+          if ((t == 0 || fs[t] <= fs[t - 1]) && (t == ns - 1 || fs[t] <= fs[t + 1]))
+            offer(Candidate{fs[t], xs[t], xs[t > 0 ? t - 1 : t], xs[t + 1 < ns ? t + 1 : t], 4 * e + b});
       }
     }
   }
-  if (best.branch < 0) return IkStatus::kNoSolutionInLimits;
+  if (nc == 0) return IkStatus::kNoSolutionInLimits;
+  Candidate best = cand[0];
+  for (int i = 0; i < nc; ++i) {
+    Candidate c = cand[i];
+    if (c.c - c.a > 1e-12) {
+      const Coeffs& k = coeffs[c.branch / 4];
+      const int b = c.branch % 4;
+      double x;
+      const double fx = brent_minimise(
+          [&](double psi) {
+            unsigned sing = 0;
+            evaluate(k, psi, q, &sing);
+            return cost(q[b], sing);
+          },
+          c.a, c.c, x);
+      if (fx < c.cost) {
+        c.cost = fx;
+        c.psi = x;
+      }
+    }
+    if (c.cost < best.cost) best = c;
+  }
 
   // Exact solution at the chosen arm angle and branch.
   const int e = best.branch / 4;
