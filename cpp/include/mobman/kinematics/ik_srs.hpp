@@ -50,7 +50,13 @@
 //
 // Joint values: ik returns each joint wrapped into (-pi, pi], or shifted by
 // 2 pi into its limits when that is possible; within_limits says whether the
-// whole solution is inside the limits.
+// whole solution is inside the limits (a joint less than 1e-12 rad outside
+// counts as inside and is clamped onto the limit).
+//
+// Known limit: a pose whose only solutions within the limits sit at an
+// isolated arm angle where the shoulder or wrist is singular (feasible only
+// through the one-parameter family) has no interval of positive length, so
+// arm_angle_intervals reports none and ik_nearest fails there.
 //
 // Hot path: ik, arm_angle, arm_angle_intervals and ik_nearest are noexcept and
 // allocation-free (fixed-size outputs). Construction validates the chain and
