@@ -12,4 +12,5 @@ PYBIND11_MODULE(_core, m) {
   mobman::py_bind::bind_model(m, arm);
   mobman::py_bind::bind_kinematics(arm);
   mobman::py_bind::bind_base(m);
+  mobman::py_bind::bind_ik(arm);
 }
