@@ -1,0 +1,42 @@
+#pragma once
+// Second-order reference model W_m(s) = wn^2 / (s^2 + 2 zeta wn s + wn^2)
+// (seed 4.1: wn = 10 rad/s, zeta = 0.707, chosen for a 2 s settling time and
+// < 5 % overshoot). Configuration-time construction validates; the response
+// functions are cheap and noexcept.
+#include <Eigen/Core>
+
+namespace mobman {
+
+class ReferenceModel {
+ public:
+  // wn > 0 [rad/s], zeta > 0; throws ModelError otherwise.
+  ReferenceModel(double wn, double zeta);
+
+  // The model meeting a 2 % (or `band`) settling time [s] and a percent
+  // overshoot exactly: zeta from the overshoot (0 < overshoot < 100; 0 gives
+  // critical damping), then wn from the exact settling time of that zeta.
+  static ReferenceModel from_specs(double settling_time, double overshoot_pct, double band = 0.02);
+
+  double wn() const noexcept { return wn_; }
+  double zeta() const noexcept { return zeta_; }
+
+  // Unit step response y(t), exact for every zeta.
+  double step_response(double t) const noexcept;
+  // Last time |y(t) - 1| reaches `band` (exact, from the analytic response) [s].
+  double settling_time(double band = 0.02) const;
+  // Peak overshoot of the step response [%] (0 when zeta >= 1).
+  double overshoot_pct() const noexcept;
+
+  // State-space form with x = [y, dy/dt]: dx/dt = A x + b r.
+  Eigen::Matrix2d A() const noexcept;
+  Eigen::Vector2d b() const noexcept;
+
+  // The input r = W_m^{-1} y_d that makes the model output y_d exactly:
+  // r = (yd'' + 2 zeta wn yd' + wn^2 yd) / wn^2.
+  double inverse(double yd, double yd_dot, double yd_ddot) const noexcept;
+
+ private:
+  double wn_, zeta_;
+};
+
+}  // namespace mobman
