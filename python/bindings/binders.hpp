@@ -12,6 +12,7 @@ using PyArm = py::class_<ArmModel>;
 
 void bind_model(py::module_& m, PyArm& arm);
 void bind_kinematics(PyArm& arm);
+void bind_control(py::module_& m);
 
 // Applies f(q, out) to every q of a batch (q: (..., dof)), writing an output
 // of trailing shape `out_shape` per configuration.

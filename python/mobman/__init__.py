@@ -3,8 +3,8 @@ nonholonomic mobile manipulator (Schunk LWA3 arm on a Segway RMP400 base).
 
 Units are SI and angles radians at every interface.
 """
-from mobman._core import ModelError
+from mobman._core import GradientEstimator, ModelError, MrcGains, ReferenceModel
 from mobman.arm import Arm
 
-__all__ = ["Arm", "ModelError"]
+__all__ = ["Arm", "GradientEstimator", "ModelError", "MrcGains", "ReferenceModel"]
 __version__ = "0.1.0"

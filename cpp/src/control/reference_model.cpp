@@ -65,8 +65,10 @@ ReferenceModel ReferenceModel::from_specs(double settling_time, double overshoot
     throw ModelError("overshoot_pct: must be in [0, 100), got " + std::to_string(overshoot_pct));
   double zeta = 1.0;
   if (overshoot_pct > 0.0) {
+    // PO = exp(-zeta pi / sqrt(1 - zeta^2)) <=> zeta = 1 / sqrt(1 + (pi / ln PO)^2),
+    // written so that a vanishing overshoot gives zeta -> 1 without NaN.
     const double l = std::log(overshoot_pct / 100.0);
-    zeta = -l / std::sqrt(M_PI * M_PI + l * l);
+    zeta = 1.0 / std::sqrt(1.0 + (M_PI / l) * (M_PI / l));
   }
   // Settling time scales as 1/wn for a fixed zeta.
   const double t_unit = ReferenceModel(1.0, zeta).settling_time(band);

@@ -1,0 +1,98 @@
+// Adaptive-control building blocks: reference model, gradient estimator,
+// model-reference gains.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "binders.hpp"
+#include "mobman/control/gradient_estimator.hpp"
+#include "mobman/control/mrac.hpp"
+
+namespace mobman::py_bind {
+namespace {
+
+ParameterVector parameter_vector(py::handle h, const char* name) {
+  const Batch b = as_batch(h, name, {});
+  if (b.batch_shape.size() > 1) throw py::value_error(std::string(name) + ": expected a 1-D array");
+  ParameterVector v(b.count);
+  if (b.count > kMaxParameters)
+    throw py::value_error(std::string(name) + ": at most " + std::to_string(kMaxParameters) + " parameters");
+  for (py::ssize_t i = 0; i < b.count; ++i) v(i) = b.array.data()[i];
+  return v;
+}
+
+ParameterVector optional_vector(const py::object& h, const char* name, py::ssize_t n, double fill) {
+  if (h.is_none()) return ParameterVector::Constant(n, fill);
+  ParameterVector v = parameter_vector(h, name);
+  if (v.size() == 1 && n > 1) return ParameterVector::Constant(n, v(0));
+  return v;
+}
+
+}  // namespace
+
+void bind_control(py::module_& m) {
+  py::class_<ReferenceModel>(m, "ReferenceModel",
+                             "Second-order reference model W_m = wn^2/(s^2 + 2 zeta wn s + wn^2) (seed 4.1).")
+      .def(py::init<double, double>(), py::arg("wn"), py::arg("zeta"))
+      .def_static("from_specs", &ReferenceModel::from_specs, py::arg("settling_time"), py::arg("overshoot_pct"),
+                  py::arg("band") = 0.02, "Exact wn, zeta for a settling time [s] (2 % band) and percent overshoot.")
+      .def_property_readonly("wn", &ReferenceModel::wn)
+      .def_property_readonly("zeta", &ReferenceModel::zeta)
+      .def("step_response",
+           [](const ReferenceModel& r, py::handle t) {
+             const Batch b = as_batch(t, "t", {});
+             Array out = new_output(b.batch_shape, {});
+             for (py::ssize_t k = 0; k < b.count; ++k) out.mutable_data()[k] = r.step_response(b.array.data()[k]);
+             return out;
+           },
+           py::arg("t"), "Unit step response at times t [s] (exact).")
+      .def("settling_time", &ReferenceModel::settling_time, py::arg("band") = 0.02)
+      .def_property_readonly("overshoot_pct", &ReferenceModel::overshoot_pct)
+      .def("inverse", &ReferenceModel::inverse, py::arg("yd"), py::arg("yd_dot"), py::arg("yd_ddot"),
+           "r = W_m^-1 y_d: the input that makes the model output follow y_d.")
+      .def("__repr__", [](const ReferenceModel& r) {
+        return "ReferenceModel(wn=" + std::to_string(r.wn()) + ", zeta=" + std::to_string(r.zeta()) + ")";
+      });
+
+  py::class_<MrcGains>(m, "MrcGains", "Model-reference gains for the plant 1/(m s^2) (seed 4.2-4.5, errata 2).")
+      .def_static("matching", &MrcGains::matching, py::arg("model"), py::arg("lambda_"), py::arg("m"))
+      .def_readonly("theta1", &MrcGains::theta1)
+      .def_readonly("theta2", &MrcGains::theta2)
+      .def_readonly("theta3", &MrcGains::theta3)
+      .def_readonly("c0", &MrcGains::c0);
+
+  py::class_<GradientEstimator>(m, "GradientEstimator",
+                                "Normalised gradient estimator with projection for z = theta^T phi "
+                                "(seed 4.27-4.29 corrected).")
+      .def(py::init([](py::handle gamma, py::handle initial, py::object lower, py::object upper,
+                       py::object ball_center, double ball_radius, double alpha, double sigma, double dead_zone) {
+             GradientEstimatorOptions o;
+             o.initial = parameter_vector(initial, "initial");
+             const auto n = o.initial.size();
+             o.gamma = optional_vector(py::reinterpret_borrow<py::object>(gamma), "gamma", n, 1.0);
+             o.lower = optional_vector(lower, "lower", n, -std::numeric_limits<double>::infinity());
+             o.upper = optional_vector(upper, "upper", n, std::numeric_limits<double>::infinity());
+             if (!ball_center.is_none()) o.ball_center = parameter_vector(ball_center, "ball_center");
+             o.ball_radius = ball_radius;
+             o.alpha = alpha;
+             o.sigma = sigma;
+             o.dead_zone = dead_zone;
+             return GradientEstimator(o);
+           }),
+           py::arg("gamma"), py::arg("initial"), py::arg("lower") = py::none(), py::arg("upper") = py::none(),
+           py::arg("ball_center") = py::none(), py::arg("ball_radius") = 0.0, py::arg("alpha") = 1.0,
+           py::arg("sigma") = 0.0, py::arg("dead_zone") = 0.0)
+      .def_property_readonly("estimate", [](const GradientEstimator& e) { return Eigen::VectorXd(e.estimate()); })
+      .def("update",
+           [](GradientEstimator& e, double z, py::handle phi, double dt) {
+             const ParameterVector p = parameter_vector(phi, "phi");
+             if (p.size() != e.size()) throw py::value_error("phi: expected " + std::to_string(e.size()) + " entries");
+             if (!std::isfinite(z)) throw py::value_error("z: must be finite");
+             if (!(dt > 0.0) || !std::isfinite(dt)) throw py::value_error("dt: must be finite and > 0");
+             e.update(z, p, dt);
+           },
+           py::arg("z"), py::arg("phi"), py::arg("dt"))
+      .def("contains", [](const GradientEstimator& e, py::handle t) { return e.contains(parameter_vector(t, "theta")); })
+      .def_property("frozen", &GradientEstimator::frozen, &GradientEstimator::set_frozen);
+}
+
+}  // namespace mobman::py_bind
