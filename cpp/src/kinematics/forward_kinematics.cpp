@@ -1,30 +1,25 @@
 #include "mobman/kinematics/forward_kinematics.hpp"
 
 #include <cassert>
-#include <cmath>
+
+#include "chain.hpp"
 
 namespace mobman {
 
 Pose forward_kinematics(const ArmModel& model, const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
   assert(q.size() == model.dof());
-  const int n = model.dof();
-  Pose T = model.joint(0).placement;
-  for (int i = 0; i < n; ++i) {
-    if (i > 0) T = T * model.joint(i).placement;
-    T = rotate_z(T, std::cos(q(i)), std::sin(q(i)));
-  }
-  return T * model.tip_placement();
+  return chain::dispatch(model, [&](auto K) {
+    return chain::run<decltype(K)>(model, q.data(), [](int, const chain::Frame4&) {}).pose();
+  });
 }
 
 void joint_frames(const ArmModel& model, const Eigen::Ref<const Eigen::VectorXd>& q, FrameArray& frames) noexcept {
   assert(q.size() == model.dof());
-  const int n = model.dof();
-  frames[0] = model.joint(0).placement;
-  for (int i = 0; i < n; ++i) {
-    const Pose link = rotate_z(frames[static_cast<size_t>(i)], std::cos(q(i)), std::sin(q(i)));
-    const Pose& next = (i + 1 < n) ? model.joint(i + 1).placement : model.tip_placement();
-    frames[static_cast<size_t>(i + 1)] = link * next;
-  }
+  chain::dispatch(model, [&](auto K) {
+    chain::run<decltype(K)>(model, q.data(), [&](int i, const chain::Frame4& F) {
+      frames[static_cast<size_t>(i)] = F.pose();
+    });
+  });
 }
 
 }  // namespace mobman

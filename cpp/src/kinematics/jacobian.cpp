@@ -1,30 +1,63 @@
 #include "mobman/kinematics/jacobian.hpp"
 
+#include <cassert>
+
+#include "chain.hpp"
+
 namespace mobman {
+namespace {
+
+// Column i for joint axis z (base frame) and d = tip origin - joint origin,
+// both with a 4th entry 0: v = z x d (seed 3.16 for revolute joints), w = z.
+inline void set_column(Jacobian& J, int i, const Eigen::Vector4d& z, const Eigen::Vector4d& d) noexcept {
+  J.col(i).head<3>() = z.cross3(d).head<3>();
+  J.col(i).tail<3>() = z.head<3>();
+}
+
+// Base-frame columns re-expressed in the tip frame (R: tip orientation).
+inline void rotate_to_tip(Jacobian& J, const Eigen::Matrix3d& R) noexcept {
+  const Eigen::Matrix3d Rt = R.transpose();
+  for (int i = 0; i < J.cols(); ++i) {
+    J.col(i).head<3>() = Rt * J.col(i).head<3>().eval();
+    J.col(i).tail<3>() = Rt * J.col(i).tail<3>().eval();
+  }
+}
+
+template <class K>
+void jacobian_n(const ArmModel& model, const double* q, Jacobian& J, JacobianFrame frame) noexcept {
+  const int n = chain::dof<K::N>(model);
+  // Joint axes and origins as the chain goes; the tip is known only at the end.
+  Eigen::Vector4d z[chain::kCapacity<K::N>], o[chain::kCapacity<K::N>];
+  const chain::Frame4 tip = chain::run<K>(model, q, [&](int i, const chain::Frame4& F) {
+    if (i < n) {
+      z[i] = F.c[2];
+      o[i] = F.c[3];
+    }
+  });
+  J.resize(6, n);
+  for (int i = 0; i < n; ++i) set_column(J, i, z[i], tip.c[3] - o[i]);
+  if (frame == JacobianFrame::kTip) rotate_to_tip(J, tip.pose().R);
+}
+
+}  // namespace
 
 void jacobian_from_frames(int dof, const FrameArray& frames, Jacobian& J, JacobianFrame frame) noexcept {
   J.resize(6, dof);
   const Pose& tip = frames[static_cast<size_t>(dof)];
   for (int i = 0; i < dof; ++i) {
     const Pose& F = frames[static_cast<size_t>(i)];
-    const Eigen::Vector3d z = F.R.col(2);
-    J.col(i).head<3>() = z.cross(tip.p - F.p);
-    J.col(i).tail<3>() = z;
+    Eigen::Vector4d z, d;
+    z << F.R.col(2), 0.0;
+    d << tip.p - F.p, 0.0;
+    set_column(J, i, z, d);
   }
-  if (frame == JacobianFrame::kTip) {
-    const Eigen::Matrix3d Rt = tip.R.transpose();
-    for (int i = 0; i < dof; ++i) {
-      J.col(i).head<3>() = Rt * J.col(i).head<3>().eval();
-      J.col(i).tail<3>() = Rt * J.col(i).tail<3>().eval();
-    }
-  }
+  if (frame == JacobianFrame::kTip) rotate_to_tip(J, tip.R);
 }
 
 void jacobian(const ArmModel& model, const Eigen::Ref<const Eigen::VectorXd>& q, Jacobian& J,
               JacobianFrame frame) noexcept {
-  FrameArray frames;
-  joint_frames(model, q, frames);
-  jacobian_from_frames(model.dof(), frames, J, frame);
+  assert(q.size() == model.dof());
+  chain::dispatch(model, [&](auto K) { jacobian_n<decltype(K)>(model, q.data(), J, frame); });
 }
 
 }  // namespace mobman

@@ -106,6 +106,11 @@ ArmModel::ArmModel(std::string name, std::string base_link, std::string tip_link
       tip_(tip_placement) {
   validate();
   for (const Joint& j : joints_) total_mass_ += j.link.mass;
+  auto about_x = [](const Pose& P) {
+    return P.R(0, 0) == 1.0 && P.R(1, 0) == 0.0 && P.R(2, 0) == 0.0 && P.R(0, 1) == 0.0 && P.R(0, 2) == 0.0;
+  };
+  placements_rotate_about_x_ = about_x(tip_);
+  for (const Joint& j : joints_) placements_rotate_about_x_ = placements_rotate_about_x_ && about_x(j.placement);
 }
 
 ArmModel ArmModel::from_dh(std::string name, const std::vector<DHRow>& dh, std::vector<Joint> joints,

@@ -87,6 +87,10 @@ class ArmModel {
   const std::optional<std::vector<DHRow>>& dh() const noexcept { return dh_; }
 
   double total_mass() const noexcept { return total_mass_; }
+  // True when every placement (joints and tip) has the form Trans(p) Rx(alpha),
+  // i.e. its rotation has e_x as first row and column exactly, as DH placements
+  // do: the kinematics kernels then skip the products by those zeros and ones.
+  bool placements_rotate_about_x() const noexcept { return placements_rotate_about_x_; }
   // Sum of the distances between consecutive joint origins and the tip: the
   // base-to-tip distance when the chain is stretched along a line.
   double stretched_reach() const noexcept;
@@ -106,6 +110,7 @@ class ArmModel {
   Pose tip_;
   std::optional<std::vector<DHRow>> dh_;
   double total_mass_ = 0.0;
+  bool placements_rotate_about_x_ = false;
 };
 
 // Physical validity of a rigid body's inertial parameters: finite, m > 0,
