@@ -16,12 +16,11 @@ void bind_kinematics(PyArm& arm);
 // Applies f(q, out) to every q of a batch (q: (..., dof)), writing an output
 // of trailing shape `out_shape` per configuration.
 template <class F>
-Array map_configurations(const ArmModel& model, py::handle q, const char* name,
-                         const std::vector<py::ssize_t>& out_shape, F&& f) {
+Array map_configurations(const ArmModel& model, py::handle q, const char* name, ShapeRef out_shape, F&& f) {
   const Batch b = as_batch(q, name, {model.dof()});
   Array out = new_output(b.batch_shape, out_shape);
   py::ssize_t out_size = 1;
-  for (auto d : out_shape) out_size *= d;
+  for (size_t i = 0; i < out_shape.size; ++i) out_size *= out_shape.data[i];
   double* o = out.mutable_data();
   for (py::ssize_t k = 0; k < b.count; ++k)
     f(Eigen::Map<const Eigen::VectorXd>(b.item(k, model.dof()), model.dof()), o + k * out_size);
