@@ -157,7 +157,7 @@ bool peers_agree() {
     err = std::max(err, (com - pinocchio::centerOfMass(f.pin_model, data, f.q[s])).cwiseAbs().maxCoeff());
 #endif
   }
-  std::printf("peers agree on fk, jacobian, frames, com: max |difference| = %.3g (limit 1e-12)\n", err);
+  std::fprintf(stderr, "peers agree on fk, jacobian, frames, com: max |difference| = %.3g (limit 1e-12)\n", err);
   return err < 1e-12;
 }
 
