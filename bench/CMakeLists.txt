@@ -7,6 +7,11 @@
 find_package(benchmark REQUIRED)
 set(MOBMAN_PIN_PREFIX "" CACHE PATH "cmeel.prefix of the pin wheel (Pinocchio headers), empty: no Pinocchio")
 
+if(MOBMAN_PIN_PREFIX AND NOT EXISTS ${MOBMAN_PIN_PREFIX}/include/pinocchio/algorithm/kinematics.hpp)
+  message(FATAL_ERROR "MOBMAN_PIN_PREFIX=${MOBMAN_PIN_PREFIX}: no Pinocchio headers there (pip install pin, "
+                      "then pass <site-packages>/cmeel.prefix)")
+endif()
+
 # The flags mobman and the header-only peers are compiled with, reported in
 # the benchmark context (bench/compare.py prints them).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _mobman_bt)
