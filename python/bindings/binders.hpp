@@ -15,6 +15,7 @@ void bind_kinematics(PyArm& arm);
 void bind_base(py::module_& m);
 void bind_ik(PyArm& arm);
 void bind_control(py::module_& m);
+void bind_mrac(py::module_& m);
 
 // Applies f(q, out) to every q of a batch (q: (..., dof)), writing an output
 // of trailing shape `out_shape` per configuration.

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_core, m) {
   mobman::py_bind::bind_base(m);
   mobman::py_bind::bind_ik(arm);
   mobman::py_bind::bind_control(m);
+  mobman::py_bind::bind_mrac(m);
 }

@@ -180,3 +180,89 @@ def base_icr(log: dict, a: float, b: float, x_icr_model: float, path: Path) -> P
     ax.set_xlabel("t [s]")
     ax.grid(alpha=0.3)
     return _save(fig, path)
+
+
+# ---- MRAC (seed Figs 5.1-5.5) -------------------------------------------------
+
+_STATE_LABELS = ["x [m]", "y [m]", "θ [rad]"]
+
+
+def mrac_trajectory(log: dict, path: Path) -> Path:
+    """Fig 5.1: desired and actual path in the plane (world frame)."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(log["reference_pose"][:, 0], log["reference_pose"][:, 1], "k--", lw=1.5, label="desired")
+    ax.plot(log["pose"][:, 0], log["pose"][:, 1], color="tab:blue", lw=1.2, label="actual")
+    ax.set_xlabel("X [m]")
+    ax.set_ylabel("Y [m]")
+    ax.set_aspect("equal")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("MRAC: desired and actual trajectory")
+    return _save(fig, path)
+
+
+def mrac_states(log: dict, path: Path) -> Path:
+    """Fig 5.2: the three states, desired and actual, against time."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+    for i, ax in enumerate(axes):
+        ax.plot(log["t"], log["reference_pose"][:, i], "k--", lw=1.5, label="desired")
+        ax.plot(log["t"], log["pose"][:, i], color="tab:blue", lw=1.0, label="actual")
+        ax.set_ylabel(_STATE_LABELS[i])
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="upper left")
+    axes[-1].set_xlabel("t [s]")
+    axes[0].set_title("MRAC: states x, y, θ")
+    return _save(fig, path)
+
+
+def mrac_errors(log: dict, path: Path) -> Path:
+    """Fig 5.3: tracking errors q - q_d (linear, and |e| on a log scale)."""
+    e = log["pose"] - log["reference_pose"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for i, lab in enumerate(["e_x [m]", "e_y [m]", "e_θ [rad]"]):
+        axes[0].plot(log["t"], e[:, i], label=lab)
+        axes[1].semilogy(log["t"], np.maximum(np.abs(e[:, i]), 1e-12), label=lab)
+    for ax in axes:
+        ax.set_xlabel("t [s]")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend()
+    axes[0].set_title("Tracking errors")
+    axes[1].set_title("|tracking errors| (log)")
+    return _save(fig, path)
+
+
+def mrac_parameters(log: dict, bounds: dict, path: Path) -> Path:
+    """Fig 5.4: estimates of m (m1 from x, m2 from y, their mean) and I against the truth."""
+    t = log["t"]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    axes[0].plot(t, log["mass_estimates"][:, 0], color="tab:orange", lw=0.8, alpha=0.7, label="m̂₁ (from x)")
+    axes[0].plot(t, log["mass_estimates"][:, 1], color="tab:green", lw=0.8, alpha=0.7, label="m̂₂ (from y)")
+    axes[0].plot(t, log["estimates"][:, 0], color="tab:blue", lw=1.5, label="m̂ used")
+    axes[0].plot(t, log["truth"][:, 0], "k--", lw=1.2, label="true m")
+    axes[1].plot(t, log["estimates"][:, 2], color="tab:blue", lw=1.5, label="Î")
+    axes[1].plot(t, log["truth"][:, 1], "k--", lw=1.2, label="true I")
+    for ax, key, unit in [(axes[0], "m", "kg"), (axes[1], "I", "kg m²")]:
+        lo, hi = bounds[key]
+        ax.axhspan(lo, hi, color="0.9", zorder=0, label="projection set")
+        ax.set_ylabel(f"{key} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[1].set_xlabel("t [s]")
+    axes[0].set_title("Parameter convergence")
+    return _save(fig, path)
+
+
+def mrac_step(log: dict, model, size: float, path: Path) -> Path:
+    """Fig 5.5: step response of x with the estimated parameters, against W_m's."""
+    t = log["t"]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(t, log["pose"][:, 0], color="tab:blue", lw=1.5, label="x, estimated parameters")
+    ax.plot(t, size * model.step_response(t), "k--", lw=1.0, label="reference model W_m")
+    ax.axhspan(size * 0.98, size * 1.02, color="0.85", label="±2 % band")
+    ax.axvline(2.0, color="tab:red", lw=0.8, ls=":", label="2 s specification")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("x [m]")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("Step response of x")
+    return _save(fig, path)

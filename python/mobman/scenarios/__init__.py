@@ -14,7 +14,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-_MODULES = ["kinematics", "base_tracking"]
+_MODULES = ["kinematics", "base_tracking", "mrac"]
 
 
 @dataclass
@@ -86,7 +86,7 @@ def run(name: str, config: str | os.PathLike | None = None, out: str | os.PathLi
         with (Path(__file__).parent.parent / "data" / module.DEFAULTS).open("rb") as f:
             defaults = tomllib.load(f)
     cfg = load_config(defaults, config)
-    out_dir = Path(out) / name
+    out_dir = Path(out) / (name if mode is None else f"{name}-{mode}")
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     result = module.run(cfg, out_dir, mode)

@@ -29,16 +29,34 @@
 //                     const Sample& r, const Input& u) noexcept;
 //     writes sample k into preallocated storage (sim/log.hpp).
 //
+//   Optional, on the Plant:
+//     State constrain(const State& x) const noexcept;
+//     applied after every integration step: keeps states that live in a set
+//     (projected adaptive estimates, see sim/continuous_control.hpp) inside it.
+//
+// A continuous-time controller (filters and estimates integrated with the
+// plant, as the seed's MRAC is) runs through the same loop: see
+// sim/continuous_control.hpp, which makes the pair one Plant.
+//
 // Timing: at t_k = t0 + k dt (k = 0 .. steps-1) the loop measures, samples the
 // reference, calls the controller, records, then integrates the plant over
 // [t_k, t_k + dt] with the input held (zero-order hold, as a digital
 // controller does) in `substeps` equal steps of the chosen integrator.
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "mobman/sim/integrators.hpp"
 
 namespace mobman::sim {
+
+namespace detail {
+template <class P, class = void>
+struct has_constrain : std::false_type {};
+template <class P>
+struct has_constrain<P, std::void_t<decltype(std::declval<const P&>().constrain(std::declval<const typename P::State&>()))>>
+    : std::true_type {};
+}  // namespace detail
 
 struct LoopSettings {
   double dt = 1e-3;   // control period [s]
@@ -69,8 +87,10 @@ LoopResult run_loop(const Plant& plant, Controller& controller, const Reference&
     record(k, t, x, y, r, u);
     res.steps_done = k + 1;
     const auto f = [&](const State& xs, double ts) noexcept { return plant.derivative(xs, u, ts); };
-    for (int j = 0; j < s.substeps; ++j)
+    for (int j = 0; j < s.substeps; ++j) {
       x = integrate_step<Plant::kPositions>(s.integrator, f, x, t + j * h, h);
+      if constexpr (detail::has_constrain<Plant>::value) x = plant.constrain(x);
+    }
     if (!x.allFinite()) {
       res.status = LoopStatus::NonFinite;
       return res;
