@@ -94,6 +94,19 @@ JointLimits to_limits(const urdf::Joint& j) {
   return L;
 }
 
+// URDF <dynamics damping friction>: viscous [N m s/rad] and Coulomb [N m]
+// friction. URDF has no static friction or Stribeck velocity: the friction at
+// rest is taken equal to the Coulomb friction (no Stribeck peak).
+JointFriction to_friction(const urdf::Joint& j) {
+  JointFriction F;
+  if (j.dynamics) {
+    F.viscous = j.dynamics->damping;
+    F.coulomb = j.dynamics->friction;
+    F.static_friction = F.coulomb;
+  }
+  return F;
+}
+
 ArmModel build(const urdf::ModelInterface& m, const std::string& base_link, const std::string& tip_link) {
   auto base = m.getLink(base_link);
   auto tip = m.getLink(tip_link);
@@ -129,6 +142,7 @@ ArmModel build(const urdf::ModelInterface& m, const std::string& base_link, cons
       j.link_name = child->name;
       j.placement = X * origin * Ra;
       j.limits = to_limits(*uj);
+      j.friction = to_friction(*uj);
       joints.push_back(j);
       X = Ra.inverse();  // child link frame seen from the new body frame
     } else {
@@ -220,7 +234,11 @@ std::string to_urdf(const ArmModel& model) {
         << "    " << origin(j.placement) << "\n    <axis xyz=\"0 0 1\"/>\n    <limit";
     if (bounded) out << " lower=\"" << num(L.lower) << "\" upper=\"" << num(L.upper) << "\"";
     out << " effort=\"" << num(zero_if_inf(L.torque_peak)) << "\" velocity=\"" << num(zero_if_inf(L.velocity))
-        << "\"/>\n  </joint>\n";
+        << "\"/>\n";
+    if (j.friction.viscous != 0.0 || j.friction.coulomb != 0.0)
+      out << "    <dynamics damping=\"" << num(j.friction.viscous) << "\" friction=\"" << num(j.friction.coulomb)
+          << "\"/>\n";
+    out << "  </joint>\n";
     const Eigen::Matrix3d& I = j.link.inertia;
     out << "  <link name=\"" << j.link_name << "\">\n    <inertial>\n      <origin xyz=\"" << vec(j.link.com)
         << "\" rpy=\"0 0 0\"/>\n      <mass value=\"" << num(j.link.mass) << "\"/>\n"

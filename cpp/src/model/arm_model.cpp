@@ -44,6 +44,21 @@ void validate_limits(const JointLimits& L, const std::string& field) {
          "must be <= torque_peak, got " + fmt(L.torque_nominal) + " > " + fmt(L.torque_peak));
 }
 
+void validate_friction(const JointFriction& F, const std::string& field) {
+  const std::pair<const char*, double> values[] = {{"viscous", F.viscous},
+                                                   {"coulomb", F.coulomb},
+                                                   {"static_friction", F.static_friction},
+                                                   {"stribeck_velocity", F.stribeck_velocity},
+                                                   {"smoothing_velocity", F.smoothing_velocity}};
+  for (const auto& [key, v] : values) {
+    require_finite(v, field + "." + key);
+    if (!(v >= 0.0)) fail(field + "." + key, "must be >= 0, got " + fmt(v));
+  }
+  if (!(F.smoothing_velocity > 0.0))
+    fail(field + ".smoothing_velocity", "must be > 0 rad/s (the smooth model divides by it), got " +
+                                            fmt(F.smoothing_velocity));
+}
+
 }  // namespace
 
 void validate_inertial(const Inertial& in, const std::string& field) {
@@ -146,6 +161,7 @@ void ArmModel::validate() const {
     require_pose(j.placement, f + ".placement");
     validate_limits(j.limits, f + ".limits");
     validate_inertial(j.link, f + ".link");
+    validate_friction(j.friction, f + ".friction");
   }
   require_pose(tip_, "tip_placement");
 }

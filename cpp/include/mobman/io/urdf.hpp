@@ -14,7 +14,11 @@
 //
 // URDF carries one effort limit (used as both peak and nominal torque) and no
 // acceleration limit (+inf); a velocity or effort of 0 (urdfdom's value when
-// the attribute is absent) means "unknown" (+inf).
+// the attribute is absent) means "unknown" (+inf). Joint friction: URDF's
+// <dynamics damping friction> is the viscous and the Coulomb coefficient
+// (JointFriction::viscous, ::coulomb); URDF carries no static friction and no
+// Stribeck velocity, so loading sets static_friction = coulomb (no Stribeck
+// peak) and writing drops them: only viscous and Coulomb friction round-trip.
 #include <string>
 
 #include "mobman/model/arm_model.hpp"

@@ -52,12 +52,29 @@ struct JointLimits {
   double torque_peak = std::numeric_limits<double>::infinity();    // peak [N m]
 };
 
+// Joint friction, seed (3.57): per joint k,
+//   F_k(qd) = viscous*qd + sgn(qd) * [coulomb + (static_friction - coulomb) * exp(-|qd|/stribeck_velocity)],
+// with sgn replaced by tanh(qd/smoothing_velocity) in the smooth model used
+// for simulation (sgn is discontinuous at rest). stribeck_velocity = 0 means
+// no Stribeck term (the friction is coulomb for every qd != 0). The seed gives
+// no values: the data files document the assumed ones. All finite and >= 0;
+// smoothing_velocity > 0. URDF's <dynamics damping friction> carries viscous
+// and coulomb only (io/urdf.hpp).
+struct JointFriction {
+  double viscous = 0.0;             // b_v [N m s/rad]
+  double coulomb = 0.0;             // b_d, dynamic (Coulomb) friction [N m]
+  double static_friction = 0.0;     // b_s, friction at rest (break-away) [N m]
+  double stribeck_velocity = 0.0;   // epsilon [rad/s]
+  double smoothing_velocity = 1e-3; // delta of the smooth model tanh(qd/delta) [rad/s]
+};
+
 struct Joint {
   std::string name;
   std::string link_name;  // the link this joint moves
   Pose placement;         // P_{i-1}: this joint's frame in the previous link's frame
   JointLimits limits;
   Inertial link;          // inertial parameters of the link this joint moves
+  JointFriction friction;
 };
 
 // One row of a standard DH table (Tz(d) Tx(a) Rx(alpha) after Rz(theta + offset)).

@@ -1,0 +1,26 @@
+#pragma once
+// Forward dynamics: the joint accelerations qdd = M(q)^-1 (tau - C qd - g)
+// (seed 3.51 solved for qdd) of the rigid arm under joint torques tau and the
+// environment env (friction is not included: subtract dynamics/friction.hpp's
+// F(qd) from tau). Two algorithms, same result:
+//  - forward_dynamics_aba: articulated-body algorithm, O(n) (Featherstone 7.3);
+//  - forward_dynamics_cholesky: CRBA + RNEA bias + Cholesky solve, O(n^3).
+// forward_dynamics is the faster of the two on the 7-DOF arm (measured in
+// bench/bench_dynamics.cpp, bench/RESULTS.md). Hot path: no allocation, noexcept.
+#include "mobman/dynamics/rnea.hpp"
+
+namespace mobman {
+
+void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                          VectorJ& qdd, const Environment& env = Environment{}) noexcept;
+void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                               VectorJ& qdd, const Environment& env = Environment{}) noexcept;
+void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                      VectorJ& qdd, const Environment& env = Environment{}) noexcept;
+
+// In place: A (symmetric positive definite, lower triangle read) becomes its
+// Cholesky factor L (lower triangle), b becomes A^-1 b. Returns false when A
+// is not positive definite (then b is unchanged).
+bool cholesky_solve(MatrixJ& A, VectorJ& b) noexcept;
+
+}  // namespace mobman

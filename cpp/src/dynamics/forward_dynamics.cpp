@@ -1,0 +1,142 @@
+#include "mobman/dynamics/forward_dynamics.hpp"
+
+#include <array>
+#include <cassert>
+#include <cmath>
+
+#include "mobman/dynamics/mass_matrix.hpp"
+#include "mobman/dynamics/spatial.hpp"
+
+namespace mobman {
+
+using namespace spatial;
+
+namespace {
+
+// Articulated-body inertia [[A, B], [B^T, C]] in (angular, linear) layout:
+// force = (A w + B v, B^T w + C v) for a motion (w, v).
+struct ArticulatedInertia {
+  Matrix3d A, B, C;
+  explicit ArticulatedInertia(const BodyInertia& I) noexcept : A(I.I), B(skew(I.h)), C(I.m * Matrix3d::Identity()) {}
+  ArticulatedInertia() noexcept : A(Matrix3d::Zero()), B(Matrix3d::Zero()), C(Matrix3d::Zero()) {}
+  Force operator*(const Motion& m) const noexcept { return Force{A * m.w + B * m.v, B.transpose() * m.w + C * m.v}; }
+  ArticulatedInertia& operator+=(const ArticulatedInertia& o) noexcept {
+    A += o.A;
+    B += o.B;
+    C += o.C;
+    return *this;
+  }
+};
+
+// X^T Ia X: the inertia of the child's articulated body seen from the parent.
+ArticulatedInertia to_parent(const Pose& X, const ArticulatedInertia& I) noexcept {
+  ArticulatedInertia out;
+  const Matrix3d A = X.R * I.A * X.R.transpose(), B = X.R * I.B * X.R.transpose(), C = X.R * I.C * X.R.transpose();
+  const Matrix3d P = skew(X.p);
+  const Matrix3d PC = P * C;
+  out.A = A - B * P + P * B.transpose() - PC * P;
+  out.B = B + PC;
+  out.C = C;
+  return out;
+}
+
+}  // namespace
+
+void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                          VectorJ& qdd, const Environment& env) noexcept {
+  assert(q.size() == model.dof() && qd.size() == model.dof() && tau.size() == model.dof());
+  const int n = model.dof();
+  std::array<Pose, kMaxDof> X;
+  std::array<Motion, kMaxDof> c;   // velocity-product acceleration v_i x S qd_i
+  std::array<ArticulatedInertia, kMaxDof> IA;
+  std::array<Force, kMaxDof> pA;   // articulated bias force
+  std::array<Force, kMaxDof> U;    // IA_i S_i
+  std::array<double, kMaxDof> D, u;
+  Motion v{env.base.angular_velocity, env.base.linear_velocity};
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    X[k] = rotate_z(model.joint(i).placement, std::cos(q(i)), std::sin(q(i)));
+    v = to_child(X[k], v);
+    v.w.z() += qd(i);
+    c[k] = Motion{cross_z(v.w) * qd(i), cross_z(v.v) * qd(i)};
+    const BodyInertia I = body_inertia(model.joint(i).link);
+    IA[k] = ArticulatedInertia(I);
+    pA[k] = cross(v, I * v);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<size_t>(i);
+    const ArticulatedInertia& Ia = IA[k];
+    U[k] = Force{Ia.A.col(2), Ia.B.row(2).transpose()};
+    D[k] = U[k].n.z();
+    u[k] = tau(i) - pA[k].n.z();
+    if (i > 0) {
+      ArticulatedInertia Ib = Ia;
+      Ib.A.noalias() -= U[k].n * U[k].n.transpose() / D[k];
+      Ib.B.noalias() -= U[k].n * U[k].f.transpose() / D[k];
+      Ib.C.noalias() -= U[k].f * U[k].f.transpose() / D[k];
+      Force pb = pA[k];
+      pb += Ib * c[k];
+      const double s = u[k] / D[k];
+      pb.n += s * U[k].n;
+      pb.f += s * U[k].f;
+      IA[k - 1] += to_parent(X[k], Ib);
+      pA[k - 1] += spatial::to_parent(X[k], pb);
+    }
+  }
+  qdd.resize(n);
+  Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    a = to_child(X[k], a);
+    a.w += c[k].w;
+    a.v += c[k].v;
+    qdd(i) = (u[k] - U[k].n.dot(a.w) - U[k].f.dot(a.v)) / D[k];
+    a.w.z() += qdd(i);
+  }
+}
+
+bool cholesky_solve(MatrixJ& A, VectorJ& b) noexcept {
+  const int n = static_cast<int>(A.rows());
+  for (int j = 0; j < n; ++j) {
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    A(j, j) = d;
+    for (int i = j + 1; i < n; ++i) {
+      double s = A(i, j);
+      for (int k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
+      A(i, j) = s / d;
+    }
+  }
+  for (int i = 0; i < n; ++i) {  // L y = b
+    double s = b(i);
+    for (int k = 0; k < i; ++k) s -= A(i, k) * b(k);
+    b(i) = s / A(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+    double s = b(i);
+    for (int k = i + 1; k < n; ++k) s -= A(k, i) * b(k);
+    b(i) = s / A(i, i);
+  }
+  return true;
+}
+
+void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                               VectorJ& qdd, const Environment& env) noexcept {
+  MatrixJ M;
+  mass_matrix(model, q, M);
+  VectorJ bias;
+  const VectorJ zero = VectorJ::Zero(model.dof());
+  rnea(model, q, qd, zero, bias, env);
+  qdd = tau - bias;
+  // M is positive definite for every valid model (validated inertias).
+  cholesky_solve(M, qdd);
+}
+
+void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                      VectorJ& qdd, const Environment& env) noexcept {
+  forward_dynamics_aba(model, q, qd, tau, qdd, env);
+}
+
+}  // namespace mobman

@@ -1,0 +1,46 @@
+#include "mobman/dynamics/rnea.hpp"
+
+#include <array>
+#include <cassert>
+#include <cmath>
+
+#include "mobman/dynamics/spatial.hpp"
+
+namespace mobman {
+
+using namespace spatial;
+
+void rnea(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
+          const Environment& env) noexcept {
+  assert(q.size() == model.dof() && qd.size() == model.dof() && qdd.size() == model.dof());
+  const int n = model.dof();
+  std::array<Pose, kMaxDof> X;   // link i in link i-1 (link -1: the base)
+  std::array<Force, kMaxDof> f;  // force transmitted by joint i, link-i frame
+  // Gravity enters as an upward acceleration of the base (Featherstone 5.3).
+  Motion v{env.base.angular_velocity, env.base.linear_velocity};
+  Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    X[k] = rotate_z(model.joint(i).placement, std::cos(q(i)), std::sin(q(i)));
+    Motion vi = to_child(X[k], v);
+    Motion ai = to_child(X[k], a);
+    vi.w.z() += qd(i);
+    // a_i = X a_{i-1} + S qdd_i + v_i x S qd_i, S = (e_z, 0).
+    ai.w += cross_z(vi.w) * qd(i);
+    ai.w.z() += qdd(i);
+    ai.v += cross_z(vi.v) * qd(i);
+    const BodyInertia I = body_inertia(model.joint(i).link);
+    f[k] = I * ai;
+    f[k] += cross(vi, I * vi);
+    v = vi;
+    a = ai;
+  }
+  tau.resize(n);
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<size_t>(i);
+    tau(i) = f[k].n.z();
+    if (i > 0) f[k - 1] += to_parent(X[k], f[k]);
+  }
+}
+
+}  // namespace mobman
