@@ -95,7 +95,7 @@ void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const Vecto
   }
 }
 
-bool cholesky_solve(MatrixJ& A, VectorJ& b) noexcept {
+bool cholesky_factor(MatrixJ& A) noexcept {
   const int n = static_cast<int>(A.rows());
   for (int j = 0; j < n; ++j) {
     double d = A(j, j);
@@ -109,6 +109,11 @@ bool cholesky_solve(MatrixJ& A, VectorJ& b) noexcept {
       A(i, j) = s / d;
     }
   }
+  return true;
+}
+
+void cholesky_substitute(const MatrixJ& A, VectorJ& b) noexcept {
+  const int n = static_cast<int>(A.rows());
   for (int i = 0; i < n; ++i) {  // L y = b
     double s = b(i);
     for (int k = 0; k < i; ++k) s -= A(i, k) * b(k);
@@ -119,7 +124,6 @@ bool cholesky_solve(MatrixJ& A, VectorJ& b) noexcept {
     for (int k = i + 1; k < n; ++k) s -= A(k, i) * b(k);
     b(i) = s / A(i, i);
   }
-  return true;
 }
 
 void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
@@ -131,7 +135,8 @@ void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const 
   rnea(model, q, qd, zero, bias, env);
   qdd = tau - bias;
   // M is positive definite for every valid model (validated inertias).
-  cholesky_solve(M, qdd);
+  cholesky_factor(M);
+  cholesky_substitute(M, qdd);
 }
 
 void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,

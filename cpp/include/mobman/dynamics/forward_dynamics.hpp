@@ -18,9 +18,11 @@ void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const 
 void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                       VectorJ& qdd, const Environment& env = Environment{}) noexcept;
 
-// In place: A (symmetric positive definite, lower triangle read) becomes its
-// Cholesky factor L (lower triangle), b becomes A^-1 b. Returns false when A
-// is not positive definite (then b is unchanged).
-bool cholesky_solve(MatrixJ& A, VectorJ& b) noexcept;
+// Dense Cholesky of a small symmetric positive definite matrix, in place:
+// cholesky_factor overwrites the lower triangle of A (read) with L, A = L L^T,
+// and returns false if A is not positive definite; cholesky_substitute then
+// overwrites b with A^-1 b.
+bool cholesky_factor(MatrixJ& A) noexcept;
+void cholesky_substitute(const MatrixJ& L, VectorJ& b) noexcept;
 
 }  // namespace mobman
