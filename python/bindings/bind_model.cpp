@@ -29,11 +29,14 @@ double number(const py::dict& d, const char* key, const std::string& where, doub
 }
 
 // A joint from a dict with keys name, link, mass, com (3,), inertia (3,3) and
-// optional limits lower, upper, velocity, acceleration, torque_nominal, torque_peak.
+// optional limits lower, upper, velocity, acceleration, torque_nominal, torque_peak
+// and friction viscous, coulomb, static_friction (default: coulomb),
+// stribeck_velocity, smoothing_velocity (JointFriction).
 Joint joint_from_dict(const py::dict& d, size_t i) {
   const std::string where = "joints[" + std::to_string(i) + "]";
   static const char* known[] = {"name", "link", "mass", "com", "inertia", "lower", "upper", "velocity",
-                                "acceleration", "torque_nominal", "torque_peak"};
+                                "acceleration", "torque_nominal", "torque_peak", "viscous", "coulomb",
+                                "static_friction", "stribeck_velocity", "smoothing_velocity"};
   for (const auto& [k, _] : d) {
     const std::string key = py::str(k);
     bool ok = false;
@@ -55,6 +58,12 @@ Joint joint_from_dict(const py::dict& d, size_t i) {
   j.limits.acceleration = number(d, "acceleration", where, def.acceleration);
   j.limits.torque_peak = number(d, "torque_peak", where, def.torque_peak);
   j.limits.torque_nominal = number(d, "torque_nominal", where, j.limits.torque_peak);
+  const JointFriction f0;
+  j.friction.viscous = number(d, "viscous", where, f0.viscous);
+  j.friction.coulomb = number(d, "coulomb", where, f0.coulomb);
+  j.friction.static_friction = number(d, "static_friction", where, j.friction.coulomb);
+  j.friction.stribeck_velocity = number(d, "stribeck_velocity", where, f0.stribeck_velocity);
+  j.friction.smoothing_velocity = number(d, "smoothing_velocity", where, f0.smoothing_velocity);
   return j;
 }
 
@@ -97,7 +106,9 @@ void bind_model(py::module_& m, PyArm& arm) {
           py::arg("tip_link") = "flange",
           "Model from a standard DH table (rows d [m], a [m], alpha [rad], theta_offset [rad]) and one dict per "
           "joint: name, link, mass [kg], com (3,) [m] and inertia (3,3) [kg m^2] about the CoM in the link frame, "
-          "optional lower, upper [rad], velocity [rad/s], acceleration [rad/s^2], torque_nominal, torque_peak [N m].")
+          "optional lower, upper [rad], velocity [rad/s], acceleration [rad/s^2], torque_nominal, torque_peak [N m], "
+          "friction (seed 3.57) viscous [N m s/rad], coulomb, static_friction [N m], stribeck_velocity, "
+          "smoothing_velocity [rad/s].")
       .def_static("from_urdf_file", &load_urdf_file, py::arg("path"), py::arg("base_link"), py::arg("tip_link"))
       .def_static("from_urdf_string", &load_urdf_string, py::arg("xml"), py::arg("base_link"), py::arg("tip_link"))
       .def("to_urdf", &to_urdf, "URDF text of this model (17 significant digits: loading it gives the model back).")
@@ -169,7 +180,20 @@ void bind_model(py::module_& m, PyArm& arm) {
                                   py::arg("inertia") = Eigen::Matrix3d(j.link.inertia)));
             return out;
           },
-          "Per link: mass [kg], com (3,) [m] in the link frame, inertia (3,3) about the CoM [kg m^2].");
+          "Per link: mass [kg], com (3,) [m] in the link frame, inertia (3,3) about the CoM [kg m^2].")
+      .def_property_readonly(
+          "joint_friction",
+          [](const ArmModel& a) {
+            py::list out;
+            for (const Joint& j : a.joints())
+              out.append(py::dict(py::arg("viscous") = j.friction.viscous, py::arg("coulomb") = j.friction.coulomb,
+                                  py::arg("static_friction") = j.friction.static_friction,
+                                  py::arg("stribeck_velocity") = j.friction.stribeck_velocity,
+                                  py::arg("smoothing_velocity") = j.friction.smoothing_velocity));
+            return out;
+          },
+          "Per joint friction parameters of (3.57): viscous [N m s/rad], coulomb, static_friction [N m], "
+          "stribeck_velocity, smoothing_velocity [rad/s].");
   m.def("solid_cylinder_inertia",
         [](double mass, double diameter, double length) {
           for (double v : {mass, diameter, length})

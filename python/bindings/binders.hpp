@@ -3,6 +3,9 @@
 // (mobman._core.Arm); module.cpp calls them in order.
 #include <pybind11/pybind11.h>
 
+#include <array>
+#include <utility>
+
 #include "arrays.hpp"
 #include "mobman/model/arm_model.hpp"
 
@@ -12,6 +15,7 @@ using PyArm = py::class_<ArmModel>;
 
 void bind_model(py::module_& m, PyArm& arm);
 void bind_kinematics(PyArm& arm);
+void bind_dynamics(PyArm& arm);
 
 // Applies f(q, out) to every q of a batch (q: (..., dof)), writing an output
 // of trailing shape `out_shape` per configuration.
@@ -25,6 +29,57 @@ Array map_configurations(const ArmModel& model, py::handle q, const char* name,
   double* o = out.mutable_data();
   for (py::ssize_t k = 0; k < b.count; ++k)
     f(Eigen::Map<const Eigen::VectorXd>(b.item(k, model.dof()), model.dof()), o + k * out_size);
+  return out;
+}
+
+// K batched per-joint inputs (each (..., dof), validated under its own name)
+// that must share one batch shape: the states (q, qd, qdd, tau ...) of the
+// dynamics kernels. item(i, k) is input i of state k.
+template <size_t K>
+struct StateBatch {
+  std::array<Batch, K> inputs;
+  int dof;
+  const std::vector<py::ssize_t>& batch_shape() const { return inputs[0].batch_shape; }
+  py::ssize_t count() const { return inputs[0].count; }
+  Eigen::Map<const Eigen::VectorXd> item(size_t i, py::ssize_t k) const {
+    return Eigen::Map<const Eigen::VectorXd>(inputs[i].item(k, dof), dof);
+  }
+};
+
+namespace detail {
+template <size_t K, size_t... I>
+StateBatch<K> make_states(int dof, const std::array<std::pair<py::handle, const char*>, K>& in,
+                          std::index_sequence<I...>) {
+  return StateBatch<K>{{as_batch(in[I].first, in[I].second, {dof})...}, dof};
+}
+template <size_t K, class F, size_t... I>
+void call_with_items(const StateBatch<K>& s, py::ssize_t k, double* out, F& f, std::index_sequence<I...>) {
+  f(s.item(I, k)..., out);
+}
+}  // namespace detail
+
+template <size_t K>
+StateBatch<K> as_states(const ArmModel& model, const std::array<std::pair<py::handle, const char*>, K>& in) {
+  StateBatch<K> s = detail::make_states<K>(model.dof(), in, std::make_index_sequence<K>{});
+  for (size_t i = 1; i < K; ++i)
+    if (s.inputs[i].batch_shape != s.inputs[0].batch_shape)
+      throw py::value_error(std::string(in[i].second) + ": batch shape " + shape_str(s.inputs[i].array) +
+                            " does not match " + in[0].second + "'s " + shape_str(s.inputs[0].array));
+  return s;
+}
+
+// Applies f(x_0, ..., x_{K-1}, out) to every state of K inputs (as_states),
+// writing an output of trailing shape `out_shape` per state.
+template <size_t K, class F>
+Array map_states(const ArmModel& model, const std::array<std::pair<py::handle, const char*>, K>& in,
+                 const std::vector<py::ssize_t>& out_shape, F&& f) {
+  const StateBatch<K> s = as_states(model, in);
+  Array out = new_output(s.batch_shape(), out_shape);
+  py::ssize_t out_size = 1;
+  for (auto d : out_shape) out_size *= d;
+  double* o = out.mutable_data();
+  for (py::ssize_t k = 0; k < s.count(); ++k)
+    detail::call_with_items(s, k, o + k * out_size, f, std::make_index_sequence<K>{});
   return out;
 }
 

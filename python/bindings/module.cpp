@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   mobman::py_bind::PyArm arm(m, "Arm", "Serial chain of revolute joints (constant model).");
   mobman::py_bind::bind_model(m, arm);
   mobman::py_bind::bind_kinematics(arm);
+  mobman::py_bind::bind_dynamics(arm);
 }

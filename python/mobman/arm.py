@@ -53,7 +53,10 @@ class Arm(_core.Arm):
 _JOINT_KEYS = {"name", "link", "module", "d", "a", "alpha_deg", "theta_offset_deg", "motor_mass",
                "connector_mass", "com", "torque_nominal", "torque_peak", "lower", "upper"}
 _MODULE_KEYS = {"diameter", "velocity_deg", "acceleration_deg"}
-_TOP_KEYS = {"name", "base_link", "tip_link", "shape", "modules", "joints"}
+_TOP_KEYS = {"name", "base_link", "tip_link", "shape", "modules", "joints", "friction"}
+# [friction] key -> joint dict key (one list entry per joint)
+_FRICTION_KEYS = {"viscous": "viscous", "coulomb": "coulomb", "static": "static_friction",
+                  "stribeck_velocity": "stribeck_velocity", "smoothing_velocity": "smoothing_velocity"}
 
 
 def _require(table: dict, key: str, where: str):
@@ -75,6 +78,17 @@ def _unknown(table: dict, allowed: set, where: str) -> None:
     extra = sorted(set(table) - allowed)
     if extra:
         raise ValueError(f"{where}: unknown key(s) {extra}; allowed: {sorted(allowed)}")
+
+
+def _friction_columns(table: dict, n: int) -> dict:
+    """[friction]: each key a list of one finite number per joint (validated >= 0 in C++)."""
+    _unknown(table, set(_FRICTION_KEYS), "friction")
+    out = {}
+    for key, values in table.items():
+        if not isinstance(values, list) or len(values) != n:
+            raise ValueError(f"friction.{key}: expected a list of {n} numbers (one per joint), got {values!r}")
+        out[key] = [_number({key: v}, key, f"friction[{i}]") for i, v in enumerate(values)]
+    return out
 
 
 def _dh_model_from_config(cfg: dict) -> _core.Arm:
@@ -113,5 +127,8 @@ def _dh_model_from_config(cfg: dict) -> _core.Arm:
             torque_nominal=_number(j, "torque_nominal", where, np.inf),
             torque_peak=_number(j, "torque_peak", where, np.inf),
         ))
+    for key, values in _friction_columns(cfg.get("friction", {}), len(joints)).items():
+        for j, v in zip(joints, values):
+            j[_FRICTION_KEYS[key]] = v
     return _core.Arm.from_dh_table(str(cfg.get("name", "arm")), np.asarray(dh), joints,
                                    str(cfg.get("base_link", "base_link")), str(cfg.get("tip_link", "flange")))

@@ -7,6 +7,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-6.25" upper="6.25" effort="370" velocity="0.43633231299858238"/>
+    <dynamics damping="2.3999999999999999" friction="2.1000000000000001"/>
   </joint>
   <link name="link_1">
     <inertial>
@@ -21,6 +22,7 @@
     <origin xyz="0 0 0.29999999999999999" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.97" upper="1.97" effort="370" velocity="0.43633231299858238"/>
+    <dynamics damping="2.3999999999999999" friction="2.1000000000000001"/>
   </joint>
   <link name="link_2">
     <inertial>
@@ -35,6 +37,7 @@
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-6.25" upper="6.25" effort="176" velocity="0.41887902047863912"/>
+    <dynamics damping="0.94999999999999996" friction="0.80000000000000004"/>
   </joint>
   <link name="link_3">
     <inertial>
@@ -49,6 +52,7 @@
     <origin xyz="0 0 0.32800000000000001" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.97" upper="1.97" effort="176" velocity="0.41887902047863912"/>
+    <dynamics damping="0.94999999999999996" friction="0.80000000000000004"/>
   </joint>
   <link name="link_4">
     <inertial>
@@ -63,6 +67,7 @@
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-6.25" upper="6.25" effort="41.600000000000001" velocity="0.43633231299858238"/>
+    <dynamics damping="0.23000000000000001" friction="0.20000000000000001"/>
   </joint>
   <link name="link_5">
     <inertial>
@@ -77,6 +82,7 @@
     <origin xyz="0 0 0.27650000000000002" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-1.97" upper="1.97" effort="41.600000000000001" velocity="0.43633231299858238"/>
+    <dynamics damping="0.23000000000000001" friction="0.20000000000000001"/>
   </joint>
   <link name="link_6">
     <inertial>
@@ -91,6 +97,7 @@
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-6.25" upper="6.25" effort="9.5999999999999996" velocity="0.87266462599716477"/>
+    <dynamics damping="0.025999999999999999" friction="0.044999999999999998"/>
   </joint>
   <link name="link_7">
     <inertial>
