@@ -1,0 +1,153 @@
+// The dynamics kernels never touch the heap: 10,000 calls of each with every
+// global allocation function counted (operator new in all its forms, malloc,
+// calloc, realloc; glibc's __libc_* do the work). Own executable
+// (tests/cpp/CMakeLists.txt): the replacements are global.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "mobman/dynamics/coriolis_matrix.hpp"
+#include "mobman/dynamics/energy.hpp"
+#include "mobman/dynamics/forward_dynamics.hpp"
+#include "mobman/dynamics/friction.hpp"
+#include "mobman/dynamics/gravity.hpp"
+#include "mobman/dynamics/linearization.hpp"
+#include "mobman/dynamics/mass_matrix.hpp"
+#include "mobman/dynamics/nonlinear_effects.hpp"
+#include "mobman/dynamics/regressor.hpp"
+#include "mobman/dynamics/rnea_derivatives.hpp"
+#include "mobman/sim/rk4.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+void count() noexcept {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* malloc(size_t n) {
+  count();
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t s) {
+  count();
+  return __libc_calloc(n, s);
+}
+void* realloc(void* p, size_t n) {
+  count();
+  return __libc_realloc(p, n);
+}
+}
+
+void* operator new(size_t n) {
+  count();
+  if (void* p = __libc_malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](size_t n) { return operator new(n); }
+void* operator new(size_t n, const std::nothrow_t&) noexcept {
+  count();
+  return __libc_malloc(n ? n : 1);
+}
+void* operator new[](size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, size_t) noexcept { std::free(p); }
+void operator delete[](void* p, size_t) noexcept { std::free(p); }
+
+namespace mobman {
+namespace {
+
+using Vec7 = Eigen::Matrix<double, 7, 1>;
+
+// Allocations during `calls` calls of f.
+template <class F>
+long allocations(F&& f, int calls = 10000) {
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < calls; ++k) f(k);
+  g_counting = false;
+  return g_allocations.load();
+}
+
+class DynamicsAlloc : public ::testing::Test {
+ protected:
+  const ArmModel& m = test::lwa3();
+  Vec7 q = (Vec7() << 0.1, 0.5, -0.3, 1.2, 0.2, -0.7, 0.4).finished();
+  Vec7 qd = Vec7::Constant(0.3), qdd = Vec7::Constant(-0.5), tau = Vec7::Constant(2.0);
+  Environment env = [] {
+    Environment e;
+    e.base.angular_velocity << 0.1, 0.2, 0.3;
+    e.base.linear_acceleration << 1.0, 0.0, 0.0;
+    return e;
+  }();
+  // Vary the input a little so that nothing is hoisted out of the loop.
+  Vec7 at(int k) const { return q + Vec7::Constant(1e-6 * k); }
+};
+
+TEST_F(DynamicsAlloc, CountingWorks) {
+  // volatile: the compiler may otherwise elide a new/delete pair.
+  EXPECT_EQ(allocations([](int) {
+              int* volatile p = new int(1);
+              delete p;
+            }, 10), 10);
+  EXPECT_EQ(allocations([](int) {
+              void* volatile p = std::malloc(16);
+              std::free(p);
+            }, 10), 10);
+}
+
+TEST_F(DynamicsAlloc, EveryKernelIsAllocationFree) {
+  VectorJ v;
+  MatrixJ M, M2, M3;
+  StateMatrix A;
+  InputMatrix B;
+  RegressorMatrix Y;
+  double sink = 0.0;
+  EXPECT_EQ(allocations([&](int k) { rnea(m, at(k), qd, qdd, v, env); }), 0) << "rnea";
+  EXPECT_EQ(allocations([&](int k) { mass_matrix(m, at(k), M); }), 0) << "mass_matrix";
+  EXPECT_EQ(allocations([&](int k) { coriolis_matrix(m, at(k), qd, M); }), 0) << "coriolis_matrix";
+  EXPECT_EQ(allocations([&](int k) { gravity(m, at(k), v); }), 0) << "gravity";
+  EXPECT_EQ(allocations([&](int k) { nonlinear_effects(m, at(k), qd, v, env); }), 0) << "nonlinear_effects";
+  EXPECT_EQ(allocations([&](int k) { forward_dynamics(m, at(k), qd, tau, v, env); }), 0) << "forward_dynamics";
+  EXPECT_EQ(allocations([&](int k) { forward_dynamics_aba(m, at(k), qd, tau, v, env); }), 0) << "aba";
+  EXPECT_EQ(allocations([&](int k) { forward_dynamics_cholesky(m, at(k), qd, tau, v, env); }), 0) << "cholesky";
+  EXPECT_EQ(allocations([&](int k) { sink += kinetic_energy(m, at(k), qd, env.base); }), 0) << "kinetic_energy";
+  EXPECT_EQ(allocations([&](int k) { sink += potential_energy(m, at(k)); }), 0) << "potential_energy";
+  EXPECT_EQ(allocations([&](int k) { friction(m, at(k), v, FrictionModel::kSmooth); }), 0) << "friction";
+  EXPECT_EQ(allocations([&](int k) { friction_derivative(m, at(k), v); }), 0) << "friction_derivative";
+  EXPECT_EQ(allocations([&](int k) { rnea_derivatives(m, at(k), qd, qdd, M, M2, M3, env); }), 0) << "derivatives";
+  EXPECT_EQ(allocations([&](int k) { linearize(m, at(k), qd, qdd, A, B, env, FrictionModel::kSmooth); }), 0)
+      << "linearize";
+  EXPECT_EQ(allocations([&](int k) { regressor(m, at(k), qd, qdd, Y, env); }), 0) << "regressor";
+  EXPECT_EQ(allocations([&](int) { sink += dynamic_parameters(m)(0); }), 0) << "dynamic_parameters";
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST_F(DynamicsAlloc, Rk4StepOfTheArmIsAllocationFree) {
+  using State = Eigen::Matrix<double, 14, 1>;
+  const auto f = [&](double, const State& x) noexcept {
+    VectorJ a;
+    forward_dynamics(m, x.head<7>(), x.tail<7>(), tau, a);
+    State dx;
+    dx << x.tail<7>(), a;
+    return dx;
+  };
+  State x0, x;
+  x0 << q, qd;
+  x = x0;
+  // Restart every second of simulated time (under constant torques the arm spins up).
+  EXPECT_EQ(allocations([&](int k) { x = rk4_step(f, k % 1000 ? x : x0, k * 1e-3, 1e-3); }), 0);
+  EXPECT_TRUE(x.allFinite());
+}
+
+}  // namespace
+}  // namespace mobman
