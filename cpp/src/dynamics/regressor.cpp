@@ -63,7 +63,8 @@ void regressor(const ArmModel& model, const VectorRef& q, const VectorRef& qd, c
       if (i == 0) break;
       const Pose& Xi = X[static_cast<size_t>(i)];
       const Eigen::Matrix<double, 3, kInertialParameters> f = Xi.R * R.bottomRows<3>();
-      R.topRows<3>() = Xi.R * R.topRows<3>() + skew(Xi.p) * f;
+      R.topRows<3>() = Xi.R * R.topRows<3>();
+      for (int c = 0; c < kInertialParameters; ++c) R.block<3, 1>(0, c) += Xi.p.cross(Vector3d(f.col(c)));
       R.bottomRows<3>() = f;
     }
   }

@@ -72,14 +72,19 @@ inline Force to_parent(const Pose& X, const Force& f) noexcept {
 }
 
 // Inertia of a body known in the child frame, expressed in the parent frame
-// (parallel-axis theorem on the origin-referred inertia).
+// (parallel-axis theorem on the origin-referred inertia): with y = R h,
+//   I' = R I R^T - [p]x[y]x - [y]x[p]x - m [p]x^2
+//      = R I R^T + (2 p.y + m |p|^2) 1 - (y p^T + p y^T) - m p p^T.
 inline BodyInertia to_parent(const Pose& X, const BodyInertia& B) noexcept {
   BodyInertia out;
   const Vector3d y = X.R * B.h;
-  const Matrix3d P = skew(X.p), Y = skew(y);
+  const Vector3d& p = X.p;
   out.m = B.m;
-  out.h = y + B.m * X.p;
-  out.I = X.R * B.I * X.R.transpose() - P * Y - Y * P - B.m * P * P;
+  out.h = y + B.m * p;
+  const Vector3d w = y + 0.5 * B.m * p;  // y p^T + p y^T + m p p^T = w p^T + p w^T
+  out.I.noalias() = X.R * B.I * X.R.transpose();
+  out.I.noalias() -= w * p.transpose() + p * w.transpose();
+  out.I.diagonal().array() += 2.0 * p.dot(y) + B.m * p.squaredNorm();
   return out;
 }
 
@@ -123,15 +128,25 @@ inline Matrix6d inertia_matrix(const BodyInertia& B) noexcept {
   return Y;
 }
 
-// d/dt of a world-frame inertia moving with velocity v: v x* Y - Y v x
-// (Pinocchio's Inertia::variation).
+// d/dt of a world-frame inertia Y = [[m, -[h]x], [[h]x, I]] moving with
+// velocity v = (v, w): v x* Y - Y v x (Pinocchio's Inertia::variation), in
+// closed form [[0, -[a]x], [[a]x, [w]x I - I [w]x - [v]x[h]x - [h]x[v]x]]
+// with a = m v + w x h.
 inline Matrix6d inertia_variation(const Matrix6d& Y, const Vector6d& v) noexcept {
-  Matrix6d vx = Matrix6d::Zero();
-  const Matrix3d W = skew(v.tail<3>()), V = skew(v.head<3>());
-  vx << W, V, Matrix3d::Zero(), W;
-  Matrix6d vxs;  // v x* = -(v x)^T
-  vxs << W, Matrix3d::Zero(), V, W;
-  return vxs * Y - Y * vx;
+  const double m = Y(0, 0);
+  const Vector3d h(Y(5, 1), Y(3, 2), Y(4, 0));  // Y.block<3,3>(3,0) = [h]x
+  const Vector3d lin = v.head<3>(), w = v.tail<3>();
+  const Matrix3d A = skew(m * lin + w.cross(h));
+  const Matrix3d WI = skew(w) * Y.block<3, 3>(3, 3);
+  Matrix6d D;
+  D.block<3, 3>(0, 0).setZero();
+  D.block<3, 3>(0, 3) = -A;
+  D.block<3, 3>(3, 0) = A;
+  Matrix3d BR = WI + WI.transpose();  // [w]x I - I [w]x, I symmetric
+  BR.noalias() -= h * lin.transpose() + lin * h.transpose();  // [v]x[h]x + [h]x[v]x = h v^T + v h^T - 2 v.h
+  BR.diagonal().array() += 2.0 * lin.dot(h);
+  D.block<3, 3>(3, 3) = BR;
+  return D;
 }
 
 // Adds the matrix of m -> m x* f (Pinocchio's addForceCrossMatrix).
