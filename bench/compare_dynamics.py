@@ -102,8 +102,10 @@ def main() -> None:
     for name, (single, batched) in ours.items():
         t1 = median_ns(single, args.number, args.repeat)
         tb = median_ns(batched, max(1, args.number // args.batch), args.repeat) / args.batch
-        cols = [f"{p} {median_ns(fn, args.number, args.repeat):7.0f} ({median_ns(fn, args.number, args.repeat) / t1:4.2f})"
-                for p, fn in peers[name].items()]
+        cols = []
+        for peer, fn in peers[name].items():
+            tp = median_ns(fn, args.number, args.repeat)
+            cols.append(f"{peer} {tp:7.0f} ({tp / t1:4.2f})")
         print(f"{name:18s} {t1:9.0f} {tb:14.0f} {t1 / tb:15.1f}   " + "   ".join(cols))
 
 

@@ -154,6 +154,8 @@ void bind_dynamics(PyArm& arm) {
                                    VectorJ qdd;
                                    if (chol)
                                      forward_dynamics_cholesky(a, x, v, t, qdd, env);
+                                   else if (method == "aba")
+                                     forward_dynamics_aba(a, x, v, t, qdd, env);
                                    else
                                      forward_dynamics(a, x, v, t, qdd, env);
                                    write_vector(qdd, o);
@@ -163,8 +165,8 @@ void bind_dynamics(PyArm& arm) {
           py::arg("gravity") = py::none(), py::arg("base_velocity") = py::none(),
           py::arg("base_acceleration") = py::none(),
           doc("Forward dynamics: joint accelerations qdd = M^-1 (tau - C qd - g) [rad/s^2] of the rigid arm (friction "
-              "not included: pass tau - arm.friction(qd)): (..., dof) x3 -> (..., dof). method: 'default' (ABA, the "
-              "faster), 'aba' or 'cholesky'.")
+              "not included: pass tau - arm.friction(qd)): (..., dof) x3 -> (..., dof). method: 'default' (= 'aba', "
+              "the faster, bench/RESULTS.md), 'aba' or 'cholesky'.")
               .c_str())
       .def(
           "energy",

@@ -56,11 +56,12 @@ def test_inverse_dynamics_mass_coriolis_gravity_match_pinocchio(lwa3, pin_model,
 def test_forward_dynamics_matches_pinocchio_aba(lwa3, pin_model, states):
     model, data = pin_model
     Q, V, _, Tau = states
-    ours, chol = lwa3.forward_dynamics(Q, V, Tau), lwa3.forward_dynamics(Q, V, Tau, method="cholesky")
+    ours, chol = lwa3.forward_dynamics(Q, V, Tau, method="aba"), lwa3.forward_dynamics(Q, V, Tau, method="cholesky")
     ref = np.array([pin.aba(model, data, Q[k], V[k], Tau[k]) for k in range(N)])
     scale = 1 + np.abs(ref).max()  # accelerations of the light wrist reach 1e4 rad/s^2
     _assert_close(ours, ref, "aba", scale)
     _assert_close(chol, ref, "cholesky", scale)
+    _assert_close(lwa3.forward_dynamics(Q, V, Tau), ref, "default", scale)
     _assert_close(lwa3.rnea(Q, V, ours), Tau, "rnea(fd(tau))", 1 + np.abs(Tau).max())
 
 
