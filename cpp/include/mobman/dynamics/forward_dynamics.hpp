@@ -1,0 +1,28 @@
+#pragma once
+// Forward dynamics: the joint accelerations qdd = M(q)^-1 (tau - C qd - g)
+// (seed 3.51 solved for qdd) of the rigid arm under joint torques tau and the
+// environment env (friction is not included: subtract dynamics/friction.hpp's
+// F(qd) from tau). Two algorithms, same result:
+//  - forward_dynamics_aba: articulated-body algorithm, O(n) (Featherstone 7.3);
+//  - forward_dynamics_cholesky: CRBA + RNEA bias + Cholesky solve, O(n^3).
+// forward_dynamics is ABA: on the 7-DOF LWA3 it is as fast as Cholesky in the
+// portable build and ~10 % faster with -march=native (bench/RESULTS.md). Hot path: no allocation, noexcept.
+#include "mobman/dynamics/rnea.hpp"
+
+namespace mobman {
+
+void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                          VectorJ& qdd, const Environment& env = Environment{}) noexcept;
+void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                               VectorJ& qdd, const Environment& env = Environment{}) noexcept;
+void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                      VectorJ& qdd, const Environment& env = Environment{}) noexcept;
+
+// Dense Cholesky of a small symmetric positive definite matrix, in place:
+// cholesky_factor overwrites the lower triangle of A (read) with L, A = L L^T,
+// and returns false if A is not positive definite; cholesky_substitute then
+// overwrites b with A^-1 b.
+bool cholesky_factor(MatrixJ& A) noexcept;
+void cholesky_substitute(const MatrixJ& L, VectorJ& b) noexcept;
+
+}  // namespace mobman
