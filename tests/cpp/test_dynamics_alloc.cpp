@@ -18,7 +18,7 @@
 #include "mobman/dynamics/nonlinear_effects.hpp"
 #include "mobman/dynamics/regressor.hpp"
 #include "mobman/dynamics/rnea_derivatives.hpp"
-#include "mobman/sim/rk4.hpp"
+#include "mobman/sim/integrators.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -134,7 +134,7 @@ TEST_F(DynamicsAlloc, EveryKernelIsAllocationFree) {
 
 TEST_F(DynamicsAlloc, Rk4StepOfTheArmIsAllocationFree) {
   using State = Eigen::Matrix<double, 14, 1>;
-  const auto f = [&](double, const State& x) noexcept {
+  const auto f = [&](const State& x, double) noexcept {
     VectorJ a;
     forward_dynamics(m, x.head<7>(), x.tail<7>(), tau, a);
     State dx;
@@ -145,7 +145,7 @@ TEST_F(DynamicsAlloc, Rk4StepOfTheArmIsAllocationFree) {
   x0 << q, qd;
   x = x0;
   // Restart every second of simulated time (under constant torques the arm spins up).
-  EXPECT_EQ(allocations([&](int k) { x = rk4_step(f, k % 1000 ? x : x0, k * 1e-3, 1e-3); }), 0);
+  EXPECT_EQ(allocations([&](int k) { x = sim::rk4_step(f, k % 1000 ? x : x0, k * 1e-3, 1e-3); }), 0);
   EXPECT_TRUE(x.allFinite());
 }
 

@@ -5,7 +5,7 @@
 #include "mobman/dynamics/energy.hpp"
 #include "mobman/dynamics/forward_dynamics.hpp"
 #include "mobman/dynamics/friction.hpp"
-#include "mobman/sim/rk4.hpp"
+#include "mobman/sim/integrators.hpp"
 #include "test_support.hpp"
 
 namespace mobman {
@@ -20,7 +20,7 @@ double total_energy(const ArmModel& m, const State& x) {  // fixed base, standar
 
 // dx/dt of the arm under tau = -F(qd) (friction on) or tau = 0.
 auto arm_ode(const ArmModel& m, bool with_friction) {
-  return [&m, with_friction](double, const State& x) noexcept {
+  return [&m, with_friction](const State& x, double) noexcept {
     const int n = m.dof();
     VectorJ tau = VectorJ::Zero(n), qdd;
     if (with_friction) {
@@ -37,7 +37,7 @@ auto arm_ode(const ArmModel& m, bool with_friction) {
 // Largest |E(t) - E(0)| / |E(0)| over 10 s of the passive arm (tau = 0).
 double energy_drift(const ArmModel& m, State x, double dt, const Environment& env) {
   const int n = m.dof();
-  const auto f = [&](double, const State& s) noexcept {
+  const auto f = [&](const State& s, double) noexcept {
     VectorJ qdd;
     forward_dynamics(m, s.head(n), s.tail(n), VectorJ::Zero(n), qdd, env);
     State dx(2 * n);
@@ -51,7 +51,7 @@ double energy_drift(const ArmModel& m, State x, double dt, const Environment& en
   double worst = 0.0;
   const int steps = static_cast<int>(std::lround(10.0 / dt));
   for (int k = 0; k < steps; ++k) {
-    x = rk4_step(f, x, k * dt, dt);
+    x = sim::rk4_step(f, x, k * dt, dt);
     worst = std::max(worst, std::abs(E(x) - E0));
   }
   return worst / std::abs(E0);
@@ -98,7 +98,7 @@ TEST(DynamicsSimulation, FrictionDissipates) {
   double E = total_energy(m, x);
   const double E0 = E;
   for (int k = 0; k < 2000; ++k) {
-    x = rk4_step(f, x, k * 1e-3, 1e-3);
+    x = sim::rk4_step(f, x, k * 1e-3, 1e-3);
     const double En = total_energy(m, x);
     EXPECT_LE(En, E + 1e-9);  // power of friction: -qd . F(qd) <= 0
     E = En;
