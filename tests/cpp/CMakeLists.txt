@@ -1,7 +1,6 @@
 find_package(GTest REQUIRED)
 
 file(GLOB MOBMAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-list(FILTER MOBMAN_TEST_SOURCES EXCLUDE REGEX "_alloc\\.cpp$")
 add_executable(mobman_tests ${MOBMAN_TEST_SOURCES})
 target_link_libraries(mobman_tests PRIVATE mobman_core GTest::gtest_main)
 target_include_directories(mobman_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
@@ -9,18 +8,6 @@ target_compile_definitions(mobman_tests PRIVATE
   MOBMAN_LWA3_URDF="${PROJECT_SOURCE_DIR}/python/mobman/data/lwa3.urdf")
 include(GoogleTest)
 gtest_discover_tests(mobman_tests DISCOVERY_TIMEOUT 60)
-
-# Allocation-counting tests (test_*_alloc.cpp) replace the global operator
-# new and malloc: one executable each, so that they cannot clash.
-file(GLOB MOBMAN_ALLOC_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*_alloc.cpp)
-foreach(src ${MOBMAN_ALLOC_TESTS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE mobman_core GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    MOBMAN_LWA3_URDF="${PROJECT_SOURCE_DIR}/python/mobman/data/lwa3.urdf")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endforeach()
 
 # The C++ example is built against the installed package (find_package(mobman)),
 # exactly as a user would: install into the build tree, configure, build, run.

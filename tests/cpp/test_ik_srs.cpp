@@ -9,6 +9,7 @@
 #include "mobman/io/kdl_chain.hpp"
 #include "mobman/kinematics/forward_kinematics.hpp"
 #include "mobman/kinematics/ik_srs.hpp"
+#include "alloc_counter.hpp"
 #include "test_support.hpp"
 
 namespace mobman {
@@ -541,6 +542,37 @@ TEST(SrsIk, AgreesWithKdlLma) {
     EXPECT_GE(check_solutions(m, r, Fn, qn, 1e-7), 0);
   }
   EXPECT_GT(converged, 200);
+}
+
+}  // namespace
+}  // namespace mobman
+
+namespace mobman {
+namespace {
+
+TEST(SrsIk, HotPathDoesNotAllocate) {
+  const SrsIk ik(test::lwa3());
+  std::mt19937 rng(21);
+  std::vector<Vector7d> qs;
+  std::vector<Pose> poses;
+  for (int k = 0; k < 100; ++k) {
+    qs.push_back(test::random_q(test::lwa3(), rng));
+    poses.push_back(forward_kinematics(test::lwa3(), qs.back()));
+  }
+  SrsIkResult r;
+  SrsIntervalsResult iv;
+  Vector7d q;
+  double sink = 0.0;
+  const std::size_t before = test::allocation_count();
+  for (int k = 0; k < 1000; ++k) {
+    const size_t i = static_cast<size_t>(k % 100);
+    ik.ik(poses[i], ik.arm_angle(qs[i]), r);
+    ik.arm_angle_intervals(poses[i], iv);
+    if (k % 10 == 0) ik.ik_nearest(poses[i], qs[i], Vector7d::Ones(), q);
+    sink += q(0) + r.q[0](0);
+  }
+  EXPECT_EQ(test::allocation_count() - before, 0u);
+  EXPECT_TRUE(std::isfinite(sink));
 }
 
 }  // namespace

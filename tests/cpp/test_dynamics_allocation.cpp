@@ -1,12 +1,8 @@
-// The dynamics kernels never touch the heap: 10,000 calls of each with every
-// global allocation function counted (operator new in all its forms, malloc,
-// calloc, realloc; glibc's __libc_* do the work). Own executable
-// (tests/cpp/CMakeLists.txt): the replacements are global.
+// The dynamics kernels never touch the heap: 10,000 calls of each, with every
+// allocation of the test program counted (alloc_counter.hpp).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
-#include <new>
 
 #include "mobman/dynamics/coriolis_matrix.hpp"
 #include "mobman/dynamics/energy.hpp"
@@ -19,49 +15,8 @@
 #include "mobman/dynamics/regressor.hpp"
 #include "mobman/dynamics/rnea_derivatives.hpp"
 #include "mobman/sim/integrators.hpp"
+#include "alloc_counter.hpp"
 #include "test_support.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-void count() noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* malloc(size_t n) {
-  count();
-  return __libc_malloc(n);
-}
-void* calloc(size_t n, size_t s) {
-  count();
-  return __libc_calloc(n, s);
-}
-void* realloc(void* p, size_t n) {
-  count();
-  return __libc_realloc(p, n);
-}
-}
-
-void* operator new(size_t n) {
-  count();
-  if (void* p = __libc_malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](size_t n) { return operator new(n); }
-void* operator new(size_t n, const std::nothrow_t&) noexcept {
-  count();
-  return __libc_malloc(n ? n : 1);
-}
-void* operator new[](size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, size_t) noexcept { std::free(p); }
-void operator delete[](void* p, size_t) noexcept { std::free(p); }
 
 namespace mobman {
 namespace {
@@ -71,11 +26,9 @@ using Vec7 = Eigen::Matrix<double, 7, 1>;
 // Allocations during `calls` calls of f.
 template <class F>
 long allocations(F&& f, int calls = 10000) {
-  g_allocations = 0;
-  g_counting = true;
+  const std::size_t before = test::allocation_count();
   for (int k = 0; k < calls; ++k) f(k);
-  g_counting = false;
-  return g_allocations.load();
+  return static_cast<long>(test::allocation_count() - before);
 }
 
 class DynamicsAlloc : public ::testing::Test {
