@@ -1,5 +1,6 @@
 // The seed's MRAC experiment (chapter 5) from Python: mobman._core.simulate_planar_mrac
 // and planar_step_response, configured with dicts laid out as data/mrac.toml.
+#include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
 #include "binders.hpp"
@@ -33,7 +34,7 @@ GradientEstimatorOptions estimator_from_dict(const py::dict& d, const std::strin
 
 PlanarMracOptions options_from_dicts(const py::dict& c, const py::dict& mass, const py::dict& inertia) {
   const std::string w = "controller";
-  refuse_unknown(c, {"wn", "zeta", "settling_time", "overshoot_pct", "lambda", "filter_pole", "average_mass",
+  refuse_unknown(c, {"wn", "zeta", "settling_time", "overshoot_pct", "lambda", "filter_pole", "mass_estimation",
                      "prefilter"}, w);
   PlanarMracOptions o;
   const bool specs = c.contains("settling_time") || c.contains("overshoot_pct");
@@ -43,7 +44,13 @@ PlanarMracOptions options_from_dicts(const py::dict& c, const py::dict& mass, co
                   : ReferenceModel(number(c, "wn", w), number(c, "zeta", w));
   o.lambda = number(c, "lambda", w);
   o.filter_pole = number(c, "filter_pole", w);
-  o.average_mass = boolean(c, "average_mass", w);
+  const py::handle me = require(c, "mass_estimation", w);
+  const std::string mode = py::isinstance<py::str>(me) ? me.cast<std::string>() : std::string("?");
+  if (mode == "average") o.mass_estimation = MassEstimation::kAverage;
+  else if (mode == "separate") o.mass_estimation = MassEstimation::kSeparate;
+  else if (mode == "joint") o.mass_estimation = MassEstimation::kJoint;
+  else throw py::value_error("controller.mass_estimation: expected 'average', 'separate' or 'joint', got " +
+                             py::repr(me).cast<std::string>());
   o.prefilter = boolean(c, "prefilter", w);
   o.mass = estimator_from_dict(mass, "mass_estimator");
   o.inertia = estimator_from_dict(inertia, "inertia_estimator");

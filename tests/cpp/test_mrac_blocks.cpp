@@ -6,16 +6,10 @@
 #include <random>
 
 #include "mobman/control/mrac.hpp"
+#include "mobman/sim/integrators.hpp"
 
 namespace mobman {
 namespace {
-
-template <class X, class F>
-X rk4(const F& f, const X& x, double t, double h) {
-  const X k1 = f(t, x), k2 = f(t + h / 2, X(x + h / 2 * k1)), k3 = f(t + h / 2, X(x + h / 2 * k2)),
-          k4 = f(t + h, X(x + h * k3));
-  return x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-}
 
 TEST(ReferenceModel, SeedModelMeetsItsSpecifications) {
   const ReferenceModel wm(10.0, 0.707);  // (4.1)
@@ -48,7 +42,7 @@ TEST(ReferenceModel, StepResponseSolvesTheStateSpaceModel) {
     const double h = 1e-3;
     double worst = 0.0;
     for (int k = 1; k <= 3000; ++k) {
-      x = rk4([&](double, const Eigen::Vector2d& s) { return Eigen::Vector2d(wm.A() * s + wm.b()); }, x, 0, h);
+      x = sim::rk4_step([&](const Eigen::Vector2d& s, double) { return Eigen::Vector2d(wm.A() * s + wm.b()); }, x, 0, h);
       worst = std::max(worst, std::abs(x(0) - wm.step_response(k * h)));
     }
     EXPECT_LT(worst, 1e-9) << zeta;
@@ -61,7 +55,7 @@ TEST(ReferenceModel, InverseMakesTheModelFollowTheTrajectory) {
   Eigen::Vector2d x(0.0, 1.0);
   const double h = 1e-3;
   for (int k = 0; k < 5000; ++k) {
-    x = rk4([&](double t, const Eigen::Vector2d& s) {
+    x = sim::rk4_step([&](const Eigen::Vector2d& s, double t) {
       return Eigen::Vector2d(wm.A() * s + wm.b() * wm.inverse(std::sin(t), std::cos(t), -std::sin(t)));
     }, x, k * h, h);
   }
@@ -142,7 +136,7 @@ TEST(IndirectMrac, WithTheTrueMassTheClosedLoopIsTheReferenceModel) {
     const double h = 1e-3;
     double worst = 0.0;
     for (int k = 1; k <= 5000; ++k) {
-      x = rk4([&](double, const ClosedLoop::X& s) { return cl.derivative(1.0, s); }, x, 0, h);
+      x = sim::rk4_step([&](const ClosedLoop::X& s, double) { return cl.derivative(1.0, s); }, x, 0, h);
       worst = std::max(worst, std::abs(x(0) - wm.step_response(k * h)));
     }
     EXPECT_LT(worst, 1e-6) << lambda;
@@ -155,14 +149,14 @@ TEST(IndirectMrac, ParametricModelHoldsForAnyInput) {
   const IndirectMrac mrac(ReferenceModel(10.0, 0.707), 1.0, 1.0);
   const double m = 150.0, h = 1e-3;
   Eigen::Matrix<double, 8, 1> x = Eigen::Matrix<double, 8, 1>::Zero();
-  auto f = [&](double t, const Eigen::Matrix<double, 8, 1>& s) {
+  auto f = [&](const Eigen::Matrix<double, 8, 1>& s, double t) {
     const double u = 100.0 * std::sin(2.0 * t) + 30.0 * std::cos(0.3 * t);
     Eigen::Matrix<double, 8, 1> d;
     d << s(1), u / m, mrac.derivative(s.tail<6>(), u, s(0));
     return d;
   };
   for (int k = 0; k < 10000; ++k) {
-    x = rk4(f, x, k * h, h);
+    x = sim::rk4_step(f, x, k * h, h);
     if (k % 1000 == 999) {
       const IndirectMrac::State c = x.tail<6>();
       EXPECT_NEAR(mrac.z(c), m * mrac.phi(c, x(0)), 1e-7 * std::max(1.0, std::abs(mrac.z(c))));

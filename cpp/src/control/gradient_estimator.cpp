@@ -50,16 +50,21 @@ double GradientEstimator::normalized_error(const ParameterVector& theta, double 
 
 ParameterVector GradientEstimator::rate(const ParameterVector& theta, double z,
                                         const ParameterVector& phi) const noexcept {
+  return rate(theta, MeasurementVector::Constant(1, z), RegressorColumns(phi));
+}
+
+ParameterVector GradientEstimator::rate(const ParameterVector& theta, const MeasurementVector& z,
+                                        const RegressorColumns& Phi) const noexcept {
   const auto n = theta.size();
   if (frozen_) return ParameterVector::Zero(n);
-  double eps = normalized_error(theta, z, phi);
+  const double ms2 = 1.0 + opt_.alpha * Phi.squaredNorm();
+  MeasurementVector eps = (z - Phi.transpose() * theta) / ms2;
   if (opt_.dead_zone > 0.0) {
-    // Continuous dead zone on eps m_s (Ioannou & Sun 8.5.6).
-    const double ms = std::sqrt(1.0 + opt_.alpha * phi.squaredNorm());
-    const double g = opt_.dead_zone / ms;
-    eps = eps > g ? eps - g : (eps < -g ? eps + g : 0.0);
+    // Continuous dead zone on |eps| m_s (Ioannou & Sun 8.5.6).
+    const double e = eps.norm(), g = opt_.dead_zone / std::sqrt(ms2);
+    eps *= e > g ? (e - g) / e : 0.0;
   }
-  ParameterVector y = opt_.gamma.cwiseProduct(eps * phi - opt_.sigma * (theta - opt_.initial));
+  ParameterVector y = opt_.gamma.cwiseProduct(Phi * eps - opt_.sigma * (theta - opt_.initial));
   // Box: no motion outwards through an active face (seed 4.27, corrected).
   for (int i = 0; i < n; ++i)
     if ((theta(i) <= opt_.lower(i) && y(i) < 0.0) || (theta(i) >= opt_.upper(i) && y(i) > 0.0)) y(i) = 0.0;

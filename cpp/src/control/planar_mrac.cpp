@@ -29,8 +29,9 @@ PlanarMrac::State PlanarMrac::initial_state() const noexcept {
 
 Eigen::Vector3d PlanarMrac::estimates(const State& xc) const noexcept {
   const double m1 = xc(kEstimates), m2 = xc(kEstimates + 1);
-  const double m = 0.5 * (m1 + m2);
-  return opt_.average_mass ? Eigen::Vector3d(m, m, xc(kEstimates + 2)) : Eigen::Vector3d(m1, m2, xc(kEstimates + 2));
+  const double m = 0.5 * (m1 + m2);  // kJoint keeps m1 = m2
+  return opt_.mass_estimation == MassEstimation::kSeparate ? Eigen::Vector3d(m1, m2, xc(kEstimates + 2))
+                                                           : Eigen::Vector3d(m, m, xc(kEstimates + 2));
 }
 
 Eigen::Vector3d PlanarMrac::reference_input(const BaseReferenceSample& r) const noexcept {
@@ -52,15 +53,25 @@ PlanarMrac::Input PlanarMrac::output(const State& xc, const Measurement& y, cons
 PlanarMrac::State PlanarMrac::derivative(const State& xc, const Measurement& y, const Input& u,
                                          const BaseReferenceSample&, double) const noexcept {
   State d;
+  Eigen::Vector3d z, phi;
   for (int i = 0; i < 3; ++i) {
     const IndirectMrac::State f = xc.segment<kF>(kF * i);
     d.segment<kF>(kF * i) = mrac_.derivative(f, u(i), y(i));
-    // (4.27)-(4.29): z_i = theta_i* phi_i with theta* = m, m, I.
-    const GradientEstimator& est = i < 2 ? mass_ : inertia_;
-    const ParameterVector theta = ParameterVector::Constant(1, xc(kEstimates + i));
-    const ParameterVector phi = ParameterVector::Constant(1, mrac_.phi(f, y(i)));
-    d(kEstimates + i) = est.rate(theta, mrac_.z(f), phi)(0);
+    z(i) = mrac_.z(f);  // (4.20)-(4.22): z_i = theta_i* phi_i with theta* = m, m, I
+    phi(i) = mrac_.phi(f, y(i));
   }
+  auto scalar_rate = [](const GradientEstimator& est, double theta, double zi, double phii) {
+    return est.rate(ParameterVector::Constant(1, theta), zi, ParameterVector::Constant(1, phii))(0);
+  };
+  if (opt_.mass_estimation == MassEstimation::kJoint) {
+    RegressorColumns Phi(1, 2);
+    Phi << phi(0), phi(1);
+    const double rate = mass_.rate(ParameterVector::Constant(1, xc(kEstimates)), z.head<2>(), Phi)(0);
+    d(kEstimates) = d(kEstimates + 1) = rate;
+  } else {
+    for (int i = 0; i < 2; ++i) d(kEstimates + i) = scalar_rate(mass_, xc(kEstimates + i), z(i), phi(i));  // (4.27)-(4.28)
+  }
+  d(kEstimates + 2) = scalar_rate(inertia_, xc(kEstimates + 2), z(2), phi(2));  // (4.29)
   return d;
 }
 

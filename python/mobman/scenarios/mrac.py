@@ -8,7 +8,11 @@ Modes:
                 the tracking error itself, not only the model-following error,
                 goes to zero;
   seed-payload  seed mode with a payload put on board at t = 30 s
-                (150 -> 190 kg, inertia with it): the estimates re-converge.
+                (150 -> 190 kg, inertia with it), the mass estimated from both
+                axes at once ("joint"): the estimates re-converge. The seed's
+                averaged estimate is run beside it: after the start-up the x
+                axis is not excited (x_d'' = 0), so its m1_hat cannot follow
+                and the average stalls half-way.
 """
 from __future__ import annotations
 
@@ -59,19 +63,25 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     controller = dict(config["controller"])
     if mode == "seed-exact":
         controller["prefilter"] = True
+    if payload:
+        controller["mass_estimation"] = "joint"
     plant = _plant(config, payload)
     sim = config["simulation"]
-    log = _core.simulate_planar_mrac(plant, controller, config["mass_estimator"], config["inertia_estimator"],
-                                     config["reference"], sim["duration"], sim["dt"], sim["substeps"],
-                                     sim["initial_pose"], sim["initial_velocity"])
+
+    def simulate(ctrl: dict) -> dict:
+        return _core.simulate_planar_mrac(plant, ctrl, config["mass_estimator"], config["inertia_estimator"],
+                                          config["reference"], sim["duration"], sim["dt"], sim["substeps"],
+                                          sim["initial_pose"], sim["initial_velocity"])
+
+    log = simulate(controller)
     t, est, truth = log["t"], log["estimates"], log["truth"]
     m_hat, I_hat = est[:, 0], est[:, 2]
     err = log["pose"] - log["reference_pose"]
     step = config["step"]
-    step_log = _core.planar_step_response(plant if not payload else config["plant"] | {}, controller,
-                                          float(m_hat[-1]), float(I_hat[-1]), step["size"], step["duration"],
-                                          sim["dt"])
-    # The step runs on the vehicle as it is at the end (after the payload, if any).
+    # Fig 5.5 on the vehicle as it is at the end (with the payload, if any).
+    final_plant = {"mass": float(truth[-1, 0]), "yaw_inertia": float(truth[-1, 1])}
+    step_log = _core.planar_step_response(final_plant, controller, float(m_hat[-1]), float(I_hat[-1]),
+                                          step["size"], step["duration"], sim["dt"])
     metrics = {
         "mode": mode,
         "m_true": float(truth[-1, 0]), "m_hat_final": float(m_hat[-1]),
@@ -93,6 +103,10 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         metrics["payload_time_s"] = t_p
         metrics["t_reconverge_1pct_m_s"] = convergence_time(t[after], m_hat[after], truth[after, 0]) - t_p
         metrics["t_reconverge_1pct_I_s"] = convergence_time(t[after], I_hat[after], truth[after, 1]) - t_p
+        metrics["mass_estimation"] = "joint"
+        seed_avg = simulate(dict(controller, mass_estimation="average"))
+        metrics["m_hat_final_seed_average"] = float(seed_avg["estimates"][-1, 0])
+        metrics["m1_hat_final_seed_average"] = float(seed_avg["mass_estimates"][-1, 0])
     model = _core.ReferenceModel(controller["wn"], controller["zeta"])
     bounds = {"m": (config["mass_estimator"]["lower"], config["mass_estimator"]["upper"]),
               "I": (config["inertia_estimator"]["lower"], config["inertia_estimator"]["upper"])}
@@ -107,4 +121,4 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
                 f"(1 % at {metrics['t_converge_1pct_m_s']:.2f} s), I_hat {metrics['I_hat_final']:.3f}/"
                 f"{metrics['I_true']:g}, step {metrics['step_settling_time_s']:.2f} s / "
                 f"{metrics['step_overshoot_pct']:.1f} %")
-    return Result(NAME if mode is None else f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
+    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)

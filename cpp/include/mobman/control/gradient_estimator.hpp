@@ -15,7 +15,12 @@
 namespace mobman {
 
 inline constexpr int kMaxParameters = 16;
+inline constexpr int kMaxMeasurements = 4;
 using ParameterVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParameters, 1>;
+// Several measurements of the same parameters, z = Phi^T theta (one column of
+// Phi per measurement), e.g. the mass seen by both the x and the y axis.
+using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxMeasurements, 1>;
+using RegressorColumns = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxParameters, kMaxMeasurements>;
 
 struct GradientEstimatorOptions {
   ParameterVector gamma;    // diagonal adaptation gains, > 0
@@ -43,6 +48,10 @@ class GradientEstimator {
   double normalized_error(const ParameterVector& theta, double z, const ParameterVector& phi) const noexcept;
   // dtheta/dt at theta (continuous time, with projection, dead zone, leakage).
   ParameterVector rate(const ParameterVector& theta, double z, const ParameterVector& phi) const noexcept;
+  // The same for k measurements z = Phi^T theta: eps = (z - Phi^T theta)/m_s^2,
+  // m_s^2 = 1 + alpha |Phi|_F^2, dtheta/dt = Proj(Gamma (Phi eps - sigma (theta - theta_0))).
+  ParameterVector rate(const ParameterVector& theta, const MeasurementVector& z,
+                       const RegressorColumns& Phi) const noexcept;
   // theta <- project(theta + dt * rate(theta)): one step of the adaptive law.
   void update(double z, const ParameterVector& phi, double dt) noexcept;
   // Sets the estimate (projected onto the set), e.g. after integrating

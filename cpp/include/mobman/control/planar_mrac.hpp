@@ -17,15 +17,21 @@
 
 namespace mobman {
 
+// How the mass is estimated from the x and y axes.
+enum class MassEstimation {
+  kAverage,   // seed (text after 4.29): m1_hat from x, m2_hat from y, both laws use their mean
+  kSeparate,  // each axis uses its own estimate
+  kJoint,     // one estimate from both axes' parametric models at once (z = [z1, z2] = m [phi1, phi2]):
+              // an axis without excitation then cannot hold the estimate back
+};
+
 struct PlanarMracOptions {
   ReferenceModel model{10.0, 0.707};  // (4.1)
   double lambda = 1.0;                // Lambda(s) = s + lambda of the control law (4.2)
   double filter_pole = 1.0;           // (s + lf)^2 of the parametric model (4.20)
   GradientEstimatorOptions mass;      // for m1 and m2 (one parameter)
   GradientEstimatorOptions inertia;   // for I (one parameter)
-  // Seed: the x and y laws both use m_hat = (m1_hat + m2_hat)/2 (4.29 text);
-  // otherwise each axis uses its own estimate.
-  bool average_mass = true;
+  MassEstimation mass_estimation = MassEstimation::kAverage;
   // Exact tracking: r = W_m^{-1} q_d from the trajectory's derivatives, so
   // that the model output (not only the plant) equals q_d; the seed uses r = q_d.
   bool prefilter = false;
