@@ -39,7 +39,10 @@ def test_bad_config_is_refused_with_the_key(tmp_path, capsys):
 def test_demo_runs_every_scenario(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "mobman.cli", "demo", "--out", str(tmp_path)],
                           capture_output=True, text=True, check=True)
+    combined = json.loads((tmp_path / "metrics.json").read_text())
     for name in scenarios.names():
-        assert name in proc.stdout
-        assert (tmp_path / name / "metrics.json").exists()
-    assert set(json.loads((tmp_path / "metrics.json").read_text())) >= set(scenarios.names())
+        runs = [key for key in combined if key == name or key.startswith(name + "-")]
+        assert runs, name
+        for key in runs:  # one directory per scenario (and mode)
+            assert key in proc.stdout
+            assert (tmp_path / key / "metrics.json").exists()
