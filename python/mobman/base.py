@@ -15,6 +15,7 @@ from importlib import resources
 import numpy as np
 
 from mobman import _core
+from mobman.toml_file import read_toml
 
 DATA = resources.files("mobman") / "data"
 _SECTIONS = {"geometry", "friction", "drive"}
@@ -58,14 +59,7 @@ class SkidSteer(_core.SkidSteer):
     @classmethod
     def from_toml(cls, path: str | os.PathLike) -> "SkidSteer":
         """A base from a TOML file laid out as data/rmp400.toml."""
-        try:
-            with open(path, "rb") as f:
-                cfg = tomllib.load(f)
-        except OSError as e:
-            raise ValueError(f"{path}: cannot read: {e}") from None
-        except tomllib.TOMLDecodeError as e:
-            raise ValueError(f"{path}: not valid TOML: {e}") from None
-        return cls.from_config(cfg, os.fspath(path))
+        return cls.from_config(read_toml(path, os.fspath(path)), os.fspath(path))
 
     @classmethod
     def from_config(cls, cfg: dict, where: str = "base") -> "SkidSteer":

@@ -2,6 +2,7 @@
 // gradient estimator with projection, model-reference gains and closed loop.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <complex>
 #include <random>
 

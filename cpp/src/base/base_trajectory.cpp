@@ -9,15 +9,8 @@
 namespace mobman {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 void require(bool ok, const std::string& field, const std::string& what, double value) {
-  if (!ok) throw ModelError("reference." + field + ": " + what + ", got " + fmt(value));
+  if (!ok) throw ModelError("reference." + field + ": " + what + ", got " + format_value(value));
 }
 void require_finite(const Eigen::Vector2d& v, const std::string& field) {
   if (!v.allFinite()) throw ModelError("reference." + field + ": must be finite");
@@ -137,8 +130,8 @@ BaseTrajectory BaseTrajectory::waypoints(const std::vector<double>& t, const std
       const double tk = t[i] + (t[i + 1] - t[i]) * k / 64.0;
       const double v = r.path(tk).col(1).norm();
       if (!(v >= min_speed))
-        throw ModelError("reference.points: the spline's speed falls to " + fmt(v) + " m/s at t = " + fmt(tk) +
-                         " s, below min_speed " + fmt(min_speed) + " (v_d > 0 of 3.126)");
+        throw ModelError("reference.points: the spline's speed falls to " + format_value(v) + " m/s at t = " + format_value(tk) +
+                         " s, below min_speed " + format_value(min_speed) + " (v_d > 0 of 3.126)");
     }
   return r;
 }

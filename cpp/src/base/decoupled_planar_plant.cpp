@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "mobman/model/arm_model.hpp"  // ModelError
+#include "mobman/model/model_error.hpp"
 
 namespace mobman {
 

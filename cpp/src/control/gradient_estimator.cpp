@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "mobman/model/arm_model.hpp"  // ModelError
+#include "mobman/model/model_error.hpp"
 
 namespace mobman {
 namespace {

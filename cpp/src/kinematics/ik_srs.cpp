@@ -30,13 +30,6 @@ inline double wrap(double a) noexcept {  // into (-pi, pi] (exact to rounding fo
   return a <= -kPi ? a + kTwoPi : (a > kPi ? a - kTwoPi : a);
 }
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 struct Line {
   Eigen::Vector3d p, d;  // point, unit direction (base frame, q = 0)
 };
@@ -64,7 +57,7 @@ Eigen::Vector3d common_point(const std::array<Line, 7>& ax, int i, double tol, c
     if (e > tol)
       throw ModelError(std::string("SRS inverse kinematics: the ") + group + " axes of joints " +
                        std::to_string(i + 1) + "-" + std::to_string(i + 3) + " do not intersect in one point (joint " +
-                       std::to_string(i + k + 1) + "'s axis misses it by " + fmt(e) + " m, allowed " + fmt(tol) +
+                       std::to_string(i + k + 1) + "'s axis misses it by " + format_value(e) + " m, allowed " + format_value(tol) +
                        " m)");
   }
   return x;
@@ -83,7 +76,7 @@ SrsIk::Spherical spherical(const Eigen::Matrix3d& F1, const Eigen::Matrix3d& F2,
   for (auto [dot, a, b] : {std::tuple<double, int, int>{w1.dot(w2), 0, 1}, {w2.dot(w3), 1, 2}})
     if (std::abs(dot) > 1e-9)
       throw ModelError("SRS inverse kinematics: the axes of joints " + std::to_string(first_joint + a) + " and " +
-                       std::to_string(first_joint + b) + " must be perpendicular, cos(angle) = " + fmt(dot));
+                       std::to_string(first_joint + b) + " must be perpendicular, cos(angle) = " + format_value(dot));
   SrsIk::Spherical s;
   s.lambda = std::atan2(w2.dot(w1.cross(w3)), w1.dot(w3));
   Eigen::Matrix3d B;
@@ -208,11 +201,11 @@ SrsIk::SrsIk(const ArmModel& m) {
   d_ew_ = std::hypot(w_l4_.x(), w_l4_.y());
   if (std::abs(h_) > tol)
     throw ModelError("SRS inverse kinematics: joint 4's axis is not perpendicular to both the upper and the lower "
-                     "arm (shoulder and wrist centres project onto points " + fmt(std::abs(h_)) +
-                     " m apart on it, allowed " + fmt(tol) + " m)");
+                     "arm (shoulder and wrist centres project onto points " + format_value(std::abs(h_)) +
+                     " m apart on it, allowed " + format_value(tol) + " m)");
   if (d_se_ <= tol || d_ew_ <= tol)
     throw ModelError("SRS inverse kinematics: the " + std::string(d_se_ <= tol ? "shoulder" : "wrist") +
-                     " centre lies on joint 4's axis (d_se = " + fmt(d_se_) + " m, d_ew = " + fmt(d_ew_) +
+                     " centre lies on joint 4's axis (d_se = " + format_value(d_se_) + " m, d_ew = " + format_value(d_ew_) +
                      " m): joint 4 is not an elbow");
   q4s_ = wrap(std::atan2(s_j4_.y(), s_j4_.x()) + kPi - std::atan2(w_l4_.y(), w_l4_.x()));
   w_tip_ = F[7].inverse() * W;

@@ -7,41 +7,34 @@
 namespace mobman {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 [[noreturn]] void fail(const std::string& field, const std::string& what) {
   throw ModelError(field + ": " + what);
 }
 
 void require_finite(double v, const std::string& field) {
-  if (!std::isfinite(v)) fail(field, "must be finite, got " + fmt(v));
+  if (!std::isfinite(v)) fail(field, "must be finite, got " + format_value(v));
 }
 
 void require_pose(const Pose& P, const std::string& field) {
   if (!P.R.allFinite() || !P.p.allFinite()) fail(field, "must be finite");
   const double err = (P.R.transpose() * P.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > 1e-9 || P.R.determinant() < 0.0)
-    fail(field + ".rotation", "must be a proper rotation matrix (orthonormality error " + fmt(err) + ")");
+    fail(field + ".rotation", "must be a proper rotation matrix (orthonormality error " + format_value(err) + ")");
 }
 
 void validate_limits(const JointLimits& L, const std::string& field) {
   if (std::isnan(L.lower) || std::isnan(L.upper)) fail(field + ".lower/upper", "must not be NaN");
   if (!(L.lower < L.upper))
-    fail(field + ".lower", "must be < upper, got lower=" + fmt(L.lower) + " upper=" + fmt(L.upper));
+    fail(field + ".lower", "must be < upper, got lower=" + format_value(L.lower) + " upper=" + format_value(L.upper));
   const std::pair<const char*, double> positive[] = {{"velocity", L.velocity},
                                                      {"acceleration", L.acceleration},
                                                      {"torque_peak", L.torque_peak},
                                                      {"torque_nominal", L.torque_nominal}};
   for (const auto& [key, v] : positive)
-    if (!(v > 0.0)) fail(field + "." + key, "must be > 0 (or +inf when unknown), got " + fmt(v));
+    if (!(v > 0.0)) fail(field + "." + key, "must be > 0 (or +inf when unknown), got " + format_value(v));
   if (L.torque_nominal > L.torque_peak)
     fail(field + ".torque_nominal",
-         "must be <= torque_peak, got " + fmt(L.torque_nominal) + " > " + fmt(L.torque_peak));
+         "must be <= torque_peak, got " + format_value(L.torque_nominal) + " > " + format_value(L.torque_peak));
 }
 
 void validate_friction(const JointFriction& F, const std::string& field) {
@@ -52,18 +45,18 @@ void validate_friction(const JointFriction& F, const std::string& field) {
                                                    {"smoothing_velocity", F.smoothing_velocity}};
   for (const auto& [key, v] : values) {
     require_finite(v, field + "." + key);
-    if (!(v >= 0.0)) fail(field + "." + key, "must be >= 0, got " + fmt(v));
+    if (!(v >= 0.0)) fail(field + "." + key, "must be >= 0, got " + format_value(v));
   }
   if (!(F.smoothing_velocity > 0.0))
     fail(field + ".smoothing_velocity", "must be > 0 rad/s (the smooth model divides by it), got " +
-                                            fmt(F.smoothing_velocity));
+                                            format_value(F.smoothing_velocity));
 }
 
 }  // namespace
 
 void validate_inertial(const Inertial& in, const std::string& field) {
   require_finite(in.mass, field + ".mass");
-  if (!(in.mass > 0.0)) fail(field + ".mass", "must be > 0 kg, got " + fmt(in.mass));
+  if (!(in.mass > 0.0)) fail(field + ".mass", "must be > 0 kg, got " + format_value(in.mass));
   if (!in.com.allFinite()) fail(field + ".com", "must be finite");
   const Eigen::Matrix3d& I = in.inertia;
   if (!I.allFinite()) fail(field + ".inertia", "must be finite");
@@ -73,12 +66,12 @@ void validate_inertial(const Inertial& in, const std::string& field) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d d = eig.eigenvalues();  // ascending
   if (!(d(0) > 0.0))
-    fail(field + ".inertia", "must be positive definite, smallest principal moment " + fmt(d(0)) + " kg m^2");
+    fail(field + ".inertia", "must be positive definite, smallest principal moment " + format_value(d(0)) + " kg m^2");
   // Triangle inequality on principal moments: the largest must not exceed the
   // sum of the other two (a physical mass distribution), with rounding slack.
   if (d(2) > (d(0) + d(1)) * (1.0 + 1e-12))
-    fail(field + ".inertia", "violates the triangle inequality: principal moments " + fmt(d(0)) + ", " +
-                                 fmt(d(1)) + ", " + fmt(d(2)) + " (largest must be <= sum of the others)");
+    fail(field + ".inertia", "violates the triangle inequality: principal moments " + format_value(d(0)) + ", " +
+                                 format_value(d(1)) + ", " + format_value(d(2)) + " (largest must be <= sum of the others)");
 }
 
 Inertial solid_cylinder(double mass, double diameter, double length, const Eigen::Vector3d& com) {

@@ -6,13 +6,6 @@
 namespace mobman {
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 [[noreturn]] void fail(const std::string& key, const std::string& what) {
   throw ModelError("base parameter '" + key + "': " + what);
 }
@@ -63,7 +56,7 @@ BaseParams BaseParams::from_values(const std::map<std::string, double>& values) 
 
 void BaseParams::validate() const {
   for (const auto& [k, member] : fields())
-    if (!std::isfinite(this->*member)) fail(k, "must be finite, got " + fmt(this->*member));
+    if (!std::isfinite(this->*member)) fail(k, "must be finite, got " + format_value(this->*member));
   const std::pair<const char*, double> positive[] = {
       {"mass", mass}, {"yaw_inertia", yaw_inertia}, {"wheel_radius", wheel_radius},
       {"half_track", half_track}, {"gravity", gravity}, {"mu_lateral", mu_lateral},
@@ -73,23 +66,23 @@ void BaseParams::validate() const {
       {"peak_current", peak_current}, {"continuous_current", continuous_current},
       {"peak_current_time", peak_current_time}, {"battery_voltage", battery_voltage}};
   for (const auto& [k, v] : positive)
-    if (!(v > 0.0)) fail(k, "must be > 0, got " + fmt(v));
+    if (!(v > 0.0)) fail(k, "must be > 0, got " + format_value(v));
   // a, b >= 0 each (the CoM may sit on an axle) and a + b > 0 (3.94 divides by it).
-  if (!(rear_axle >= 0.0)) fail("rear_axle", "must be >= 0, got " + fmt(rear_axle));
-  if (!(front_axle >= 0.0)) fail("front_axle", "must be >= 0, got " + fmt(front_axle));
+  if (!(rear_axle >= 0.0)) fail("rear_axle", "must be >= 0, got " + format_value(rear_axle));
+  if (!(front_axle >= 0.0)) fail("front_axle", "must be >= 0, got " + format_value(front_axle));
   if (!(rear_axle + front_axle > 0.0))
-    fail("front_axle", "rear_axle + front_axle must be > 0, got " + fmt(rear_axle + front_axle));
-  if (!(mu_longitudinal >= 0.0)) fail("mu_longitudinal", "must be >= 0, got " + fmt(mu_longitudinal));
+    fail("front_axle", "rear_axle + front_axle must be > 0, got " + format_value(rear_axle + front_axle));
+  if (!(mu_longitudinal >= 0.0)) fail("mu_longitudinal", "must be >= 0, got " + format_value(mu_longitudinal));
   if (!(mu_longitudinal < mu_lateral))
     fail("mu_longitudinal", "must be < mu_lateral (rolling resistance below skid friction), got " +
-                                fmt(mu_longitudinal) + " >= " + fmt(mu_lateral));
+                                format_value(mu_longitudinal) + " >= " + format_value(mu_lateral));
   // K&P 2004: the ICR abscissa of a skid-steer vehicle lies within the wheelbase.
   if (!(x_icr >= -rear_axle && x_icr <= front_axle))
-    fail("x_icr", "must be in [-rear_axle, front_axle] = [" + fmt(-rear_axle) + ", " + fmt(front_axle) +
-                      "], got " + fmt(x_icr));
+    fail("x_icr", "must be in [-rear_axle, front_axle] = [" + format_value(-rear_axle) + ", " + format_value(front_axle) +
+                      "], got " + format_value(x_icr));
   if (!(continuous_current <= peak_current))
-    fail("continuous_current", "must be <= peak_current, got " + fmt(continuous_current) + " > " +
-                                   fmt(peak_current));
+    fail("continuous_current", "must be <= peak_current, got " + format_value(continuous_current) + " > " +
+                                   format_value(peak_current));
 }
 
 }  // namespace mobman

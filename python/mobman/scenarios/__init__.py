@@ -14,6 +14,8 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from mobman.toml_file import read_toml
+
 _MODULES = ["kinematics", "base_tracking", "mrac"]
 
 
@@ -43,14 +45,7 @@ def load_config(defaults: dict, user_file: str | os.PathLike | None) -> dict:
     config = json.loads(json.dumps(defaults))
     if user_file is None:
         return config
-    try:
-        with open(user_file, "rb") as f:
-            user = tomllib.load(f)
-    except OSError as e:
-        raise ValueError(f"config: cannot read {user_file}: {e}") from None
-    except tomllib.TOMLDecodeError as e:
-        raise ValueError(f"config: {user_file} is not valid TOML: {e}") from None
-    _merge(config, user, "")
+    _merge(config, read_toml(user_file), "")
     return config
 
 

@@ -5,7 +5,6 @@ through the electrical drive, on the seed's sine or any other reference."""
 from __future__ import annotations
 
 import time
-import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +12,7 @@ import numpy as np
 from mobman import plots
 from mobman.base import SkidSteer
 from mobman.scenarios import Result
+from mobman.toml_file import read_toml
 
 NAME = "base-tracking"
 DEFAULTS = "base_tracking.toml"
@@ -28,14 +28,7 @@ def _reference(config: dict) -> dict:
         path = config["reference_file"]
         if not path:
             raise ValueError("config: reference = 'file' needs 'reference_file'")
-        try:
-            with open(path, "rb") as f:
-                ref = tomllib.load(f)
-        except OSError as e:
-            raise ValueError(f"config: reference_file: cannot read {path}: {e}") from None
-        except tomllib.TOMLDecodeError as e:
-            raise ValueError(f"config: reference_file: {path} is not valid TOML: {e}") from None
-        return ref
+        return read_toml(path, "config: reference_file")
     refs = config["references"]
     if name not in refs:
         raise ValueError(f"config: 'reference' must be one of {sorted(refs) + ['file']}, got {name!r}")

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "mobman/model/arm_model.hpp"  // ModelError
+#include "mobman/model/model_error.hpp"
 
 namespace mobman {
 

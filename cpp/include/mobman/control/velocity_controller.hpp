@@ -11,6 +11,7 @@
 // voltages by the drive's current loop (base/electric_drive.hpp). The
 // integrator is frozen while the current is limited (anti-windup).
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "mobman/model/model_error.hpp"
 #include "mobman/model/pose.hpp"
 
 namespace mobman {
@@ -29,13 +30,6 @@ inline constexpr int kMaxDof = 12;
 using VectorJ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 using MatrixJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
 using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;
-
-// Thrown at configuration time; the message names the field, the value and
-// the allowed range. Python sees it as ValueError.
-class ModelError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
 
 struct Inertial {
   double mass = 0.0;                                      // [kg]

@@ -14,7 +14,7 @@
 #include <map>
 #include <string>
 
-#include "mobman/model/arm_model.hpp"  // ModelError
+#include "mobman/model/model_error.hpp"
 
 namespace mobman {
 
