@@ -266,3 +266,64 @@ def mrac_step(log: dict, model, size: float, path: Path) -> Path:
     ax.legend()
     ax.set_title("Step response of x")
     return _save(fig, path)
+
+
+def mrac_consistent_parameters(log: dict, line: dict, bounds: dict, path: Path) -> Path:
+    """Consistent mode: estimates of m and J = I + m x_ICR^2 on the sine and on a straight line."""
+    t = log["t"]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for i, (key, unit, lab) in enumerate([("m", "kg", "m"), ("I", "kg m²", "J = I + m x_ICR²")]):
+        ax = axes[i]
+        ax.plot(t, log["estimates"][:, i], color="tab:blue", lw=1.5, label=f"{lab} estimate (sine)")
+        ax.plot(line["t"], line["estimates"][:, i], color="tab:orange", lw=1.0, label=f"{lab} estimate (straight line)")
+        ax.plot(t, log["truth"][:, 0 if i == 0 else 2], "k--", lw=1.2, label=f"true {lab}")
+        lo, hi = bounds[key]
+        ax.axhspan(lo, hi, color="0.9", zorder=0, label="projection set")
+        ax.set_ylabel(f"{lab} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[1].set_xlabel("t [s]")
+    axes[0].set_title("Parameter convergence (MRAC on the reduced dynamics 3.121)")
+    return _save(fig, path)
+
+
+def mrac_velocity_step(log: dict, pole: float, size: float, path: Path) -> Path:
+    """Consistent mode: step response of v with the estimated parameters, against a/(s+a)."""
+    t = log["t"]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(t, log["body_velocity"][:, 0], color="tab:blue", lw=1.5, label="v, estimated parameters")
+    ax.plot(t, size * (1 - np.exp(-pole * t)), "k--", lw=1.0, label="reference model a/(s+a)")
+    ax.axhspan(size * 0.98, size * 1.02, color="0.85", label="±2 % band")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("v [m/s]")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("Step response of v (free-body plant, drive limits)")
+    return _save(fig, path)
+
+
+def mrac_consistent_drive(log: dict, path: Path) -> Path:
+    """Consistent mode: currents against the drive's limit, and where the estimator was frozen."""
+    t = log["t"]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for i, lab in enumerate(["left", "right"]):
+        axes[0].plot(t, log["current"][:, i], lw=1.0, label=f"i {lab}")
+    axes[0].plot(t, log["current_limit"][:, 0], "k--", lw=0.8, label="I²t limit")
+    axes[0].plot(t, -log["current_limit"][:, 0], "k--", lw=0.8)
+    axes[0].set_ylabel("current [A]")
+    axes[0].legend(fontsize=8)
+    axes[1].plot(t, log["body_velocity"][:, 0], label="v")
+    axes[1].plot(t, log["model_velocity"][:, 0], "--", label="v_m (model)")
+    axes[1].plot(t, log["body_velocity"][:, 2], label="ω")
+    axes[1].plot(t, log["model_velocity"][:, 1], "--", label="ω_m (model)")
+    sat = log["saturated"] > 0.5
+    if sat.any():
+        axes[1].fill_between(t, 0, 1, where=sat, color="tab:red", alpha=0.2, transform=axes[1].get_xaxis_transform(),
+                             label="saturated (estimator frozen)")
+    axes[1].set_ylabel("[m/s], [rad/s]")
+    axes[1].set_xlabel("t [s]")
+    axes[1].legend(fontsize=8)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].set_title("Drive currents and model following")
+    return _save(fig, path)

@@ -74,5 +74,5 @@ def test_bad_configs_are_refused_with_the_key(tmp_path, capsys, toml, match):
 
 
 def test_unknown_mode_is_refused(tmp_path, capsys):
-    assert cli.main(["run", "mrac", "--mode", "consistent", "--out", str(tmp_path)]) == 2
+    assert cli.main(["run", "mrac", "--mode", "bogus", "--out", str(tmp_path)]) == 2
     assert "--mode must be one of" in capsys.readouterr().err

@@ -13,9 +13,18 @@ Modes:
                 averaged estimate is run beside it: after the start-up the x
                 axis is not excited (x_d'' = 0), so its m1_hat cannot follow
                 and the average stalls half-way.
+  consistent    issue 7: the same estimator and model reference adaptive
+                control on the reduced eta = [v, omega] dynamics (3.121) of the
+                real skid-steer base (free-body friction plant, electrical
+                drive with its current limits), inside the kinematic tracking
+                loop; estimates m and J = I + m x_ICR^2 (docs/mrac.md). A
+                straight-line run beside it measures what the estimates do
+                without excitation of omega.
+  consistent-payload  consistent mode with the payload of seed-payload.
 """
 from __future__ import annotations
 
+import time
 from pathlib import Path
 
 import numpy as np
@@ -25,7 +34,7 @@ from mobman.scenarios import Result
 
 NAME = "mrac"
 DEFAULTS = "mrac.toml"
-MODES = ["seed", "seed-exact", "seed-payload"]
+MODES = ["seed", "seed-exact", "seed-payload", "consistent", "consistent-payload"]
 DEMO_MODES = MODES
 
 
@@ -59,6 +68,9 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     mode = mode or "seed"
     if mode not in MODES:
         raise ValueError(f"mrac: --mode must be one of {MODES}, got {mode!r}")
+    if mode.startswith("consistent"):
+        return _run_consistent(config, out, mode)
+    start = time.perf_counter()
     payload = mode == "seed-payload"
     controller = dict(config["controller"])
     if mode == "seed-exact":
@@ -97,6 +109,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         "sim_time_s": float(sim["duration"]),
     }
     metrics.update(step_metrics(step_log["t"], step_log["pose"][:, 0], step["size"]))
+    metrics["wall_time_s"] = time.perf_counter() - start
     if payload:
         t_p = config["payload"]["time"]
         after = t >= t_p
@@ -121,4 +134,104 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
                 f"(1 % at {metrics['t_converge_1pct_m_s']:.2f} s), I_hat {metrics['I_hat_final']:.3f}/"
                 f"{metrics['I_true']:g}, step {metrics['step_settling_time_s']:.2f} s / "
                 f"{metrics['step_overshoot_pct']:.1f} %")
+    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
+
+
+# ---- modes consistent, consistent-payload (issue 7, docs/mrac.md) ----------------------------------------
+
+def _consistent_vehicle(config: dict):
+    from mobman.base import SkidSteer
+    plant = config["plant"]
+    return SkidSteer.rmp400().with_params(mass=plant["mass"], yaw_inertia=plant["yaw_inertia"])
+
+
+def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict | None) -> dict:
+    c = config["consistent"]
+    return _core.simulate_base_mrac(vehicle, vehicle, payload, c["kinematic"], c["controller"], c["estimator"],
+                                    reference, c["duration"], c["dt"], c["initial_pose"], c["initial_velocity"])
+
+
+def _reconvergence(t, est, truth, t_p) -> float:
+    after = t >= t_p
+    return convergence_time(t[after], est[after], truth[after]) - t_p
+
+
+def _run_consistent(config: dict, out: Path, mode: str) -> Result:
+    start = time.perf_counter()
+    c = config["consistent"]
+    payload = None
+    if mode == "consistent-payload":
+        p = config["payload"]
+        payload = {"time": p["time"], "mass": p["mass"], "yaw_inertia": p["yaw_inertia"]}
+    vehicle = _consistent_vehicle(config)
+    x_icr = vehicle.params["x_icr"]
+    log = _simulate_consistent(config, vehicle, c["reference"], payload)
+    t, est, truth = log["t"], log["estimates"], log["truth"]
+    m_hat, J_hat = est[:, 0], est[:, 1]
+    m_true, I_true, J_true = truth[:, 0], truth[:, 1], truth[:, 2]
+    err = log["pose"] - log["reference_pose"]
+    err[:, 2] = np.remainder(err[:, 2] + np.pi, 2 * np.pi) - np.pi
+    # Step response of v on the vehicle as it is at the end, with the final estimates.
+    final = vehicle.with_params(mass=float(m_true[-1]), yaw_inertia=float(I_true[-1]))
+    step = c["step"]
+    step_log = _core.base_mrac_step_response(final, final, c["controller"], c["estimator"], float(m_hat[-1]),
+                                             float(J_hat[-1]), step["size"], step["duration"], c["dt"])
+    line = _simulate_consistent(config, vehicle, c["line"], None)
+    m0, J0 = c["estimator"]["initial"]
+    metrics = {
+        "mode": mode,
+        "m_true": float(m_true[-1]), "m_hat_final": float(m_hat[-1]),
+        # I_true is the plant's yaw inertia about the CoM; the estimated parameter is J = I + m x_ICR^2.
+        "I_true": float(I_true[-1]), "J_true": float(J_true[-1]), "x_icr_m": float(x_icr),
+        "I_hat_final": float(J_hat[-1] - m_hat[-1] * x_icr ** 2), "J_hat_final": float(J_hat[-1]),
+        "m_error_pct": float(abs(m_hat[-1] - m_true[-1]) / m_true[-1] * 100),
+        "I_error_pct": float(abs(J_hat[-1] - J_true[-1]) / J_true[-1] * 100),
+        "t_converge_1pct_m_s": convergence_time(t, m_hat, m_true),
+        "t_converge_1pct_I_s": convergence_time(t, J_hat, J_true),
+        "rms_tracking_error": {k: float(np.sqrt(np.mean(err[:, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])},
+        "final_tracking_error": {k: float(err[-1, i]) for i, k in enumerate(["x", "y", "theta"])},
+        "rms_model_following_error": {k: float(np.sqrt(np.mean((log["body_velocity"][:, j] - log["model_velocity"][:, i]) ** 2)))
+                                      for i, (k, j) in enumerate([("v", 0), ("omega", 2)])},
+        "saturation_fraction": float(np.mean(log["saturated"])),
+        "adapting_fraction": float(np.mean(log["adapting"])),
+        "max_abs_current_A": float(np.abs(log["current"]).max()),
+        "step_saturation_fraction": float(np.mean(step_log["saturated"])),
+        "reference_model_pole_per_s": [float(-np.log(0.02) / c["controller"]["settling_time_v"]),
+                                       float(-np.log(0.02) / c["controller"]["settling_time_w"])],
+        "straight_line": {
+            "m_hat_final": float(line["estimates"][-1, 0]), "J_hat_final": float(line["estimates"][-1, 1]),
+            "m_error_pct": float(abs(line["estimates"][-1, 0] - m_true[0]) / m_true[0] * 100),
+            "J_error_pct": float(abs(line["estimates"][-1, 1] - J_true[0]) / J_true[0] * 100),
+            "J_hat_moved": float(abs(line["estimates"][-1, 1] - J0)),
+            "t_converge_1pct_m_s": convergence_time(line["t"], line["estimates"][:, 0], line["truth"][:, 0]),
+            "rms_omega_rad_s": float(np.sqrt(np.mean(line["body_velocity"][:, 2] ** 2))),
+        },
+        "sim_time_s": float(c["duration"]),
+    }
+    metrics.update(step_metrics(step_log["t"], step_log["body_velocity"][:, 0], step["size"]))
+    if payload:
+        t_p = payload["time"]
+        metrics["payload_time_s"] = t_p
+        metrics["t_reconverge_1pct_m_s"] = _reconvergence(t, m_hat, m_true, t_p)
+        metrics["t_reconverge_1pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p)
+        late = t >= t_p + 10.0
+        metrics["rms_tracking_error_after_payload_10s"] = {
+            k: float(np.sqrt(np.mean(err[late, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])}
+    metrics["wall_time_s"] = time.perf_counter() - start
+    e = c["estimator"]
+    bounds = {"m": (e["lower"][0], e["upper"][0]), "I": (e["lower"][1], e["upper"][1])}
+    figures = [
+        plots.mrac_trajectory(log, out / "mrac_trajectory.png"),
+        plots.mrac_states(log, out / "mrac_states.png"),
+        plots.mrac_errors(log, out / "mrac_errors.png"),
+        plots.mrac_consistent_parameters(log, line, bounds, out / "mrac_parameters.png"),
+        plots.mrac_velocity_step(step_log, metrics["reference_model_pole_per_s"][0], step["size"],
+                                 out / "mrac_step.png"),
+        plots.mrac_consistent_drive(log, out / "mrac_drive.png"),
+    ]
+    headline = (f"{mode}: m_hat {metrics['m_hat_final']:.2f}/{metrics['m_true']:g} kg "
+                f"(1 % at {metrics['t_converge_1pct_m_s']:.2f} s), J_hat {metrics['J_hat_final']:.3f}/"
+                f"{metrics['J_true']:g} (1 % at {metrics['t_converge_1pct_I_s']:.2f} s), step of v "
+                f"{metrics['step_settling_time_s']:.2f} s / {metrics['step_overshoot_pct']:.1f} %, "
+                f"saturated {metrics['saturation_fraction'] * 100:.1f} %")
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)

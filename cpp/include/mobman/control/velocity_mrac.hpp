@@ -1,0 +1,119 @@
+#pragma once
+// Indirect model reference adaptive control of the skid-steer base on its
+// reduced dynamics (3.121) in eta = [v, omega] (DESIGN.md errata 5: the
+// physically consistent form of the seed's chapter 4; docs/mrac.md).
+//
+// Plant, per channel first order (3.121)-(3.125), x_ICR constant:
+//   m v_dot - m x_ICR omega^2       = F_v - m rho_v(eta)
+//   J omega_dot + m x_ICR v omega   = M_w - m rho_w(eta),   J = I + m x_ICR^2
+// with [F_v, M_w] = Bbar tau the generalised force of the side torques and
+// Rbar = m [rho_v, rho_w] the ground resistance (3.124): Coulomb forces with
+// the normal loads (3.94), which are proportional to m, so rho = Rbar / m is
+// known from the friction coefficients and the geometry alone.
+// Unknown theta* = [m, J]; linear parametric model (filtered by 1/(s+lambda)):
+//   z   = 1/(s+lambda) [F_v, M_w]                      (F from the measured currents, 3.70)
+//   Phi = [ s/(s+lambda) v + 1/(s+lambda)(rho_v - x_ICR omega^2) ,  0                    ]  (m)
+//         [ 1/(s+lambda)(rho_w + x_ICR v omega)                  ,  s/(s+lambda) omega  ]  (J)
+//   z   = Phi^T theta*  (one column per channel)
+// estimated by a GradientEstimator (normalised gradient, projection onto the
+// priors, optional sigma-modification / dead zone).
+//
+// Reference model per channel: eta_m_dot = a (r - eta_m), a from the channel's
+// 2 % settling time (a = -ln(0.02) / t_s). Control law (certainty
+// equivalence, matching for the sampled plant): with the torque held over the
+// period dt the channel obeys eta[k+1] = eta[k] + dt (F - f(eta))/M, so
+//   F = M_hat g (r - eta) + m_hat (rho(eta) + coriolis/m),  g = (1 - exp(-a dt))/dt
+// gives eta[k+1] = r + exp(-a dt)(eta[k] - r): exactly the zero-order-hold
+// discretisation of a/(s+a) when the parameters are true and the resistance
+// is constant over the period. r = eta_c (+ eta_ff / a with the pre-filter:
+// exact following of eta_d). F -> side torques Bbar^-1 F -> current
+// references (3.70), limited by the drive's I^2 t limiter, then the drive's
+// current loop (base/electric_drive.hpp).
+//
+// Saturation: the parametric model uses the torque actually applied (from the
+// measured currents), so it stays valid while the drive limits the current;
+// in addition the estimator is frozen while a current reference is clamped
+// (option), because the current then changes fast and the sampled z lags.
+// Real-time safe after construction (fixed-size types, noexcept).
+#include <Eigen/Core>
+
+#include "mobman/base/base_measurement.hpp"
+#include "mobman/base/constrained_dynamics.hpp"
+#include "mobman/base/electric_drive.hpp"
+#include "mobman/control/gradient_estimator.hpp"
+
+namespace mobman {
+
+struct VelocityMracOptions {
+  double settling_time_v = 0;     // 2 % settling time of the v reference model [s]
+  double settling_time_w = 0;     // ... of the omega reference model [s]
+  double filter_pole = 0;         // lambda of the parametric model's filters [1/s]
+  double current_bandwidth = 0;   // w_c of the drive's current loop [rad/s]
+  bool prefilter = true;          // r = eta_c + eta_ff / a (else r = eta_c)
+  bool freeze_when_saturated = true;
+  GradientEstimatorOptions estimator;  // two parameters [m, J]
+  // Throws ModelError naming the field (prefix "controller." / "estimator.").
+  void validate(double dt) const;
+};
+
+class VelocityMrac {
+ public:
+  // model: the controller's knowledge of the vehicle (geometry, x_ICR,
+  // friction coefficients, drive); its mass and yaw inertia are not used.
+  VelocityMrac(const BaseParams& model, const VelocityMracOptions& options, double dt);
+
+  void reset() noexcept;  // filters at rest, estimates at their initial values, model at eta_m = 0
+  // Starts the reference model at eta_m (e.g. the plant's initial velocity).
+  void reset_model(const Eigen::Vector2d& eta_m) noexcept { eta_m_ = r_ = eta_m; }
+
+  // Side voltages [V] for the velocity command eta_c and its feed-forward
+  // acceleration eta_ff (the reference's eta_dot), given the measurement.
+  Eigen::Vector2d step(const BaseMeasurement& y, const Eigen::Vector2d& eta_c, const Eigen::Vector2d& eta_ff) noexcept;
+  // The adaptation and the control law alone: side torques [N m] (before the
+  // drive's limits), for a plant driven by torque (an ideal drive).
+  Eigen::Vector2d torque_command(const BaseMeasurement& y, const Eigen::Vector2d& eta_c,
+                                 const Eigen::Vector2d& eta_ff) noexcept;
+
+  // Estimates [m_hat, J_hat].
+  Eigen::Vector2d estimates() const noexcept { return est_.estimate().head<2>(); }
+  void set_estimates(const Eigen::Vector2d& theta) noexcept;
+  void set_frozen(bool frozen) noexcept { hold_ = frozen; }
+  const GradientEstimator& estimator() const noexcept { return est_; }
+
+  // Reference model poles a = [a_v, a_w] [1/s] (derived from the settling times).
+  const Eigen::Vector2d& poles() const noexcept { return a_; }
+  const Eigen::Vector2d& model_velocity() const noexcept { return eta_m_; }    // eta_m at this step's sample
+  const Eigen::Vector2d& reference_input() const noexcept { return r_; }       // r of this step
+  const Eigen::Vector2d& torque_demand() const noexcept { return tau_; }       // before limiting [N m]
+  const Eigen::Vector2d& current_reference() const noexcept { return i_ref_; } // after limiting [A]
+  Eigen::Vector2d current_limit() const noexcept { return limiter_.limit(); }
+  bool saturated() const noexcept { return saturated_; }
+  bool adapting() const noexcept { return !est_.frozen(); }
+  // The parametric model's signals of this step: z and the regressor columns
+  // (column 0: v channel, column 1: omega channel; rows [m, J]).
+  const Eigen::Vector2d& z() const noexcept { return z_; }
+  const Eigen::Matrix2d& regressor() const noexcept { return phi_; }
+
+  // Resistance and Coriolis terms per unit mass, [rho_v - x_ICR w^2, rho_w + x_ICR v w]
+  // (so that (3.121) reads diag(m, J) eta_dot + m * this = Bbar tau).
+  Eigen::Vector2d mass_terms(const Eigen::Vector2d& eta) const noexcept;
+
+ private:
+  BaseParams unit_;  // the model with m = 1: its Rbar is rho
+  VelocityMracOptions opt_;
+  double dt_;
+  Eigen::Vector2d a_, gain_, decay_;
+  double lf_decay_, lf_gain_;  // ZOH of 1/(s+lambda): x+ = lf_decay x + lf_gain u
+  Eigen::Matrix2d B_, B_inv_;
+  GradientEstimator est_;
+  CurrentLimiter limiter_;
+  CurrentController current_;
+  bool hold_ = false, saturated_ = false;
+  // filter states: of F (2), of eta (2), of the mass terms (2)
+  Eigen::Vector2d zf_ = Eigen::Vector2d::Zero(), ef_ = Eigen::Vector2d::Zero(), mf_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d eta_m_ = Eigen::Vector2d::Zero(), r_ = Eigen::Vector2d::Zero(), tau_ = Eigen::Vector2d::Zero(),
+                  i_ref_ = Eigen::Vector2d::Zero(), z_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d phi_ = Eigen::Matrix2d::Zero();
+};
+
+}  // namespace mobman

@@ -1,0 +1,119 @@
+#include "mobman/control/velocity_mrac.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace mobman {
+namespace {
+
+void require(bool ok, const std::string& field, const std::string& what, double v) {
+  if (!ok) throw ModelError(field + ": " + what + ", got " + std::to_string(v));
+}
+
+// Pole of the first-order model with 2 % settling time t_s: exp(-a t_s) = 0.02.
+double pole_from_settling(double t_s) { return -std::log(0.02) / t_s; }
+
+}  // namespace
+
+void VelocityMracOptions::validate(double dt) const {
+  require(dt > 0 && std::isfinite(dt), "simulation.dt", "must be > 0", dt);
+  require(settling_time_v > 0 && std::isfinite(settling_time_v), "controller.settling_time_v", "must be > 0 s",
+          settling_time_v);
+  require(settling_time_w > 0 && std::isfinite(settling_time_w), "controller.settling_time_w", "must be > 0 s",
+          settling_time_w);
+  // The sampled loop and the drive's current loop must be faster than the model.
+  for (const auto& [k, ts] : {std::pair<const char*, double>{"controller.settling_time_v", settling_time_v},
+                              {"controller.settling_time_w", settling_time_w}})
+    require(pole_from_settling(ts) * dt < 0.5, k, "must be > -ln(0.02) dt / 0.5 = " +
+            std::to_string(-std::log(0.02) * dt / 0.5) + " s", ts);
+  require(filter_pole > 0 && std::isfinite(filter_pole), "controller.filter_pole", "must be > 0 1/s", filter_pole);
+  require(current_bandwidth > 0 && current_bandwidth * dt < 1.0, "controller.current_bandwidth",
+          "must be in (0, 1/dt = " + std::to_string(1.0 / dt) + ") rad/s", current_bandwidth);
+  if (estimator.gamma.size() != 2)
+    throw ModelError("estimator.gamma: needs 2 entries [m, J], got " + std::to_string(estimator.gamma.size()));
+}
+
+VelocityMrac::VelocityMrac(const BaseParams& model, const VelocityMracOptions& options, double dt)
+    : unit_(model),
+      opt_(options),
+      dt_(dt),
+      est_((options.validate(dt), options.estimator)),
+      limiter_(model),
+      current_(model, options.current_bandwidth) {
+  unit_.validate();
+  unit_.mass = 1.0;
+  a_ << pole_from_settling(opt_.settling_time_v), pole_from_settling(opt_.settling_time_w);
+  decay_ = (-a_ * dt_).array().exp().matrix();
+  gain_ = (Eigen::Vector2d::Ones() - decay_) / dt_;
+  lf_decay_ = std::exp(-opt_.filter_pole * dt_);
+  lf_gain_ = (1.0 - lf_decay_) / opt_.filter_pole;
+  B_ = reduced_dynamics(unit_, Eigen::Vector2d::Zero(), unit_.x_icr).B;
+  B_inv_ = B_.inverse();  // det = 2c/r^2 != 0 (3.125)
+}
+
+void VelocityMrac::reset() noexcept {
+  est_.set_estimate(opt_.estimator.initial);
+  limiter_.reset();
+  current_.reset();
+  zf_.setZero();
+  ef_.setZero();
+  mf_.setZero();
+  eta_m_.setZero();
+  r_.setZero();
+  saturated_ = false;
+}
+
+void VelocityMrac::set_estimates(const Eigen::Vector2d& theta) noexcept {
+  ParameterVector p = est_.estimate();
+  p.head<2>() = theta;
+  est_.set_estimate(p);
+}
+
+Eigen::Vector2d VelocityMrac::mass_terms(const Eigen::Vector2d& eta) const noexcept {
+  const ReducedDynamics d = reduced_dynamics(unit_, eta, unit_.x_icr);  // m = 1: Rbar = rho, Cbar eta per unit mass
+  return d.R + d.C * eta;
+}
+
+Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eigen::Vector2d& eta_c,
+                                             const Eigen::Vector2d& eta_ff) noexcept {
+  const Eigen::Vector2d eta(y.body_velocity(0), y.body_velocity(2));
+  eta_m_ = r_ + decay_.cwiseProduct(eta_m_ - r_);  // the model advanced over the last period
+  const Eigen::Vector2d rho = mass_terms(eta);
+  // Parametric model from the torque actually applied (measured currents, 3.70).
+  const Eigen::Vector2d force = B_ * side_torques(unit_, y.current);
+  zf_ = lf_decay_ * zf_ + lf_gain_ * force;
+  ef_ = lf_decay_ * ef_ + lf_gain_ * eta;
+  mf_ = lf_decay_ * mf_ + lf_gain_ * rho;
+  z_ = zf_;
+  const Eigen::Vector2d s_eta = eta - opt_.filter_pole * ef_;  // s/(s+lambda) eta
+  phi_ << s_eta(0) + mf_(0), mf_(1), 0.0, s_eta(1);
+  est_.set_frozen(hold_ || (opt_.freeze_when_saturated && saturated_));
+  {
+    const MeasurementVector zv = z_;
+    const RegressorColumns Phi = phi_;
+    const ParameterVector theta = est_.estimate();
+    est_.set_estimate(theta + dt_ * est_.rate(theta, zv, Phi));
+  }
+  const Eigen::Vector2d th = estimates();
+  // Reference model and certainty-equivalence matching of the sampled plant.
+  r_ = eta_c;
+  if (opt_.prefilter) r_ += eta_ff.cwiseQuotient(a_);
+  const Eigen::Vector2d accel = gain_.cwiseProduct(r_ - eta);
+  const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * rho;
+  tau_ = B_inv_ * F;
+  return tau_;
+}
+
+Eigen::Vector2d VelocityMrac::step(const BaseMeasurement& y, const Eigen::Vector2d& eta_c,
+                                   const Eigen::Vector2d& eta_ff) noexcept {
+  torque_command(y, eta_c, eta_ff);
+  const Eigen::Vector2d limit = limiter_.limit();
+  const Eigen::Vector2d i_raw = tau_ / (2 * unit_.wheel_torque_per_amp());
+  i_ref_ = i_raw.cwiseMax(-limit).cwiseMin(limit);
+  saturated_ = !(i_ref_ == i_raw);
+  const Eigen::Vector2d u = current_.step(i_ref_, y.current, y.wheel_speed, dt_);
+  limiter_.update(y.current, dt_);
+  return u;
+}
+
+}  // namespace mobman
