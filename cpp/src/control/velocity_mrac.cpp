@@ -99,7 +99,10 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
   r_ = eta_c;
   if (opt_.prefilter) r_ += eta_ff.cwiseQuotient(a_);
   const Eigen::Vector2d accel = gain_.cwiseProduct(r_ - eta);
-  const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * rho;
+  // The resistance at the middle of the hold period (the velocity predicted
+  // by the model there): the held torque then matches its mean over the
+  // period to second order in dt.
+  const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * mass_terms(eta + 0.5 * dt_ * accel);
   tau_ = B_inv_ * F;
   return tau_;
 }

@@ -151,9 +151,9 @@ def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict |
                                     reference, c["duration"], c["dt"], c["initial_pose"], c["initial_velocity"])
 
 
-def _reconvergence(t, est, truth, t_p) -> float:
+def _reconvergence(t, est, truth, t_p, tol: float = 0.01) -> float:
     after = t >= t_p
-    return convergence_time(t[after], est[after], truth[after]) - t_p
+    return convergence_time(t[after], est[after], truth[after], tol) - t_p
 
 
 def _run_consistent(config: dict, out: Path, mode: str) -> Result:
@@ -177,7 +177,6 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     step_log = _core.base_mrac_step_response(final, final, c["controller"], c["estimator"], float(m_hat[-1]),
                                              float(J_hat[-1]), step["size"], step["duration"], c["dt"])
     line = _simulate_consistent(config, vehicle, c["line"], None)
-    m0, J0 = c["estimator"]["initial"]
     metrics = {
         "mode": mode,
         "m_true": float(m_true[-1]), "m_hat_final": float(m_hat[-1]),
@@ -188,6 +187,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         "I_error_pct": float(abs(J_hat[-1] - J_true[-1]) / J_true[-1] * 100),
         "t_converge_1pct_m_s": convergence_time(t, m_hat, m_true),
         "t_converge_1pct_I_s": convergence_time(t, J_hat, J_true),
+        "t_converge_10pct_I_s": convergence_time(t, J_hat, J_true, 0.10),
         "rms_tracking_error": {k: float(np.sqrt(np.mean(err[:, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])},
         "final_tracking_error": {k: float(err[-1, i]) for i, k in enumerate(["x", "y", "theta"])},
         "rms_model_following_error": {k: float(np.sqrt(np.mean((log["body_velocity"][:, j] - log["model_velocity"][:, i]) ** 2)))
@@ -202,7 +202,9 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
             "m_hat_final": float(line["estimates"][-1, 0]), "J_hat_final": float(line["estimates"][-1, 1]),
             "m_error_pct": float(abs(line["estimates"][-1, 0] - m_true[0]) / m_true[0] * 100),
             "J_error_pct": float(abs(line["estimates"][-1, 1] - J_true[0]) / J_true[0] * 100),
-            "J_hat_moved": float(abs(line["estimates"][-1, 1] - J0)),
+            # after the start-up transient omega = 0: nothing excites J any more
+            "J_hat_change_after_10s_pct": float(abs(line["estimates"][-1, 1] - line["estimates"][line["t"] >= 10.0][0, 1])
+                                                / J_true[0] * 100),
             "t_converge_1pct_m_s": convergence_time(line["t"], line["estimates"][:, 0], line["truth"][:, 0]),
             "rms_omega_rad_s": float(np.sqrt(np.mean(line["body_velocity"][:, 2] ** 2))),
         },
@@ -214,6 +216,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         metrics["payload_time_s"] = t_p
         metrics["t_reconverge_1pct_m_s"] = _reconvergence(t, m_hat, m_true, t_p)
         metrics["t_reconverge_1pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p)
+        metrics["t_reconverge_10pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p, 0.10)
         late = t >= t_p + 10.0
         metrics["rms_tracking_error_after_payload_10s"] = {
             k: float(np.sqrt(np.mean(err[late, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])}

@@ -22,10 +22,11 @@
 // 2 % settling time (a = -ln(0.02) / t_s). Control law (certainty
 // equivalence, matching for the sampled plant): with the torque held over the
 // period dt the channel obeys eta[k+1] = eta[k] + dt (F - f(eta))/M, so
-//   F = M_hat g (r - eta) + m_hat (rho(eta) + coriolis/m),  g = (1 - exp(-a dt))/dt
-// gives eta[k+1] = r + exp(-a dt)(eta[k] - r): exactly the zero-order-hold
-// discretisation of a/(s+a) when the parameters are true and the resistance
-// is constant over the period. r = eta_c (+ eta_ff / a with the pre-filter:
+//   F = M_hat g (r - eta) + m_hat kappa(eta + g (r - eta) dt/2),  g = (1 - exp(-a dt))/dt,
+//   kappa = rho + coriolis/m (the resistance at the middle of the period)
+// gives eta[k+1] = r + exp(-a dt)(eta[k] - r) + O(dt^3): the zero-order-hold
+// discretisation of a/(s+a) when the parameters are true (exactly when the
+// resistance is constant over the period). r = eta_c (+ eta_ff / a with the pre-filter:
 // exact following of eta_d). F -> side torques Bbar^-1 F -> current
 // references (3.70), limited by the drive's I^2 t limiter, then the drive's
 // current loop (base/electric_drive.hpp).
