@@ -62,7 +62,7 @@ void bind_base_mrac(py::module_& m) {
       "simulate_base_mrac",
       [](const BaseParams& plant, const BaseParams& model, py::object payload, const py::dict& kinematic,
          const py::dict& controller, const py::dict& estimator, const py::dict& reference, double duration,
-         double dt, py::handle initial_pose, py::handle initial_velocity) {
+         double dt, py::handle initial_pose, py::handle initial_velocity, const std::string& plant_kind) {
         const KinematicTrackingGains kg = kinematic_from(kinematic);
         kg.validate();
         const VelocityMracOptions o = options_from(controller, estimator);
@@ -71,6 +71,9 @@ void bind_base_mrac(py::module_& m) {
         s.loop = loop_from(duration, dt);
         s.initial_pose = vecN<3>(initial_pose, "initial_pose");
         s.initial_body_velocity = vecN<3>(initial_velocity, "initial_velocity");
+        if (plant_kind == "constrained") s.plant = sim::BasePlantKind::Constrained;
+        else if (plant_kind != "free_body")
+          throw py::value_error("plant: unknown '" + plant_kind + "'; allowed: free_body, constrained");
         if (!payload.is_none()) {
           const py::dict p = payload.cast<py::dict>();
           const std::string w = "payload";
@@ -87,8 +90,10 @@ void bind_base_mrac(py::module_& m) {
       py::arg("plant"), py::arg("model"), py::arg("payload"), py::arg("kinematic"), py::arg("controller"),
       py::arg("estimator"), py::arg("reference"), py::arg("duration"), py::arg("dt") = 1e-3,
       py::arg("initial_pose") = Eigen::Vector3d::Zero(), py::arg("initial_velocity") = Eigen::Vector3d::Zero(),
-      "Adaptive velocity control on (3.121) inside the kinematic tracking loop, free-body friction plant "
-      "(payload: None or dict time, mass, yaw_inertia). Dict of logged arrays (sim/base_mrac_tracking.hpp).");
+      py::arg("plant_kind") = "free_body",
+      "Adaptive velocity control on (3.121) inside the kinematic tracking loop, on the free-body friction plant "
+      "(plant_kind 'free_body'; payload: None or dict time, mass, yaw_inertia) or on the constrained model "
+      "(3.121) with the drive ('constrained', no payload). Dict of logged arrays (sim/base_mrac_tracking.hpp).");
   m.def(
       "base_mrac_step_response",
       [](const BaseParams& plant, const BaseParams& model, const py::dict& controller, const py::dict& estimator,

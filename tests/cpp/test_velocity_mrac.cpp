@@ -186,6 +186,25 @@ TEST(VelocityMrac, ConvergesOnTheFreeBodyPlantAndStaysInItsSet) {
   EXPECT_NEAR(est[2 * (n - 1) + 1], 4.25, 0.425);
 }
 
+TEST(VelocityMrac, OnTheConstrainedModelBothEstimatesConverge) {
+  // On the model the design assumes (3.121), with the drive, m converges and J
+  // creeps towards the truth: the sine excites J only weakly (phi_J ~ omega_dot
+  // ~ 0.01 rad/s^2), so a larger gain is needed (docs/mrac.md).
+  const BaseParams p = vehicle();
+  const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);
+  sim::BaseMracSettings s = settings(60.0);
+  s.initial_pose << 0.0, -0.2, 0.0;
+  s.plant = sim::BasePlantKind::Constrained;
+  VelocityMracOptions o = options(175.0, 5.469);
+  o.estimator.gamma(1) = 2e4;
+  const sim::Log log = sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, o, ref, s);
+  const auto& est = log.channel("estimates").data;
+  const size_t n = est.size() / 2;
+  EXPECT_NEAR(est[2 * (n - 1)], 150.0, 0.15);
+  EXPECT_NEAR(est[2 * (n - 1) + 1], 4.25, 0.15);
+  EXPECT_GT(est[2 * (n - 1) + 1], est[2 * (n / 2) + 1]);  // still approaching from below
+}
+
 TEST(VelocityMrac, LoopDoesNotAllocate) {
   const BaseParams p = vehicle();
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);

@@ -1,5 +1,6 @@
 """mobman run mrac: the seed's adaptive controller (chapters 4-5), acceptance."""
 import json
+import os
 import tomllib
 from importlib import resources
 
@@ -76,3 +77,79 @@ def test_bad_configs_are_refused_with_the_key(tmp_path, capsys, toml, match):
 def test_unknown_mode_is_refused(tmp_path, capsys):
     assert cli.main(["run", "mrac", "--mode", "bogus", "--out", str(tmp_path)]) == 2
     assert "--mode must be one of" in capsys.readouterr().err
+
+
+# ---- modes consistent, consistent-payload (issue 7, docs/mrac.md) ----------------------------------------
+
+@pytest.fixture(scope="module")
+def consistent_runs(tmp_path_factory):
+    out = tmp_path_factory.mktemp("mrac-consistent")
+    return {mode: scenarios.run("mrac", out=out, mode=mode) for mode in ["consistent", "consistent-payload"]}
+
+
+def test_consistent_mode_converges(consistent_runs):
+    m = consistent_runs["consistent"].metrics
+    assert m["m_true"] == 150.0 and m["I_true"] == 4.25 and m["J_true"] == 4.25  # x_ICR = 0: J = I
+    # m is excited by the rolling resistance and the accelerations: to 1 % within 10 s.
+    assert m["t_converge_1pct_m_s"] < 10.0 and m["m_error_pct"] < 0.1
+    # J only weakly (the yaw channel is dominated by the friction moment): within 10 %.
+    assert m["I_error_pct"] < 10.0 and m["t_converge_10pct_I_s"] < 15.0
+    # The tracking converges: final pose error below 1 mm / 1 mrad.
+    assert max(abs(e) for e in m["final_tracking_error"].values()) < 1e-3
+    # Step of v with the estimates: the first-order model's 0.4 s, no overshoot.
+    assert m["step_settling_time_s"] == pytest.approx(0.4, abs=0.03) and m["step_overshoot_pct"] < 1.0
+    # Straight line: m still identified (rolling resistance), J frozen where the start-up left it.
+    line = m["straight_line"]
+    assert line["m_error_pct"] < 0.1 and line["J_hat_change_after_10s_pct"] < 0.1
+    # Saturation study: the current limit is reached during the start-up, m recovers.
+    study = m["saturation_study"]["freeze"]
+    assert study["saturation_fraction_first_1s"] > 0.1 and abs(study["m_hat_final"] - 150.0) < 1.5
+
+
+def test_consistent_payload_reconverges(consistent_runs):
+    m = consistent_runs["consistent-payload"].metrics
+    assert m["m_true"] == 190.0 and m["I_true"] == pytest.approx(5.383)
+    assert m["t_reconverge_1pct_m_s"] < 10.0 and m["m_error_pct"] < 0.1
+    assert m["I_error_pct"] < 20.0
+    assert max(m["rms_tracking_error_after_payload_10s"].values()) < 0.01
+
+
+def test_consistent_metrics_and_figures(consistent_runs):
+    r = consistent_runs["consistent"]
+    for key in ["m_true", "m_hat_final", "I_true", "I_hat_final", "J_true", "J_hat_final", "m_error_pct",
+                "I_error_pct", "t_converge_1pct_m_s", "t_converge_1pct_I_s", "rms_tracking_error",
+                "step_settling_time_s", "step_overshoot_pct", "wall_time_s", "saturation_fraction"]:
+        assert key in r.metrics
+    assert set(r.metrics["rms_tracking_error"]) == {"x", "y", "theta"}
+    for f in r.figures:
+        assert os.path.getsize(f) > 10_000
+
+
+def test_consistent_true_parameters_give_the_reference_model():
+    cfg = tomllib.loads((resources.files("mobman") / "data" / "mrac.toml").read_text())
+    c = cfg["consistent"]
+    from mobman.base import SkidSteer
+    v = SkidSteer.rmp400().with_params(mass=150.0, yaw_inertia=4.25)
+    log = _core.base_mrac_step_response(v, v, c["controller"], c["estimator"], 150.0, 4.25, 0.5, 2.0, 1e-3)
+    # On the free-body plant through the drive: a/(s+a) up to the current loop's lag
+    # 1/w_c = 3.3 ms, which shifts the response by at most a / w_c * step = 0.016 m/s.
+    a = -np.log(0.02) / c["controller"]["settling_time_v"]
+    lag = a / c["controller"]["current_bandwidth"] * 0.5
+    err = np.abs(log["body_velocity"][:, 0] - 0.5 * (1 - np.exp(-a * log["t"])))
+    assert err.max() < lag
+    assert err[log["t"] > 0.5].max() < 1e-3 * 0.5
+
+
+@pytest.mark.parametrize("toml, match", [
+    ("[consistent.controller]\nsettling_time_v = -1.0\n", "controller.settling_time_v"),
+    ("[consistent.controller]\nbandwidth = 1.0\n", "unknown key 'consistent.controller.bandwidth'"),
+    ("[consistent.estimator]\ninitial = [300.0, 5.0]\n", "initial: must lie inside"),
+    ("[consistent.estimator]\ngamma = [1.0, -1.0]\n", "gamma[1]"),
+    ("[consistent.kinematic]\nk_x = 0.0\n", "k_x"),
+    ("[consistent]\nduraton = 1.0\n", "unknown key 'consistent.duraton'"),
+])
+def test_consistent_bad_configs_are_refused_with_the_key(tmp_path, capsys, toml, match):
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(toml)
+    assert cli.main(["run", "mrac", "--mode", "consistent", "--config", str(cfg), "--out", str(tmp_path)]) == 2
+    assert match in capsys.readouterr().err

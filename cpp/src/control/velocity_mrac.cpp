@@ -45,8 +45,13 @@ VelocityMrac::VelocityMrac(const BaseParams& model, const VelocityMracOptions& o
   a_ << pole_from_settling(opt_.settling_time_v), pole_from_settling(opt_.settling_time_w);
   decay_ = (-a_ * dt_).array().exp().matrix();
   gain_ = (Eigen::Vector2d::Ones() - decay_) / dt_;
-  lf_decay_ = std::exp(-opt_.filter_pole * dt_);
-  lf_gain_ = (1.0 - lf_decay_) / opt_.filter_pole;
+  // First-order-hold discretisation of 1/(s+lambda) (the filtered signals are
+  // sampled continuous signals, linear between samples):
+  // x[k] = E x[k-1] + b_prev u[k-1] + b_now u[k], E = exp(-lambda dt).
+  const double l = opt_.filter_pole;
+  lf_decay_ = std::exp(-l * dt_);
+  lf_now_ = 1.0 / l - (1.0 - lf_decay_) / (l * l * dt_);
+  lf_prev_ = (1.0 - lf_decay_) / l - lf_now_;
   B_ = reduced_dynamics(unit_, Eigen::Vector2d::Zero(), unit_.x_icr).B;
   B_inv_ = B_.inverse();  // det = 2c/r^2 != 0 (3.125)
 }
@@ -61,6 +66,7 @@ void VelocityMrac::reset() noexcept {
   eta_m_.setZero();
   r_.setZero();
   saturated_ = false;
+  first_ = true;
 }
 
 void VelocityMrac::set_estimates(const Eigen::Vector2d& theta) noexcept {
@@ -81,9 +87,18 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
   const Eigen::Vector2d rho = mass_terms(eta);
   // Parametric model from the torque actually applied (measured currents, 3.70).
   const Eigen::Vector2d force = B_ * side_torques(unit_, y.current);
-  zf_ = lf_decay_ * zf_ + lf_gain_ * force;
-  ef_ = lf_decay_ * ef_ + lf_gain_ * eta;
-  mf_ = lf_decay_ * mf_ + lf_gain_ * rho;
+  if (first_) {  // the signals before the first sample: constant
+    force_prev_ = force;
+    eta_prev_ = eta;
+    rho_prev_ = rho;
+    first_ = false;
+  }
+  zf_ = lf_decay_ * zf_ + lf_prev_ * force_prev_ + lf_now_ * force;
+  ef_ = lf_decay_ * ef_ + lf_prev_ * eta_prev_ + lf_now_ * eta;
+  mf_ = lf_decay_ * mf_ + lf_prev_ * rho_prev_ + lf_now_ * rho;
+  force_prev_ = force;
+  eta_prev_ = eta;
+  rho_prev_ = rho;
   z_ = zf_;
   const Eigen::Vector2d s_eta = eta - opt_.filter_pole * ef_;  // s/(s+lambda) eta
   phi_ << s_eta(0) + mf_(0), mf_(1), 0.0, s_eta(1);

@@ -8,9 +8,14 @@
 namespace mobman::sim {
 namespace {
 
+// The vehicle's inertial parameters at t (the free-body plant carries the payload).
+const BaseParams& params_at(const FreeBodyPlant& p, double t) noexcept { return p.params_at(t); }
+const BaseParams& params_at(const ConstrainedPlant& p, double) noexcept { return p.params(); }
+
+template <class Plant>
 class Recorder {
  public:
-  Recorder(Log& log, const BaseMracController& ctl, const FreeBodyPlant& plant, double x_icr)
+  Recorder(Log& log, const BaseMracController& ctl, const Plant& plant, double x_icr)
       : log_(log), ctl_(ctl), plant_(plant), x_icr_(x_icr) {
     t_ = log.add("t", 1);
     pose_ = log.add("pose", 3);
@@ -44,7 +49,7 @@ class Recorder {
     log_.put(rin_, k, m.reference_input());
     log_.put(model_, k, m.model_velocity());
     log_.put(est_, k, m.estimates());
-    const BaseParams& p = plant_.params_at(t);
+    const BaseParams& p = params_at(plant_, t);
     log_.put(truth_, k, Eigen::Vector3d(p.mass, p.yaw_inertia, p.yaw_inertia + p.mass * x_icr_ * x_icr_));
     log_.put(err_, k, ctl_.guide_error());
     log_.put(cur_, k, y.current);
@@ -59,7 +64,7 @@ class Recorder {
  private:
   Log& log_;
   const BaseMracController& ctl_;
-  const FreeBodyPlant& plant_;
+  const Plant& plant_;
   double x_icr_;
   int t_, pose_, vel_, rpose_, reta_, etac_, rin_, model_, est_, truth_, err_, cur_, iref_, lim_, tau_, volt_, sat_,
       adapt_;
@@ -100,16 +105,25 @@ Log run_base_mrac(const BaseParams& plant, const BaseParams& model, const Kinema
   if (t_last > reference.end_time() + 1e-12)
     throw ModelError("simulation.duration: the reference ends at t = " + std::to_string(reference.end_time()) +
                      " s, the simulation runs to " + std::to_string(t_last) + " s");
+  BaseMracController ctl(model, kinematic, options, s.loop.dt);
+  ctl.mrac().reset_model(Eigen::Vector2d(s.initial_body_velocity(0), s.initial_body_velocity(2)));
+  Log log(s.loop.steps);
+  if (s.plant == BasePlantKind::Constrained) {
+    if (s.payload) throw ModelError("payload: only the free-body plant carries a payload");
+    const ConstrainedPlant p(plant);
+    Recorder<ConstrainedPlant> rec(log, ctl, p, model.x_icr);
+    ConstrainedPlant::State x = ConstrainedPlant::state(
+        s.initial_pose, Eigen::Vector2d(s.initial_body_velocity(0), s.initial_body_velocity(2)));
+    require_ok(run_loop(p, ctl, reference, x, s.loop, rec));
+    return log;
+  }
   BaseParams loaded = plant;
   if (s.payload) {
     loaded.mass = s.load.mass;
     loaded.yaw_inertia = s.load.yaw_inertia;
   }
   const FreeBodyPlant p = s.payload ? FreeBodyPlant(plant, loaded, s.load.time) : FreeBodyPlant(plant);
-  BaseMracController ctl(model, kinematic, options, s.loop.dt);
-  ctl.mrac().reset_model(Eigen::Vector2d(s.initial_body_velocity(0), s.initial_body_velocity(2)));
-  Log log(s.loop.steps);
-  Recorder rec(log, ctl, p, model.x_icr);
+  Recorder<FreeBodyPlant> rec(log, ctl, p, model.x_icr);
   FreeBodyPlant::State x = FreeBodyPlant::state(s.initial_pose, s.initial_body_velocity);
   require_ok(run_loop(p, ctl, reference, x, s.loop, rec));
   return log;

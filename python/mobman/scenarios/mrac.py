@@ -145,10 +145,32 @@ def _consistent_vehicle(config: dict):
     return SkidSteer.rmp400().with_params(mass=plant["mass"], yaw_inertia=plant["yaw_inertia"])
 
 
-def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict | None) -> dict:
+def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict | None, **changes) -> dict:
     c = config["consistent"]
-    return _core.simulate_base_mrac(vehicle, vehicle, payload, c["kinematic"], c["controller"], c["estimator"],
-                                    reference, c["duration"], c["dt"], c["initial_pose"], c["initial_velocity"])
+    controller = dict(c["controller"], **{k: v for k, v in changes.items() if k in c["controller"]})
+    return _core.simulate_base_mrac(vehicle, vehicle, payload, c["kinematic"], controller, c["estimator"], reference,
+                                    changes.get("duration", c["duration"]), c["dt"],
+                                    changes.get("initial_pose", c["initial_pose"]), c["initial_velocity"])
+
+
+def _saturation_study(config: dict, vehicle) -> dict:
+    """A large start-up offset that drives the currents into the limit, with and without the freeze."""
+    c, study = config["consistent"], config["consistent"]["saturation_study"]
+    out = {}
+    for freeze in (True, False):
+        log = _simulate_consistent(config, vehicle, c["reference"], None, freeze_when_saturated=freeze,
+                                   initial_pose=study["initial_pose"], duration=study["duration"])
+        est, t = log["estimates"], log["t"]
+        first = t < 1.0
+        out["freeze" if freeze else "no_freeze"] = {
+            "saturation_fraction": float(np.mean(log["saturated"])),
+            "saturation_fraction_first_1s": float(np.mean(log["saturated"][first])),
+            "m_hat_range": [float(est[:, 0].min()), float(est[:, 0].max())],
+            "J_hat_range": [float(est[:, 1].min()), float(est[:, 1].max())],
+            "m_hat_final": float(est[-1, 0]), "J_hat_final": float(est[-1, 1]),
+            "t_converge_1pct_m_s": convergence_time(t, est[:, 0], log["truth"][:, 0]),
+        }
+    return out
 
 
 def _reconvergence(t, est, truth, t_p, tol: float = 0.01) -> float:
@@ -208,6 +230,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
             "t_converge_1pct_m_s": convergence_time(line["t"], line["estimates"][:, 0], line["truth"][:, 0]),
             "rms_omega_rad_s": float(np.sqrt(np.mean(line["body_velocity"][:, 2] ** 2))),
         },
+        "saturation_study": _saturation_study(config, vehicle),
         "sim_time_s": float(c["duration"]),
     }
     metrics.update(step_metrics(step_log["t"], step_log["body_velocity"][:, 0], step["size"]))

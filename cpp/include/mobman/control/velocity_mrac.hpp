@@ -104,12 +104,14 @@ class VelocityMrac {
   VelocityMracOptions opt_;
   double dt_;
   Eigen::Vector2d a_, gain_, decay_;
-  double lf_decay_, lf_gain_;  // ZOH of 1/(s+lambda): x+ = lf_decay x + lf_gain u
+  double lf_decay_, lf_prev_, lf_now_;  // FOH of 1/(s+lambda)
   Eigen::Matrix2d B_, B_inv_;
   GradientEstimator est_;
   CurrentLimiter limiter_;
   CurrentController current_;
-  bool hold_ = false, saturated_ = false;
+  bool hold_ = false, saturated_ = false, first_ = true;
+  Eigen::Vector2d force_prev_ = Eigen::Vector2d::Zero(), eta_prev_ = Eigen::Vector2d::Zero(),
+                  rho_prev_ = Eigen::Vector2d::Zero();
   // filter states: of F (2), of eta (2), of the mass terms (2)
   Eigen::Vector2d zf_ = Eigen::Vector2d::Zero(), ef_ = Eigen::Vector2d::Zero(), mf_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d eta_m_ = Eigen::Vector2d::Zero(), r_ = Eigen::Vector2d::Zero(), tau_ = Eigen::Vector2d::Zero(),

@@ -10,6 +10,7 @@
 #include "mobman/base/free_body_plant.hpp"
 #include "mobman/control/kinematic_tracking.hpp"
 #include "mobman/control/velocity_mrac.hpp"
+#include "mobman/sim/base_tracking.hpp"  // BasePlantKind
 #include "mobman/sim/log.hpp"
 #include "mobman/sim/loop.hpp"
 
@@ -50,6 +51,7 @@ struct BaseMracSettings {
   LoopSettings loop;
   Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();           // world [X, Y, theta]
   Eigen::Vector3d initial_body_velocity = Eigen::Vector3d::Zero();  // body [v_x, v_y, omega]
+  BasePlantKind plant = BasePlantKind::FreeBody;  // or the constrained model (3.121) (no payload)
   bool payload = false;
   Payload load;
 };
