@@ -93,7 +93,8 @@ class FreeBodyPlant {
   }
 
   // Stored energy: kinetic energy of the body (3.102) plus the magnetic
-  // energy of the armatures (1/2)(2 L_a) i^2 per side [J].
+  // energy of the armatures (1/2)(2 L_a) i^2 per side [J] (of the vehicle
+  // without payload).
   double energy(const State& x) const noexcept {
     return 0.5 * p_.mass * (x(3) * x(3) + x(4) * x(4)) + 0.5 * p_.yaw_inertia * x(5) * x(5) +
            p_.armature_inductance * x.tail<2>().squaredNorm();

@@ -4,17 +4,17 @@
 // physically consistent form of the seed's chapter 4; docs/mrac.md).
 //
 // Plant, per channel first order (3.121)-(3.125), x_ICR constant:
-//   m v_dot - m x_ICR omega^2       = F_v - m rho_v(eta)
-//   J omega_dot + m x_ICR v omega   = M_w - m rho_w(eta),   J = I + m x_ICR^2
+//   m v_dot + m x_ICR omega^2       = F_v - m rho_v(eta)
+//   J omega_dot - m x_ICR v omega   = M_w - m rho_w(eta),   J = I + m x_ICR^2
 // with [F_v, M_w] = Bbar tau the generalised force of the side torques and
 // Rbar = m [rho_v, rho_w] the ground resistance (3.124): Coulomb forces with
 // the normal loads (3.94), which are proportional to m, so rho = Rbar / m is
 // known from the friction coefficients and the geometry alone.
 // Unknown theta* = [m, J]; linear parametric model (filtered by 1/(s+lambda)):
 //   z   = 1/(s+lambda) [F_v, M_w]                      (F from the measured currents, 3.70)
-//   Phi = [ s/(s+lambda) v + 1/(s+lambda)(rho_v - x_ICR omega^2) ,  0                    ]  (m)
-//         [ 1/(s+lambda)(rho_w + x_ICR v omega)                  ,  s/(s+lambda) omega  ]  (J)
-//   z   = Phi^T theta*  (one column per channel)
+//   Phi = [ s/(s+lambda) v + 1/(s+lambda)(rho_v + x_ICR omega^2) ,  1/(s+lambda)(rho_w - x_ICR v omega) ]  row m
+//         [ 0                                                     ,  s/(s+lambda) omega                  ]  row J
+//   z   = Phi^T theta*  (one column per channel v, omega)
 // estimated by a GradientEstimator (normalised gradient, projection onto the
 // priors, optional sigma-modification / dead zone).
 //
@@ -95,7 +95,7 @@ class VelocityMrac {
   const Eigen::Vector2d& z() const noexcept { return z_; }
   const Eigen::Matrix2d& regressor() const noexcept { return phi_; }
 
-  // Resistance and Coriolis terms per unit mass, [rho_v - x_ICR w^2, rho_w + x_ICR v w]
+  // Resistance and Coriolis terms per unit mass, [rho_v + x_ICR w^2, rho_w - x_ICR v w]
   // (so that (3.121) reads diag(m, J) eta_dot + m * this = Bbar tau).
   Eigen::Vector2d mass_terms(const Eigen::Vector2d& eta) const noexcept;
 
