@@ -70,7 +70,6 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         raise ValueError(f"mrac: --mode must be one of {MODES}, got {mode!r}")
     if mode.startswith("consistent"):
         return _run_consistent(config, out, mode)
-    start = time.perf_counter()
     payload = mode == "seed-payload"
     controller = dict(config["controller"])
     if mode == "seed-exact":
@@ -109,7 +108,6 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         "sim_time_s": float(sim["duration"]),
     }
     metrics.update(step_metrics(step_log["t"], step_log["pose"][:, 0], step["size"]))
-    metrics["wall_time_s"] = time.perf_counter() - start
     if payload:
         t_p = config["payload"]["time"]
         after = t >= t_p
@@ -198,6 +196,8 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     step = c["step"]
     step_log = _core.base_mrac_step_response(final, final, c["controller"], c["estimator"], float(m_hat[-1]),
                                              float(J_hat[-1]), step["size"], step["duration"], c["dt"])
+    # The excitation and saturation studies run with mode consistent only (the
+    # payload does not change them); their straight line is also plotted.
     line = _simulate_consistent(config, vehicle, c["line"], None)
     metrics = {
         "mode": mode,
@@ -220,7 +220,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         "step_saturation_fraction": float(np.mean(step_log["saturated"])),
         "reference_model_pole_per_s": [float(-np.log(0.02) / c["controller"]["settling_time_v"]),
                                        float(-np.log(0.02) / c["controller"]["settling_time_w"])],
-        "straight_line": {
+        "straight_line": None if payload else {
             "m_hat_final": float(line["estimates"][-1, 0]), "J_hat_final": float(line["estimates"][-1, 1]),
             "m_error_pct": float(abs(line["estimates"][-1, 0] - m_true[0]) / m_true[0] * 100),
             "J_error_pct": float(abs(line["estimates"][-1, 1] - J_true[0]) / J_true[0] * 100),
@@ -230,7 +230,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
             "t_converge_1pct_m_s": convergence_time(line["t"], line["estimates"][:, 0], line["truth"][:, 0]),
             "rms_omega_rad_s": float(np.sqrt(np.mean(line["body_velocity"][:, 2] ** 2))),
         },
-        "saturation_study": _saturation_study(config, vehicle),
+        "saturation_study": None if payload else _saturation_study(config, vehicle),
         "sim_time_s": float(c["duration"]),
     }
     metrics.update(step_metrics(step_log["t"], step_log["body_velocity"][:, 0], step["size"]))
