@@ -1,5 +1,7 @@
 #include "mobman/control/velocity_mrac.hpp"
 
+#include <Eigen/LU>
+
 #include <cmath>
 #include <string>
 
