@@ -19,6 +19,7 @@ void bind_base(py::module_& m);
 void bind_ik(PyArm& arm);
 void bind_control(py::module_& m);
 void bind_mrac(py::module_& m);
+void bind_arm_tracking(py::module_& m);
 void bind_dynamics(PyArm& arm);
 
 // Applies f(q, out) to every q of a batch (q: (..., dof)), writing an output

@@ -15,5 +15,6 @@ PYBIND11_MODULE(_core, m) {
   mobman::py_bind::bind_ik(arm);
   mobman::py_bind::bind_control(m);
   mobman::py_bind::bind_mrac(m);
+  mobman::py_bind::bind_arm_tracking(m);
   mobman::py_bind::bind_dynamics(arm);
 }

@@ -266,3 +266,97 @@ def mrac_step(log: dict, model, size: float, path: Path) -> Path:
     ax.legend()
     ax.set_title("Step response of x")
     return _save(fig, path)
+
+
+# ---- Arm computed-torque tracking (seed Figs 3.7-3.14) -------------------------
+
+
+def arm_ee_path(log: dict, path: Path, title: str = "") -> Path:
+    """Fig 3.7: desired and actual flange path in 3D (base frame), with the error along the path."""
+    d, p, t = log["ee_desired"], log["ee_position"], log["t"]
+    fig = plt.figure(figsize=(11, 4.8))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    ax.plot(d[:, 0], d[:, 1], d[:, 2], "k--", lw=1.5, label="desired")
+    ax.plot(p[:, 0], p[:, 1], p[:, 2], color="tab:blue", lw=1.0, label="actual")
+    ax.scatter(*p[0], color="tab:red", s=15, label="start (actual)")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    span = max(np.ptp(d, axis=0).max(), 1e-3) / 2
+    mid = (d.max(axis=0) + d.min(axis=0)) / 2
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
+        setter(c - span, c + span)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title("Flange path (base frame)")
+    ax2 = fig.add_subplot(1, 2, 2)
+    err = np.linalg.norm(p - d, axis=1)
+    ax2.semilogy(t, np.maximum(err, 1e-12), color="tab:blue")
+    ax2.set_xlabel("t [s]")
+    ax2.set_ylabel("|p - p_d| [m]")
+    ax2.grid(alpha=0.3, which="both")
+    ax2.set_title("Flange position error (log)")
+    if title:
+        fig.suptitle(title)
+    return _save(fig, path)
+
+
+def arm_joint_angles(log: dict, limits, path: Path, title: str = "") -> Path:
+    """Figs 3.8-3.14: the seven joint angles, desired and actual, against time."""
+    t = log["t"]
+    fig, axes = plt.subplots(4, 2, figsize=(11, 9), sharex=True)
+    axes = axes.ravel()
+    for i in range(7):
+        ax = axes[i]
+        ax.plot(t, log["q_d"][:, i], "k--", lw=1.5, label="desired")
+        ax.plot(t, log["q"][:, i], color="tab:blue", lw=1.0, label="actual")
+        ax.set_ylabel(f"q{i + 1} [rad]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="best", fontsize=8)
+    axes[5].set_xlabel("t [s]")
+    axes[6].set_xlabel("t [s]")
+    axes[7].axis("off")
+    fig.suptitle(("Joint angles" + (f" — {title}" if title else "")))
+    return _save(fig, path)
+
+
+def arm_joint_errors(log: dict, path: Path, title: str = "") -> Path:
+    """Joint tracking errors e = q_d - q (linear, and |e| on a log scale)."""
+    t, e = log["t"], log["q_d"] - log["q"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for i in range(7):
+        axes[0].plot(t, e[:, i], lw=1.0, label=f"e{i + 1}")
+        axes[1].semilogy(t, np.maximum(np.abs(e[:, i]), 1e-14), lw=0.8, label=f"e{i + 1}")
+    for ax in axes:
+        ax.set_xlabel("t [s]")
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_ylabel("q_d - q [rad]")
+    axes[0].legend(ncol=4, fontsize=8)
+    axes[0].set_title("Joint errors")
+    axes[1].set_title("|joint errors| (log)")
+    if title:
+        fig.suptitle(title)
+    return _save(fig, path)
+
+
+def arm_torques(log: dict, peak, path: Path, title: str = "") -> Path:
+    """Applied joint torques against their peak limits (Table 2.2), one panel per joint."""
+    t = log["t"]
+    fig, axes = plt.subplots(4, 2, figsize=(11, 9), sharex=True)
+    axes = axes.ravel()
+    for i in range(7):
+        ax = axes[i]
+        ax.plot(t, log["tau"][:, i], color="tab:blue", lw=1.0, label="applied τ")
+        ax.axhline(peak[i], color="tab:red", ls=":", lw=1.0, label="± peak")
+        ax.axhline(-peak[i], color="tab:red", ls=":", lw=1.0)
+        lim = max(np.abs(log["tau"][:, i]).max(), 1e-6)
+        ax.set_ylim(-min(1.3 * peak[i], 1.5 * lim + 0.05 * peak[i]), min(1.3 * peak[i], 1.5 * lim + 0.05 * peak[i]))
+        ax.set_ylabel(f"τ{i + 1} [N m]")
+        ax.text(0.99, 0.95, f"peak ±{peak[i]:g} N m, max |τ| {lim:.2f}", transform=ax.transAxes, ha="right",
+                va="top", fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="lower left", fontsize=8)
+    axes[5].set_xlabel("t [s]")
+    axes[6].set_xlabel("t [s]")
+    axes[7].axis("off")
+    fig.suptitle("Joint torques" + (f" — {title}" if title else ""))
+    return _save(fig, path)

@@ -14,7 +14,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-_MODULES = ["kinematics", "base_tracking", "mrac"]
+_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking"]
 
 
 @dataclass

@@ -1,0 +1,23 @@
+#pragma once
+// Perturbed copies of an ArmModel: the controller's model in a model-mismatch
+// experiment (sim/arm_tracking.hpp), or the plant with another friction
+// smoothing. Configuration time only (allocates, throws ModelError).
+#include "mobman/model/arm_model.hpp"
+
+namespace mobman {
+
+struct ModelScaling {
+  double mass = 1.0;      // every link mass x mass (the inertia tensors scale with it: same shape)
+  double inertia = 1.0;   // every inertia tensor about its CoM x inertia (on top of mass)
+  double friction = 1.0;  // viscous, Coulomb and static friction coefficients x friction
+};
+
+// The model with the scalings applied (all must be finite and > 0, friction
+// >= 0; the error names `where`.mass_scale / .inertia_scale / .friction_scale).
+ArmModel scaled_model(const ArmModel& model, const ModelScaling& s, const char* where = "model");
+
+// The model with every joint's smooth-friction velocity delta (tanh(qd/delta),
+// dynamics/friction.hpp) set to `delta` > 0 [rad/s].
+ArmModel with_friction_smoothing(const ArmModel& model, double delta, const char* where = "plant");
+
+}  // namespace mobman

@@ -1,0 +1,133 @@
+"""Computed-torque trajectory tracking of the LWA3 arm in simulation (seed
+§3.2.7-3.2.8, Figs 3.6-3.14), corrected as in docs/seed-errata.md: the
+controller (3.60)-(3.61) with C(q, qd) qd (erratum 6) drives the true arm
+(forward dynamics, joint friction, optional disturbance, peak-torque
+saturation) along a flange path turned into joint references by the
+closed-form IK at a constant arm angle.
+
+Modes:
+  computed-torque  the default configuration: exact model, no noise;
+  pd-gravity       PD + gravity compensation with the same per-joint natural
+                   frequency and damping (gains scaled by diag M(q_0)): no
+                   inertial feed-forward, visibly worse;
+  mismatch         computed torque on a model whose link masses are
+                   [modes.mismatch] mass_scale of the true ones (10 % off).
+Every run also checks the seed's literal path (3.59), which is out of reach
+(erratum 9), and reports why (metrics literal_3_59_*); it is never simulated.
+"""
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from mobman import _core, plots
+from mobman.arm import Arm
+from mobman.scenarios import Result
+
+NAME = "arm-tracking"
+DEFAULTS = "arm_tracking.toml"
+MODES = ["computed-torque", "pd-gravity", "mismatch"]
+DEMO_MODES = MODES
+
+# (3.59): x = 1 + sin t, y = t, z = 2 + cos t [m]
+_LITERAL_3_59 = {"centre": [1.0, 0.0, 2.0], "velocity": [0.0, 1.0, 0.0], "amplitude": [1.0, 0.0, 1.0],
+                 "phase": [0.0, 0.0, np.pi / 2], "angular_frequency": 1.0}
+
+
+def literal_3_59_report(arm: Arm, config: dict) -> dict:
+    """Feasibility of the seed's literal (3.59), in metres, from t = 0."""
+    lit = config["literal_3_59"]
+    traj = dict(config["trajectory"], **_LITERAL_3_59, orientation_rpy=lit["orientation_rpy"])
+    return _core.arm_trajectory_feasibility(arm, traj, float(lit["duration"]), float(config["dt"]))
+
+
+def _simulation(config: dict) -> dict:
+    return {k: config[k] for k in ("duration", "dt", "substeps", "integrator", "initial_error")}
+
+
+def _configure(config: dict, mode: str) -> tuple[dict, dict]:
+    controller = dict(config["controller"])
+    model = dict(config["model"])
+    if mode == "pd-gravity":
+        controller["kind"] = "pd_gravity"
+    elif mode == "mismatch":
+        model.update(config["modes"]["mismatch"])
+    return controller, model
+
+
+def metrics_of(log: dict, arm: Arm, settle_time: float) -> dict:
+    """Tracking metrics of a simulate_arm_tracking log."""
+    t = log["t"]
+    late = t >= settle_time
+    if not late.any():
+        raise ValueError(f"config: 'settle_time' ({settle_time} s) must be shorter than the duration")
+    e = log["q_d"] - log["q"]
+    ee = np.linalg.norm(log["ee_position"] - log["ee_desired"], axis=1)
+    peak = arm.torque_limits
+    return {
+        "sim_time_s": float(t[-1] + (t[1] - t[0] if len(t) > 1 else 0.0)),
+        "rms_joint_error_rad": np.sqrt(np.mean(e[late] ** 2, axis=0)).tolist(),
+        "max_joint_error_rad": np.abs(e[late]).max(axis=0).tolist(),
+        "max_ee_position_error_m": float(ee[late].max()),
+        "rms_ee_position_error_m": float(np.sqrt(np.mean(ee[late] ** 2))),
+        "initial_ee_position_error_m": float(ee[0]),
+        "final_ee_position_error_m": float(ee[-1]),
+        "max_torque_ratio": (np.abs(log["tau"]).max(axis=0) / peak).tolist(),
+        "max_demand_ratio": (np.abs(log["tau_demand"]).max(axis=0) / peak).tolist(),
+        "saturated_fraction": float(np.mean(np.any(np.abs(log["tau_demand"]) > peak, axis=1))),
+        "max_velocity_ratio": (np.abs(log["qd"]).max(axis=0) / arm.velocity_limits).tolist(),
+        "metrics_after_s": settle_time,
+    }
+
+
+def run(config: dict, out: Path, mode: str | None) -> Result:
+    mode = mode or "computed-torque"
+    if mode not in MODES:
+        raise ValueError(f"arm-tracking: --mode must be one of {MODES}, got {mode!r}")
+    arm = Arm.lwa3()
+    controller, model = _configure(config, mode)
+    literal = literal_3_59_report(arm, config)
+    start = time.perf_counter()
+    res = _core.simulate_arm_tracking(arm, config["trajectory"], controller, model, config["plant"],
+                                      config["noise"], _simulation(config))
+    sim_wall = time.perf_counter() - start
+    report = res["report"]
+    metrics = {
+        "mode": mode,
+        "controller": controller["kind"],
+        "mass_scale": model["mass_scale"],
+        "feasible": bool(report["feasible"]),
+        "violations": report["violations"],
+        "feasibility": {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in report.items()
+                        if k not in ("violations",)},
+        "literal_3_59_feasible": bool(literal["feasible"]),
+        "literal_3_59_reason": literal["summary"],
+        "literal_3_59_max_out_of_reach_m": literal["max_out_of_reach_m"],
+        "literal_3_59_violations": literal["violations"],
+        "status": res["status"],
+        "simulation_wall_time_s": sim_wall,
+    }
+    if res["log"] is None:
+        metrics["sim_time_s"] = 0.0
+        headline = f"{mode}: not simulated, {report['summary'].splitlines()[0]}"
+        return Result(f"{NAME}-{mode}", metrics, [], headline)
+    log = res["log"]
+    if res["status"] != "ok":
+        raise ValueError(f"arm-tracking: the simulation diverged (non-finite state) at t = {log['t'][-1]:.3f} s; "
+                         "reduce dt or raise substeps or plant.friction_smoothing_velocity")
+    metrics.update(metrics_of(log, arm, float(config["settle_time"])))
+    title = {"computed-torque": "computed torque, exact model", "pd-gravity": "PD + gravity compensation",
+             "mismatch": f"computed torque, model masses x {model['mass_scale']:g}"}[mode]
+    figures = [
+        plots.arm_ee_path(log, out / "arm_ee_path.png", title),
+        plots.arm_joint_angles(log, arm.joint_limits, out / "arm_joint_angles.png", title),
+        plots.arm_joint_errors(log, out / "arm_joint_errors.png", title),
+        plots.arm_torques(log, arm.torque_limits, out / "arm_torques.png", title),
+    ]
+    headline = (f"{mode}: max |e_ee| after {config['settle_time']:g} s {metrics['max_ee_position_error_m']:.2e} m, "
+                f"peak |tau|/limit {max(metrics['max_torque_ratio']):.2f}; literal (3.59) "
+                f"{'feasible' if literal['feasible'] else 'infeasible'} "
+                f"({literal['max_out_of_reach_m']:.2f} m out of reach)")
+    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)

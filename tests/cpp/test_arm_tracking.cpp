@@ -1,0 +1,241 @@
+// The arm's computed-torque tracking experiment (seed §3.2.7-3.2.8): the
+// analytic Jdot qd against differences of J, the controller against the
+// explicit (3.61) corrected, the joint reference against FK and the Jacobian,
+// the literal (3.59) reported infeasible, tracking with an exact model to
+// 1e-6 m, bounded with 10 % mass mismatch, PD + gravity worse, no allocation
+// in the loop, bad settings refused.
+#include <gtest/gtest.h>
+
+#include "alloc_counter.hpp"
+#include "mobman/dynamics/coriolis_matrix.hpp"
+#include "mobman/dynamics/gravity.hpp"
+#include "mobman/dynamics/mass_matrix.hpp"
+#include "mobman/kinematics/jacobian.hpp"
+#include "mobman/kinematics/jacobian_derivative.hpp"
+#include "mobman/model/model_scaling.hpp"
+#include "mobman/sim/arm_tracking.hpp"
+#include "test_support.hpp"
+
+namespace mobman {
+namespace {
+
+// The scaled (3.59) of data/arm_tracking.toml: p = c + (r sin wt, v t, r cos wt),
+// flange pointing down.
+sim::CartesianPath feasible_path() {
+  sim::CartesianPath p;
+  p.centre = {0.42, -0.1, 0.15};
+  const double r = 0.1, w = 0.25;
+  p.velocity = {0.0, 0.008, 0.0};
+  p.amplitude = {r, 0.0, r};
+  p.phase = {0.0, 0.0, M_PI / 2};
+  p.angular_frequency = w;
+  p.orientation = sim::rotation_from_rpy({0.0, M_PI, 0.0});
+  return p;
+}
+
+sim::JointReferenceOptions grid(double duration, double dt = 1e-3) {
+  sim::JointReferenceOptions o;
+  o.dt = dt;
+  o.steps = static_cast<int>(std::lround(duration / dt));
+  o.initial_guess << 0.0, 0.5, 0.0, 1.2, 0.0, 1.2, 0.0;
+  return o;
+}
+
+sim::ArmTrackingSettings settings(const sim::JointReferenceOptions& o, sim::ArmControllerKind kind) {
+  sim::ArmTrackingSettings s;
+  s.loop.dt = o.dt;
+  s.loop.steps = o.steps;
+  s.controller = kind;
+  s.gains = JointGains::from_frequency(Vector7d::Constant(10.0), Vector7d::Constant(1.0));
+  s.initial_error = Vector7d::Constant(0.01);
+  return s;
+}
+
+const ArmModel& plant_model() {  // the LWA3 with the scenario's friction smoothing (numerically stable at 1 kHz)
+  static const ArmModel m = with_friction_smoothing(test::lwa3(), 0.05);
+  return m;
+}
+
+const ArmModel& rigid_model() {  // the same without joint friction
+  static const ArmModel m = scaled_model(plant_model(), {1.0, 1.0, 0.0});
+  return m;
+}
+
+double max_ee_error(const sim::Log& log, double t_from) {
+  const auto& t = log.channel("t").data;
+  const auto& p = log.channel("ee_position").data;
+  const auto& d = log.channel("ee_desired").data;
+  double e = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t_from)
+      e = std::max(e, std::sqrt(std::pow(p[3 * k] - d[3 * k], 2) + std::pow(p[3 * k + 1] - d[3 * k + 1], 2) +
+                                std::pow(p[3 * k + 2] - d[3 * k + 2], 2)));
+  return e;
+}
+
+TEST(JacobianDerivative, MatchesCentralDifferenceOfJ) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = test::random_q(test::lwa3(), rng);
+    const Eigen::VectorXd qd = test::random_q(test::lwa3(), rng);
+    const double h = 1e-6;
+    Jacobian Jp, Jm;
+    jacobian(test::lwa3(), q + h * qd, Jp);
+    jacobian(test::lwa3(), q - h * qd, Jm);
+    const Eigen::Matrix<double, 6, 1> fd = (Jp - Jm) / (2 * h) * qd;
+    EXPECT_LT((jacobian_derivative_times_velocity(test::lwa3(), q, qd) - fd).norm(), 1e-6 * (1 + fd.norm()));
+  }
+}
+
+TEST(ComputedTorque, EqualsCorrected361) {
+  std::mt19937 rng(7);
+  const JointGains g = JointGains::from_frequency(Vector7d::Constant(8.0), Vector7d::Constant(0.7));
+  EXPECT_NEAR(g.kp(0), 64.0, 1e-12);
+  EXPECT_NEAR(g.kd(0), 2 * 0.7 * 8.0, 1e-12);
+  ComputedTorque ctl(test::lwa3(), g);
+  for (int trial = 0; trial < 10; ++trial) {
+    ArmMeasurement y{test::random_q(test::lwa3(), rng), test::random_q(test::lwa3(), rng)};
+    ArmReferenceSample r;
+    r.q = test::random_q(test::lwa3(), rng);
+    r.qd = test::random_q(test::lwa3(), rng);
+    r.qdd = test::random_q(test::lwa3(), rng);
+    MatrixJ M, C;
+    VectorJ gq, F;
+    mass_matrix(test::lwa3(), y.q, M);
+    coriolis_matrix(test::lwa3(), y.q, y.qd, C);
+    gravity(test::lwa3(), y.q, gq);
+    friction(test::lwa3(), y.qd, F, FrictionModel::kSmooth);
+    const Vector7d u = r.qdd + g.kd.cwiseProduct(r.qd - y.qd) + g.kp.cwiseProduct(r.q - y.q);
+    const Vector7d expected = M * u + C * y.qd + gq + F;  // C qd, not C u (errata 6)
+    EXPECT_LT((ctl.step(y, r, 0.0) - expected).norm(), 1e-9 * (1 + expected.norm()));
+  }
+}
+
+TEST(JointReference, ConsistentWithPathJacobianAndArmAngle) {
+  sim::FeasibilityReport rep;
+  const sim::JointReferenceOptions o = grid(12.0);
+  const sim::JointReference ref(test::lwa3(), feasible_path(), o, rep);
+  ASSERT_TRUE(rep.complete) << rep.summary();
+  EXPECT_TRUE(rep.feasible) << rep.summary();
+  const SrsIk ik(test::lwa3());
+  const sim::CartesianPath path = feasible_path();
+  for (int k = 1; k + 1 < ref.steps(); k += 997) {
+    const double t = k * o.dt;
+    const auto s = ref.sample(t);
+    const Pose T = forward_kinematics(test::lwa3(), s.q);
+    EXPECT_LT((T.p - path.position(t)).norm(), 1e-9);
+    EXPECT_LT((T.R - path.orientation).norm(), 1e-9);
+    EXPECT_NEAR(ik.arm_angle(s.q), rep.psi, 1e-9);
+    Jacobian J;
+    jacobian(test::lwa3(), s.q, J);
+    EXPECT_LT((J.topRows<3>() * s.qd - path.velocity_at(t)).norm(), 1e-9);
+    EXPECT_LT((J.bottomRows<3>() * s.qd).norm(), 1e-9);
+    // Time derivatives of the grid agree with the analytic rates to O(dt^2).
+    const Vector7d dq = (ref.q()[k + 1] - ref.q()[k - 1]) / (2 * o.dt);
+    const Vector7d ddq = (ref.qd()[k + 1] - ref.qd()[k - 1]) / (2 * o.dt);
+    EXPECT_LT((dq - s.qd).norm(), 1e-6);
+    EXPECT_LT((ddq - s.qdd).norm(), 1e-5);
+  }
+}
+
+TEST(JointReference, Literal359IsOutOfReach) {
+  const sim::FeasibilityReport rep = sim::check_feasibility(test::lwa3(), sim::CartesianPath::seed_3_59(), grid(10.0));
+  EXPECT_FALSE(rep.feasible);
+  EXPECT_FALSE(rep.complete);
+  ASSERT_FALSE(rep.violations.empty());
+  EXPECT_EQ(rep.violations[0].kind, "reach");
+  EXPECT_EQ(rep.violations[0].time, 0.0);
+  // (1, 0, 3) is 2.1 m from the shoulder at (0, 0, 0.3) minus what the arm reaches: well over 1 m out.
+  EXPECT_GT(rep.max_out_of_reach, 1.0);
+  EXPECT_NE(rep.summary().find("out of the arm's reach"), std::string::npos);
+  sim::FeasibilityReport r2;
+  const sim::JointReference ref(test::lwa3(), sim::CartesianPath::seed_3_59(), grid(1.0), r2);
+  EXPECT_THROW(sim::run_arm_tracking(plant_model(), plant_model(), ref,
+                                     settings(grid(1.0), sim::ArmControllerKind::ComputedTorque)),
+               ModelError);
+}
+
+struct Runs {
+  double rigid, friction_1khz, friction_10khz, no_hold_compensation, mismatch, pd;
+};
+
+double run_error(const ArmModel& plant, const ArmModel& belief, sim::ArmControllerKind kind, double dt = 1e-3,
+                 bool hold = true) {
+  const sim::JointReferenceOptions o = grid(6.0, dt);
+  sim::FeasibilityReport rep;
+  const sim::JointReference ref(plant, feasible_path(), o, rep);
+  auto s = settings(o, kind);
+  s.hold_compensation = hold;
+  return max_ee_error(sim::run_arm_tracking(plant, belief, ref, s).log, 2.0);
+}
+
+const Runs& runs() {
+  using K = sim::ArmControllerKind;
+  static const Runs r{run_error(rigid_model(), rigid_model(), K::ComputedTorque),
+                      run_error(plant_model(), plant_model(), K::ComputedTorque),
+                      run_error(plant_model(), plant_model(), K::ComputedTorque, 1e-4),
+                      run_error(rigid_model(), rigid_model(), K::ComputedTorque, 1e-3, false),
+                      run_error(plant_model(), scaled_model(plant_model(), {0.9, 1.0, 1.0}), K::ComputedTorque),
+                      run_error(plant_model(), plant_model(), K::PdGravity)};
+  return r;
+}
+
+// Exact model, no noise: below 1e-6 m after the transient. At 1 kHz that holds
+// for the rigid arm; the joints' Coulomb friction (slope b_s / delta over the
+// wrist's small inertia, ~1e3 1/s) cannot be cancelled exactly by a torque
+// held for 1 ms, so with friction it holds at 10 kHz and is ~1e-5 m at 1 kHz.
+TEST(ArmTracking, ExactModelTracksBelowOneMicrometre) {
+  EXPECT_LT(runs().rigid, 1e-6);
+  EXPECT_LT(runs().friction_10khz, 1e-6);
+  EXPECT_LT(runs().friction_1khz, 5e-5);
+}
+
+// The half-interval prediction removes the O(dt) lag of the held torque.
+TEST(ArmTracking, HoldCompensationRemovesTheZeroOrderHoldLag) {
+  EXPECT_GT(runs().no_hold_compensation, 20 * runs().rigid);
+}
+
+TEST(ArmTracking, MassMismatchBoundedAndWorse) {
+  EXPECT_GT(runs().mismatch, 10 * runs().friction_1khz);
+  EXPECT_LT(runs().mismatch, 0.05);
+}
+
+TEST(ArmTracking, PdGravityWorse) { EXPECT_GT(runs().pd, 10 * runs().friction_1khz); }
+
+TEST(ArmTracking, LoopDoesNotAllocate) {
+  const sim::JointReferenceOptions o = grid(0.5);
+  sim::FeasibilityReport rep;
+  const sim::JointReference ref(plant_model(), feasible_path(), o, rep);
+  sim::ArmNoise noise;
+  noise.position_std.setConstant(1e-5);
+  const sim::ArmPlant plant(plant_model(), {}, noise);
+  const auto s = settings(o, sim::ArmControllerKind::ComputedTorque);
+  ComputedTorque ct(plant_model(), s.gains);
+  PdGravity pd(plant_model(), s.gains, ref.sample(0).q);
+  sim::Log log(o.steps);
+  sim::ArmRecorder rec(log, plant);
+  sim::ArmPlant::State x = sim::ArmPlant::state(ref.sample(0).q, ref.sample(0).qd);
+  const std::size_t before = test::allocation_count();
+  const sim::LoopResult r1 = sim::run_loop(plant, ct, ref, x, s.loop, rec);
+  const sim::LoopResult r2 = sim::run_loop(plant, pd, ref, x, s.loop, rec);
+  EXPECT_EQ(test::allocation_count(), before);
+  EXPECT_EQ(r1.steps_done, o.steps);
+  EXPECT_EQ(r2.steps_done, o.steps);
+}
+
+TEST(ArmTracking, BadSettingsRefusedNamingTheField) {
+  try {
+    JointGains::from_frequency(Vector7d::Constant(-1.0), Vector7d::Constant(1.0));
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.natural_frequency"), std::string::npos);
+  }
+  EXPECT_THROW(scaled_model(test::lwa3(), {0.0, 1.0, 1.0}), ModelError);
+  EXPECT_THROW(with_friction_smoothing(test::lwa3(), -1.0), ModelError);
+  sim::CartesianPath bad = feasible_path();
+  bad.orientation(0, 0) = 2.0;
+  EXPECT_THROW(sim::check_feasibility(test::lwa3(), bad, grid(1.0)), ModelError);
+}
+
+}  // namespace
+}  // namespace mobman
