@@ -110,9 +110,10 @@ void bind_arm_tracking(py::module_& m) {
       "simulate_arm_tracking",
       [](const ArmModel& arm, const py::dict& trajectory, const py::dict& controller, const py::dict& model,
          const py::dict& plant, const py::dict& noise, const py::dict& simulation) {
-        refuse_unknown(controller, {"kind", "natural_frequency", "damping", "friction_compensation"}, "controller");
+        refuse_unknown(controller, {"kind", "natural_frequency", "damping", "friction_compensation", "hold_compensation"},
+                       "controller");
         refuse_unknown(model, {"mass_scale", "inertia_scale", "friction_scale"}, "model");
-        refuse_unknown(plant, {"friction_smoothing_velocity", "disturbance_bias", "disturbance_amplitude",
+        refuse_unknown(plant, {"friction_smoothing_velocity", "friction_scale", "disturbance_bias", "disturbance_amplitude",
                                "disturbance_frequency"}, "plant");
         refuse_unknown(noise, {"position_std", "velocity_std", "seed"}, "noise");
         refuse_unknown(simulation, {"duration", "dt", "substeps", "integrator", "initial_error"}, "simulation");
@@ -128,6 +129,7 @@ void bind_arm_tracking(py::module_& m) {
         s.gains = JointGains::from_frequency(vec7(controller, "natural_frequency", "controller"),
                                              vec7(controller, "damping", "controller"));
         s.friction_compensation = boolean(controller, "friction_compensation", "controller");
+        s.hold_compensation = boolean(controller, "hold_compensation", "controller");
         s.disturbance.bias = vec7(plant, "disturbance_bias", "plant");
         s.disturbance.amplitude = vec7(plant, "disturbance_amplitude", "plant");
         s.disturbance.frequency = number(plant, "disturbance_frequency", "plant");
@@ -137,7 +139,9 @@ void bind_arm_tracking(py::module_& m) {
         if (!(seed >= 0 && seed == std::floor(seed) && seed < 4294967296.0))
           throw py::value_error("noise.seed: must be an integer in [0, 2^32), got " + std::to_string(seed));
         s.noise.seed = static_cast<unsigned>(seed);
-        const ArmModel truth = with_friction_smoothing(arm, number(plant, "friction_smoothing_velocity", "plant"));
+        const ArmModel truth =
+            scaled_model(with_friction_smoothing(arm, number(plant, "friction_smoothing_velocity", "plant")),
+                         {1.0, 1.0, number(plant, "friction_scale", "plant")}, "plant");
         const ArmModel belief = scaled_model(truth, {number(model, "mass_scale", "model"),
                                                      number(model, "inertia_scale", "model"),
                                                      number(model, "friction_scale", "model")});

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -286,6 +287,8 @@ def arm_ee_path(log: dict, path: Path, title: str = "") -> Path:
     mid = (d.max(axis=0) + d.min(axis=0)) / 2
     for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
         setter(c - span, c + span)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title("Flange path (base frame)")
     ax2 = fig.add_subplot(1, 2, 2)
@@ -313,6 +316,7 @@ def arm_joint_angles(log: dict, limits, path: Path, title: str = "") -> Path:
         ax.grid(alpha=0.3)
     axes[0].legend(loc="best", fontsize=8)
     axes[5].set_xlabel("t [s]")
+    axes[5].tick_params(labelbottom=True)
     axes[6].set_xlabel("t [s]")
     axes[7].axis("off")
     fig.suptitle(("Joint angles" + (f" — {title}" if title else "")))
@@ -356,6 +360,7 @@ def arm_torques(log: dict, peak, path: Path, title: str = "") -> Path:
         ax.grid(alpha=0.3)
     axes[0].legend(loc="lower left", fontsize=8)
     axes[5].set_xlabel("t [s]")
+    axes[5].tick_params(labelbottom=True)
     axes[6].set_xlabel("t [s]")
     axes[7].axis("off")
     fig.suptitle("Joint torques" + (f" — {title}" if title else ""))
