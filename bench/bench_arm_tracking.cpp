@@ -97,3 +97,4 @@ BENCHMARK(BM_Arm60s_ComputedTorque_SemiImplicitEuler)->Unit(benchmark::kMillisec
 BENCHMARK(BM_Arm60s_PdGravity_RK4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ArmReference60s)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ComputedTorqueStep);
+BENCHMARK_MAIN();
