@@ -116,3 +116,32 @@ def test_bad_configs_are_refused_naming_the_key(tmp_path, toml, key):
     cfg.write_text(toml)
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):
         scenarios.run("arm-tracking", config=cfg, out=tmp_path)
+
+
+@pytest.mark.parametrize("extra, lo, hi", [
+    # semi-implicit Euler at 1 kHz: first order, still tracks to tens of micrometres
+    ("integrator = 'semi_implicit_euler'\n", 1e-7, 1e-3),
+    # 1e-4 rad of position noise: the error grows to the noise level times the lever arm
+    ("[noise]\nposition_std = [1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4]\n", 1e-5, 5e-3),
+    # a constant torque the controller does not know on the shoulder joints: e = M^-1 T_d / K_P
+    # (a few mm; the light wrist joints, M ~ 1e-3 kg m^2, would give tens of cm per N m)
+    ("[plant]\ndisturbance_bias = [2.1, 2.1, 0.0, 0.0, 0.0, 0.0, 0.0]\n", 1e-4, 5e-2),
+])
+def test_integrator_noise_and_disturbance_options(tmp_path, extra, lo, hi):
+    cfg = tmp_path / "opt.toml"
+    cfg.write_text("duration = 4.0\n" + extra)
+    m = scenarios.run("arm-tracking", config=cfg, out=tmp_path).metrics
+    assert m["status"] == "ok"
+    assert lo < m["max_ee_position_error_m"] < hi
+
+
+def test_torques_saturate_at_the_peak_limits(tmp_path):
+    # A 1 rad initial error on joint 7 demands far more than its 9.6 N m peak.
+    cfg = tmp_path / "sat.toml"
+    cfg.write_text("duration = 3.0\ninitial_error = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]\n"
+                   "[controller]\nnatural_frequency = [10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 200.0]\n")
+    r = scenarios.run("arm-tracking", config=cfg, out=tmp_path)
+    m = r.metrics
+    assert m["max_demand_ratio"][6] > 1.0
+    assert m["max_torque_ratio"][6] == pytest.approx(1.0)
+    assert m["saturated_fraction"] > 0.0
