@@ -365,3 +365,17 @@ def arm_torques(log: dict, peak, path: Path, title: str = "") -> Path:
     axes[7].axis("off")
     fig.suptitle("Joint torques" + (f" — {title}" if title else ""))
     return _save(fig, path)
+
+
+def arm_error_comparison(logs: dict, path: Path, title: str = "") -> Path:
+    """Flange position error of several runs (label -> log) on one log-scale axis."""
+    fig, ax = plt.subplots(figsize=(9, 4.2))
+    for label, log in logs.items():
+        err = np.linalg.norm(log["ee_position"] - log["ee_desired"], axis=1)
+        ax.semilogy(log["t"], np.maximum(err, 1e-12), lw=1.2, label=label)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("|p - p_d| [m]")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend()
+    ax.set_title(title or "Flange position error")
+    return _save(fig, path)

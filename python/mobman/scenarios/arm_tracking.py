@@ -126,6 +126,15 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         plots.arm_joint_errors(log, out / "arm_joint_errors.png", title),
         plots.arm_torques(log, arm.torque_limits, out / "arm_torques.png", title),
     ]
+    if mode != "computed-torque":  # beside the exact computed-torque run, for comparison
+        exact, _ = _configure(config, "computed-torque")
+        base = _core.simulate_arm_tracking(arm, config["trajectory"], exact, dict(config["model"]), config["plant"],
+                                           config["noise"], _simulation(config))["log"]
+        be = np.linalg.norm(base["ee_position"] - base["ee_desired"], axis=1)
+        metrics["max_ee_position_error_exact_computed_torque_m"] = float(be[base["t"] >= config["settle_time"]].max())
+        figures.append(plots.arm_error_comparison({"computed torque, exact model": base, title: log},
+                                                  out / "arm_error_comparison.png",
+                                                  f"Flange position error: {title} vs exact computed torque"))
     headline = (f"{mode}: max |e_ee| after {config['settle_time']:g} s {metrics['max_ee_position_error_m']:.2e} m, "
                 f"peak |tau|/limit {max(metrics['max_torque_ratio']):.2f}; literal (3.59) "
                 f"{'feasible' if literal['feasible'] else 'infeasible'} "
