@@ -72,6 +72,8 @@ def test_literal_3_59_is_reported_infeasible_with_the_reason(runs):
     assert m["literal_3_59_violations"][0]["kind"] == "reach"
     assert m["literal_3_59_violations"][0]["time_s"] == 0.0
     assert m["literal_3_59_max_out_of_reach_m"] > 1.0
+    assert m["literal_3_59_flange_speed_m_s"] == pytest.approx(np.sqrt(2.0), rel=1e-6)  # |(cos t, 1, -sin t)|
+    assert m["flange_speed_max_m_s"] < 0.05
 
 
 def test_the_literal_path_as_the_trajectory_is_not_simulated(tmp_path):

@@ -43,6 +43,15 @@ def literal_3_59_report(arm: Arm, config: dict) -> dict:
     return _core.arm_trajectory_feasibility(arm, traj, float(lit["duration"]), float(config["dt"]))
 
 
+def path_speed(trajectory: dict, duration: float, dt: float) -> float:
+    """Largest flange speed |p'(t)| of a path over [0, duration] [m/s] (analytic derivative, sampled every dt)."""
+    t = np.arange(0.0, duration + dt / 2, dt)[:, None]
+    w = float(trajectory["angular_frequency"])
+    v = np.asarray(trajectory["velocity"]) + w * np.asarray(trajectory["amplitude"]) * np.cos(
+        w * t + np.asarray(trajectory["phase"]))
+    return float(np.linalg.norm(v, axis=1).max())
+
+
 def _simulation(config: dict) -> dict:
     return {k: config[k] for k in ("duration", "dt", "substeps", "integrator", "initial_error")}
 
@@ -106,6 +115,9 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         "literal_3_59_reason": literal["summary"],
         "literal_3_59_max_out_of_reach_m": literal["max_out_of_reach_m"],
         "literal_3_59_violations": literal["violations"],
+        "literal_3_59_flange_speed_m_s": path_speed(dict(config["trajectory"], **_LITERAL_3_59),
+                                                    float(config["literal_3_59"]["duration"]), float(config["dt"])),
+        "flange_speed_max_m_s": path_speed(config["trajectory"], float(config["duration"]), float(config["dt"])),
         "status": res["status"],
         "simulation_wall_time_s": sim_wall,
     }
@@ -135,8 +147,10 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         figures.append(plots.arm_error_comparison({"computed torque, exact model": base, title: log},
                                                   out / "arm_error_comparison.png",
                                                   f"Flange position error: {title} vs exact computed torque"))
+    first = literal["violations"][0] if literal["violations"] else None
+    why = (f" ({first['kind']} at t = {first['time_s']:g} s, {first['value']:.2f} m)"
+           if first and first["kind"] == "reach" else "")
     headline = (f"{mode}: max |e_ee| after {config['settle_time']:g} s {metrics['max_ee_position_error_m']:.2e} m, "
                 f"peak |tau|/limit {max(metrics['max_torque_ratio']):.2f}; literal (3.59) "
-                f"{'feasible' if literal['feasible'] else 'infeasible'} "
-                f"({literal['max_out_of_reach_m']:.2f} m out of reach)")
+                f"{'feasible' if literal['feasible'] else 'infeasible'}{why}")
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
