@@ -14,7 +14,8 @@
 // evaluated at t_k lags the continuous one by h/2 on average: the held
 // feed-forward M u + C qd + g + F misses its own change over the interval
 // (gravity alone: dg/dq qd h/2), a tracking error O(h) (measured on the
-// default path at 1 kHz: 9.5e-5 m, 1.3e-5 m without friction). With h > 0
+// default 25 s path at 1 kHz, rigid arm: 1.9e-5 m; 7e-8 m with the
+// prediction below). With h > 0
 // the law is evaluated at the state and reference predicted for the middle
 // of the interval, t_k + h/2, from the measured q, qd, the commanded
 // acceleration u_0 (= qdd for an exact model) and the reference's qd_d,
