@@ -8,6 +8,8 @@
 // the diagonal of the mass matrix at a configuration q0 (the start of the
 // reference): K_P' = diag(M(q0)) w^2, K_D' = diag(M(q0)) 2 zeta w, so each
 // joint, alone and at q0, has the same natural frequency and damping.
+// Evaluated at the sample time t_k (no zero-order-hold compensation: the
+// textbook law; its error is dominated by the missing feed-forward anyway).
 // Follows the ArmController interface (control/arm_controller.hpp).
 #include "mobman/control/arm_controller.hpp"
 
