@@ -10,6 +10,7 @@
 #include "mobman/dynamics/coriolis_matrix.hpp"
 #include "mobman/dynamics/gravity.hpp"
 #include "mobman/dynamics/mass_matrix.hpp"
+#include "mobman/dynamics/rnea.hpp"
 #include "mobman/kinematics/jacobian.hpp"
 #include "mobman/kinematics/jacobian_derivative.hpp"
 #include "mobman/model/model_scaling.hpp"
@@ -109,6 +110,36 @@ TEST(ComputedTorque, EqualsCorrected361) {
     const Vector7d expected = M * u + C * y.qd + gq + F;  // C qd, not C u (errata 6)
     EXPECT_LT((ctl.step(y, r, 0.0) - expected).norm(), 1e-9 * (1 + expected.norm()));
   }
+}
+
+// The plant inverts the dynamics: with u = rnea(q, qd, qdd) + F(qd) - T_d(t)
+// it accelerates by qdd; demands beyond the peak torques are clamped.
+TEST(ArmPlant, InvertsTheDynamicsWithFrictionDisturbanceAndSaturation) {
+  std::mt19937 rng(11);
+  sim::ArmDisturbance d;
+  d.bias.setConstant(0.3);
+  d.amplitude.setConstant(0.2);
+  d.frequency = 0.5;
+  const sim::ArmPlant plant(plant_model(), d);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vector7d q = test::random_q(plant_model(), rng), qd = 0.3 * Vector7d(test::random_q(plant_model(), rng));
+    const Vector7d qdd = Vector7d(test::random_q(plant_model(), rng));
+    VectorJ tau, F;
+    rnea(plant_model(), q, qd, qdd, tau);
+    friction(plant_model(), qd, F, FrictionModel::kSmooth);
+    const double t = 0.37 * trial;
+    const Vector7d u = Vector7d(tau + F) - plant.disturbance(t);
+    ASSERT_TRUE((u.cwiseAbs().array() < plant.peak_torques().array()).all());
+    const sim::ArmPlant::State dx = plant.derivative(sim::ArmPlant::state(q, qd), u, t);
+    EXPECT_LT((dx.head<7>() - qd).norm(), 1e-15);
+    EXPECT_LT((dx.tail<7>() - qdd).norm(), 1e-8);
+  }
+  Vector7d big = 10 * plant.peak_torques();
+  big(2) = -big(2);
+  const Vector7d a = plant.applied(big);
+  EXPECT_EQ(a(0), plant.peak_torques()(0));
+  EXPECT_EQ(a(2), -plant.peak_torques()(2));
+  EXPECT_NEAR(plant.disturbance(0.5)(0), 0.3 + 0.2 * std::sin(M_PI * 0.5), 1e-15);
 }
 
 TEST(JointReference, ConsistentWithPathJacobianAndArmAngle) {
