@@ -16,7 +16,7 @@ from pathlib import Path
 
 from mobman.toml_file import read_toml
 
-_MODULES = ["kinematics", "base_tracking", "mrac"]
+_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking"]
 
 
 @dataclass
