@@ -43,6 +43,8 @@ std::vector<ArmModel> models() {
   std::vector<ArmModel> out{lwa3()};
   std::mt19937 rng(42);
   for (int n : {1, 2, 3, 5, 7, 7, 9, 12}) out.push_back(random_chain(rng, n));
+  // DH chains: the kernels' path for placements about x, 6, 7 and any joints.
+  for (int n : {3, 6, 7, 9}) out.push_back(test::random_dh_chain(rng, n));
   return out;
 }
 
@@ -55,7 +57,7 @@ struct KdlSolvers {
       : chain(to_kdl_chain(m)), id(chain, g), param(chain, g), fd(chain, g) {}
 };
 
-constexpr int kStates = 300;  // per model; x 9 models: ~2700 random states
+constexpr int kStates = 300;  // per model; x 13 models: ~3900 random states
 
 TEST(Dynamics, RneaMassCoriolisGravityMatchKdl) {
   std::mt19937 rng(1);

@@ -27,6 +27,7 @@ std::vector<ArmModel> models() {
   std::vector<ArmModel> out{lwa3()};
   std::mt19937 rng(43);
   for (int n : {1, 2, 4, 7, 12}) out.push_back(random_chain(rng, n));
+  for (int n : {3, 6, 9}) out.push_back(test::random_dh_chain(rng, n));  // placements about x
   return out;
 }
 

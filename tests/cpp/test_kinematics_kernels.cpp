@@ -34,15 +34,7 @@ double pose_diff(const Pose& a, const Pose& b) {
   return std::max((a.R - b.R).cwiseAbs().maxCoeff(), (a.p - b.p).cwiseAbs().maxCoeff());
 }
 
-// A DH chain of `dof` joints (random table, alpha in {0, +-90 deg, random}).
-ArmModel dh_chain(std::mt19937& rng, int dof) {
-  const ArmModel base = test::random_chain(rng, dof);
-  std::uniform_real_distribution<double> u(-0.4, 0.4);
-  const double alphas[4] = {0.0, M_PI_2, -M_PI_2, u(rng) * 4};
-  std::vector<DHRow> dh(static_cast<size_t>(dof));
-  for (int i = 0; i < dof; ++i) dh[static_cast<size_t>(i)] = {u(rng), u(rng), alphas[(i + dof) % 4], 0.0};
-  return ArmModel::from_dh("dh", dh, base.joints());
-}
+ArmModel dh_chain(std::mt19937& rng, int dof) { return test::random_dh_chain(rng, dof); }
 
 // Largest difference over fk, frames, Jacobians (both frames) and CoM.
 double kernel_error(const ArmModel& m, std::mt19937& rng, int samples) {

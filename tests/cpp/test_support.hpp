@@ -51,4 +51,16 @@ inline ArmModel random_chain(std::mt19937& rng, int dof) {
   return ArmModel("random", "base", "tip", joints, random_pose(rng));
 }
 
+// A DH chain of `dof` joints (random table, alpha in {0, +-90 deg, random},
+// no theta offsets): its placements are about x
+// (ArmModel::placements_rotate_about_x), the kernels' cheaper path.
+inline ArmModel random_dh_chain(std::mt19937& rng, int dof) {
+  const ArmModel base = random_chain(rng, dof);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  const double alphas[4] = {0.0, M_PI_2, -M_PI_2, u(rng) * 4};
+  std::vector<DHRow> dh(static_cast<size_t>(dof));
+  for (int i = 0; i < dof; ++i) dh[static_cast<size_t>(i)] = {u(rng), u(rng), alphas[(i + dof) % 4], 0.0};
+  return ArmModel::from_dh("dh", dh, base.joints());
+}
+
 }  // namespace mobman::test
