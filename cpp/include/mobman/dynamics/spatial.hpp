@@ -59,6 +59,8 @@ inline BodyInertia body_inertia(const Inertial& in) noexcept {
 }
 
 // Motion of the parent expressed in the child frame X (X: child in parent).
+// (Dense 3x3 products on X.R: measured faster than products structured for
+// placements about x, which the compiler does not vectorise.)
 inline Motion to_child(const Pose& X, const Motion& m) noexcept {
   return Motion{X.R.transpose() * m.w, X.R.transpose() * (m.v + m.w.cross(X.p))};
 }
@@ -120,42 +122,66 @@ inline Vector6d force_cross(const Vector6d& a, const Vector6d& f) noexcept {
   return out;
 }
 
-// 6x6 matrix of a BodyInertia: (f, n) = Y (v, w).
-inline Matrix6d inertia_matrix(const BodyInertia& B) noexcept {
-  Matrix6d Y;
-  const Matrix3d H = skew(B.h);
-  Y << B.m * Matrix3d::Identity(), -H, H, B.I;
-  return Y;
+// Y x for the 6x6 matrix Y = [[m 1, -[h]x], [[h]x, I]] of a BodyInertia (in
+// this layout), without forming it: (m v - h x w, h x v + I w) for x = (v, w)
+// (24 multiplications instead of 36).
+inline Vector6d operator*(const BodyInertia& B, const Vector6d& x) noexcept {
+  const Vector3d v = x.head<3>(), w = x.tail<3>();
+  Vector6d out;
+  out.head<3>() = B.m * v - B.h.cross(w);
+  out.tail<3>() = B.h.cross(v) + B.I * w;
+  return out;
 }
 
 // d/dt of a world-frame inertia Y = [[m, -[h]x], [[h]x, I]] moving with
-// velocity v = (v, w): v x* Y - Y v x (Pinocchio's Inertia::variation), in
-// closed form [[0, -[a]x], [[a]x, [w]x I - I [w]x - [v]x[h]x - [h]x[v]x]]
-// with a = m v + w x h.
-inline Matrix6d inertia_variation(const Matrix6d& Y, const Vector6d& v) noexcept {
-  const double m = Y(0, 0);
-  const Vector3d h(Y(5, 1), Y(3, 2), Y(4, 0));  // Y.block<3,3>(3,0) = [h]x
-  const Vector3d lin = v.head<3>(), w = v.tail<3>();
-  const Matrix3d A = skew(m * lin + w.cross(h));
-  const Matrix3d WI = skew(w) * Y.block<3, 3>(3, 3);
-  Matrix6d D;
-  D.block<3, 3>(0, 0).setZero();
-  D.block<3, 3>(0, 3) = -A;
-  D.block<3, 3>(3, 0) = A;
-  Matrix3d BR = WI + WI.transpose();  // [w]x I - I [w]x, I symmetric
-  BR.noalias() -= h * lin.transpose() + lin * h.transpose();  // [v]x[h]x + [h]x[v]x = h v^T + v h^T - 2 v.h
-  BR.diagonal().array() += 2.0 * lin.dot(h);
-  D.block<3, 3>(3, 3) = BR;
-  return D;
-}
+// velocity v = (v, w), v x* Y - Y v x (Pinocchio's Inertia::variation), plus
+// the matrix of m -> m x* (Y v) (Pinocchio's addForceCrossMatrix): the 6x6
+// matrix used by the Coriolis matrix and the RNEA derivatives. The variation
+// is, in closed form, [[0, -[a]x], [[a]x, [w]x I - I [w]x - [v]x[h]x - [h]x[v]x]]
+// with a = m v + w x h; with (f, n) = Y v the sum has the structure
+//   [[0, -[top]x], [[bot]x, K]],  top = a + f, bot = a - f,
+//   K = [w]x I - I [w]x - (h v^T + v h^T) + 2 (v.h) 1 - [n]x,
+// which is kept (15 numbers): products cost 21 multiplications instead of 36
+// and sums over subchains 15 additions instead of 36. Linear in (top, bot, K).
+struct InertiaVariation {
+  Vector3d top = Vector3d::Zero(), bot = Vector3d::Zero();
+  Matrix3d K = Matrix3d::Zero();
 
-// Adds the matrix of m -> m x* f (Pinocchio's addForceCrossMatrix).
-inline void add_force_cross_matrix(const Vector6d& f, Matrix6d& M) noexcept {
-  const Matrix3d L = skew(f.head<3>());
-  M.block<3, 3>(0, 3) -= L;
-  M.block<3, 3>(3, 0) -= L;
-  M.block<3, 3>(3, 3) -= skew(f.tail<3>());
-}
+  InertiaVariation() noexcept = default;
+  InertiaVariation(const BodyInertia& Y, const Vector6d& vel) noexcept : InertiaVariation(Y, vel, Y * vel) {}
+  // f = Y vel, when the caller has it.
+  InertiaVariation(const BodyInertia& Y, const Vector6d& vel, const Vector6d& f) noexcept {
+    const Vector3d v = vel.head<3>(), w = vel.tail<3>();
+    const Vector3d a = Y.m * v + w.cross(Y.h);
+    top = a + f.head<3>();
+    bot = a - f.head<3>();
+    Matrix3d WI;  // [w]x I
+    for (int k = 0; k < 3; ++k) WI.col(k) = w.cross(Y.I.col(k));
+    K = WI + WI.transpose();  // [w]x I - I [w]x, I symmetric
+    K.noalias() -= Y.h * v.transpose() + v * Y.h.transpose();
+    K.diagonal().array() += 2.0 * v.dot(Y.h);
+    K -= skew(f.tail<3>());
+  }
+  InertiaVariation& operator+=(const InertiaVariation& o) noexcept {
+    top += o.top;
+    bot += o.bot;
+    K += o.K;
+    return *this;
+  }
+  // D x and D^T x for x = (v, w).
+  Vector6d operator*(const Vector6d& x) const noexcept {
+    Vector6d out;
+    out.head<3>() = x.tail<3>().cross(top);
+    out.tail<3>() = bot.cross(x.head<3>()) + K * x.tail<3>();
+    return out;
+  }
+  Vector6d transpose_times(const Vector6d& x) const noexcept {
+    Vector6d out;
+    out.head<3>() = x.tail<3>().cross(bot);
+    out.tail<3>() = top.cross(x.head<3>()) + K.transpose() * x.tail<3>();
+    return out;
+  }
+};
 
 // The world-frame axis of a revolute joint whose (link) frame is F, as a
 // motion: (p x z, z).
