@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "link_frames.hpp"
 #include "mobman/dynamics/mass_matrix.hpp"
 #include "mobman/dynamics/spatial.hpp"
 
@@ -29,33 +30,44 @@ struct ArticulatedInertia {
 };
 
 // X^T Ia X: the inertia of the child's articulated body seen from the parent.
+// With A, B, C rotated into the parent's axes and P = [p]x:
+//   A' = A - B P + P B^T - P C P,  B' = B + P C,  C' = C,
+// products by P as cross products (P^T = -P: B P has rows b_r x p, and
+// P B^T = -(B P)^T).
 ArticulatedInertia to_parent(const Pose& X, const ArticulatedInertia& I) noexcept {
   ArticulatedInertia out;
   const Matrix3d A = X.R * I.A * X.R.transpose(), B = X.R * I.B * X.R.transpose(), C = X.R * I.C * X.R.transpose();
-  const Matrix3d P = skew(X.p);
-  const Matrix3d PC = P * C;
-  out.A = A - B * P + P * B.transpose() - PC * P;
+  const Vector3d& p = X.p;
+  Matrix3d PC, BP, PCP;
+  for (int k = 0; k < 3; ++k) PC.col(k) = p.cross(C.col(k));
+  for (int r = 0; r < 3; ++r) {
+    BP.row(r) = Vector3d(B.row(r).transpose()).cross(p).transpose();
+    PCP.row(r) = Vector3d(PC.row(r).transpose()).cross(p).transpose();
+  }
+  out.A = A - BP - BP.transpose() - PCP;
   out.B = B + PC;
   out.C = C;
   return out;
 }
 
-}  // namespace
-
-void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
-                          VectorJ& qdd, const Environment& env) noexcept {
-  assert(q.size() == model.dof() && qd.size() == model.dof() && tau.size() == model.dof());
-  const int n = model.dof();
-  std::array<Pose, kMaxDof> X;
-  std::array<Motion, kMaxDof> c;   // velocity-product acceleration v_i x S qd_i
-  std::array<ArticulatedInertia, kMaxDof> IA;
-  std::array<Force, kMaxDof> pA;   // articulated bias force
-  std::array<Force, kMaxDof> U;    // IA_i S_i
-  std::array<double, kMaxDof> D, u;
+// The ABA for the kernel K (link_frames.hpp: unrolled for a known joint
+// count), all sines and cosines first.
+template <class K>
+void aba(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& tau, VectorJ& qdd,
+         const Environment& env) noexcept {
+  constexpr int kCap = chain::kCapacity<K::N>;
+  const int n = chain::dof<K::N>(model);
+  const chain::Trig<K::N> t(model, q);
+  std::array<Pose, kCap> X;
+  std::array<Motion, kCap> c;   // velocity-product acceleration v_i x S qd_i
+  std::array<ArticulatedInertia, kCap> IA;
+  std::array<Force, kCap> pA;   // articulated bias force
+  std::array<Force, kCap> U;    // IA_i S_i
+  std::array<double, kCap> D, u;
   Motion v{env.base.angular_velocity, env.base.linear_velocity};
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
-    X[k] = rotate_z(model.joint(i).placement, std::cos(q(i)), std::sin(q(i)));
+    X[k] = rotate_z(model.joint(i).placement, t.c[i], t.s[i]);
     v = to_child(X[k], v);
     v.w.z() += qd(i);
     c[k] = Motion{cross_z(v.w) * qd(i), cross_z(v.v) * qd(i)};
@@ -71,9 +83,10 @@ void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const Vecto
     u[k] = tau(i) - pA[k].n.z();
     if (i > 0) {
       ArticulatedInertia Ib = Ia;
-      Ib.A.noalias() -= U[k].n * U[k].n.transpose() / D[k];
-      Ib.B.noalias() -= U[k].n * U[k].f.transpose() / D[k];
-      Ib.C.noalias() -= U[k].f * U[k].f.transpose() / D[k];
+      const Force UD{U[k].n / D[k], U[k].f / D[k]};
+      Ib.A.noalias() -= UD.n * U[k].n.transpose();
+      Ib.B.noalias() -= UD.n * U[k].f.transpose();
+      Ib.C.noalias() -= UD.f * U[k].f.transpose();
       Force pb = pA[k];
       pb += Ib * c[k];
       const double s = u[k] / D[k];
@@ -93,6 +106,14 @@ void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const Vecto
     qdd(i) = (u[k] - U[k].n.dot(a.w) - U[k].f.dot(a.v)) / D[k];
     a.w.z() += qdd(i);
   }
+}
+
+}  // namespace
+
+void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
+                          VectorJ& qdd, const Environment& env) noexcept {
+  assert(q.size() == model.dof() && qd.size() == model.dof() && tau.size() == model.dof());
+  chain::dispatch_dof(model, [&](auto K) { aba<decltype(K)>(model, q.data(), qd, tau, qdd, env); });
 }
 
 bool cholesky_factor(MatrixJ& A) noexcept {

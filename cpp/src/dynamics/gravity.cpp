@@ -2,37 +2,51 @@
 
 #include <array>
 #include <cassert>
-#include <cmath>
+
+#include "../kinematics/chain.hpp"
 
 namespace mobman {
 
-void gravity(const ArmModel& model, const VectorRef& q, VectorJ& g, const Eigen::Vector3d& gvec) noexcept {
-  assert(q.size() == model.dof());
-  const int n = model.dof();
-  std::array<Eigen::Vector3d, kMaxDof> origin, axis;  // joint i in the base frame
-  std::array<double, kMaxDof> mass;
-  std::array<Eigen::Vector3d, kMaxDof> moment;  // m_i c_i, base frame
-  Pose F = model.joint(0).placement;
+namespace {
+
+// For the kernel K (chain.hpp): frames as 4-vectors, all sines and cosines
+// first, unrolled for a known joint count.
+template <class K>
+void gravity_kernel(const ArmModel& model, const double* q, VectorJ& g, const Eigen::Vector3d& gvec) noexcept {
+  constexpr int kCap = chain::kCapacity<K::N>;
+  const int n = chain::dof<K::N>(model);
+  const chain::Trig<K::N> t(model, q);
+  // Link i's frame is F_{i-1} Rz(q_i): joint i's origin and axis are those of
+  // F_{i-1}, the link's centre of mass is F_{i-1} (Rz(q_i) c_i).
+  std::array<Eigen::Vector4d, kCap> origin, axis, moment;  // base frame; moment = m_i c_i
+  chain::Frame4 F = chain::Frame4::from(model.joint(0).placement);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
-    if (i > 0) F = F * model.joint(i).placement;
-    F = rotate_z(F, std::cos(q(i)), std::sin(q(i)));
-    origin[k] = F.p;
-    axis[k] = F.R.col(2);
     const Inertial& link = model.joint(i).link;
-    mass[k] = link.mass;
-    moment[k] = link.mass * (F * link.com);
+    const double c = t.c[i], s = t.s[i];
+    origin[k] = F.c[3];
+    axis[k] = F.c[2];
+    const Eigen::Vector3d rc(c * link.com(0) - s * link.com(1), s * link.com(0) + c * link.com(1), link.com(2));
+    moment[k] = link.mass * chain::times(F, rc);
+    if (i + 1 < n) F = chain::step<K>(F, c, s, model.joint(i + 1).placement);
   }
   g.resize(n);
   double m_sub = 0.0;
   Eigen::Vector3d h_sub = Eigen::Vector3d::Zero();
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<size_t>(i);
-    m_sub += mass[k];
-    h_sub += moment[k];
+    m_sub += model.joint(i).link.mass;
+    h_sub += moment[k].template head<3>();
     // (3.49): torque balancing the weight m_sub g acting at the subchain's CoM.
-    g(i) = -axis[k].dot((h_sub - m_sub * origin[k]).cross(gvec));
+    g(i) = -axis[k].template head<3>().dot((h_sub - m_sub * origin[k].template head<3>()).cross(gvec));
   }
+}
+
+}  // namespace
+
+void gravity(const ArmModel& model, const VectorRef& q, VectorJ& g, const Eigen::Vector3d& gvec) noexcept {
+  assert(q.size() == model.dof());
+  chain::dispatch(model, [&](auto K) { gravity_kernel<decltype(K)>(model, q.data(), g, gvec); });
 }
 
 }  // namespace mobman

@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cassert>
-#include <cmath>
 
+#include "link_frames.hpp"
 #include "mobman/dynamics/spatial.hpp"
 
 namespace mobman {
@@ -37,40 +37,53 @@ BodyRegressor body_regressor(const Motion& v, const Motion& a) noexcept {
   return R;
 }
 
-}  // namespace
-
-void regressor(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, RegressorMatrix& Y,
-               const Environment& env, FrictionModel friction) noexcept {
-  assert(q.size() == model.dof() && qd.size() == model.dof() && qdd.size() == model.dof());
-  const int n = model.dof();
-  std::array<Pose, kMaxDof> X;
+// The regressor for the kernel K (link_frames.hpp: unrolled for a known joint
+// count), all sines and cosines first.
+template <class K>
+void regressor_kernel(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& qdd,
+                      RegressorMatrix& Y, const Environment& env, FrictionModel friction) noexcept {
+  constexpr int kCap = chain::kCapacity<K::N>;
+  const int n = chain::dof<K::N>(model);
+  const chain::Trig<K::N> t(model, q);
+  std::array<Pose, kCap> X;
   Y.setZero(n, kParametersPerJoint * n);
   Motion v{env.base.angular_velocity, env.base.linear_velocity};
   Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
   for (int j = 0; j < n; ++j) {
     const auto k = static_cast<size_t>(j);
-    X[k] = rotate_z(model.joint(j).placement, std::cos(q(j)), std::sin(q(j)));
+    X[k] = rotate_z(model.joint(j).placement, t.c[j], t.s[j]);
     v = to_child(X[k], v);
     a = to_child(X[k], a);
     v.w.z() += qd(j);
     a.w += cross_z(v.w) * qd(j);
     a.w.z() += qdd(j);
     a.v += cross_z(v.v) * qd(j);
-    // Link j's force moves back to every joint i <= j; joint i sees its z moment.
+    // Link j's force moves back to every joint i <= j; joint i sees its z
+    // moment. Columns 4..9 (inertia) have no force part and keep none.
     BodyRegressor R = body_regressor(v, a);
     for (int i = j;; --i) {
       Y.block<1, kInertialParameters>(i, kInertialParameters * j) = R.row(2);
       if (i == 0) break;
-      const Pose& Xi = X[static_cast<size_t>(i)];
-      const Eigen::Matrix<double, 3, kInertialParameters> f = Xi.R * R.bottomRows<3>();
-      R.topRows<3>() = Xi.R * R.topRows<3>();
-      for (int c = 0; c < kInertialParameters; ++c) R.block<3, 1>(0, c) += Xi.p.cross(Vector3d(f.col(c)));
-      R.bottomRows<3>() = f;
+      const auto& Xi = X[static_cast<size_t>(i)];
+      for (int c = 0; c < 4; ++c) {
+        const Force f = to_parent(Xi, Force{R.block<3, 1>(0, c), R.block<3, 1>(3, c)});
+        R.block<3, 1>(0, c) = f.n;
+        R.block<3, 1>(3, c) = f.f;
+      }
+      for (int c = 4; c < kInertialParameters; ++c) R.block<3, 1>(0, c) = Xi.R * R.block<3, 1>(0, c);
     }
   }
   for (int k = 0; k < n; ++k)
     Y.block<1, kFrictionParameters>(k, kInertialParameters * n + kFrictionParameters * k) =
         friction_basis(model.joint(k).friction, qd(k), friction).transpose();
+}
+
+}  // namespace
+
+void regressor(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, RegressorMatrix& Y,
+               const Environment& env, FrictionModel friction) noexcept {
+  assert(q.size() == model.dof() && qd.size() == model.dof() && qdd.size() == model.dof());
+  chain::dispatch_dof(model, [&](auto K) { regressor_kernel<decltype(K)>(model, q.data(), qd, qdd, Y, env, friction); });
 }
 
 ParameterVector dynamic_parameters(const ArmModel& model) noexcept {

@@ -2,26 +2,32 @@
 
 #include <array>
 #include <cassert>
-#include <cmath>
 
+#include "link_frames.hpp"
 #include "mobman/dynamics/spatial.hpp"
 
 namespace mobman {
 
 using namespace spatial;
 
-void rnea(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
-          const Environment& env) noexcept {
-  assert(q.size() == model.dof() && qd.size() == model.dof() && qdd.size() == model.dof());
-  const int n = model.dof();
-  std::array<Pose, kMaxDof> X;   // link i in link i-1 (link -1: the base)
-  std::array<Force, kMaxDof> f;  // force transmitted by joint i, link-i frame
+namespace {
+
+// The RNEA for the kernel K (link_frames.hpp: unrolled for a known joint
+// count), all sines and cosines first.
+template <class K>
+void rnea_kernel(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
+                 const Environment& env) noexcept {
+  constexpr int kCap = chain::kCapacity<K::N>;
+  const int n = chain::dof<K::N>(model);
+  const chain::Trig<K::N> t(model, q);
+  std::array<Pose, kCap> X;  // link i in link i-1 (link -1: the base)
+  std::array<Force, kCap> f;                      // force transmitted by joint i, link-i frame
   // Gravity enters as an upward acceleration of the base (Featherstone 5.3).
   Motion v{env.base.angular_velocity, env.base.linear_velocity};
   Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
-    X[k] = rotate_z(model.joint(i).placement, std::cos(q(i)), std::sin(q(i)));
+    X[k] = rotate_z(model.joint(i).placement, t.c[i], t.s[i]);
     Motion vi = to_child(X[k], v);
     Motion ai = to_child(X[k], a);
     vi.w.z() += qd(i);
@@ -41,6 +47,14 @@ void rnea(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const 
     tau(i) = f[k].n.z();
     if (i > 0) f[k - 1] += to_parent(X[k], f[k]);
   }
+}
+
+}  // namespace
+
+void rnea(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
+          const Environment& env) noexcept {
+  assert(q.size() == model.dof() && qd.size() == model.dof() && qdd.size() == model.dof());
+  chain::dispatch_dof(model, [&](auto K) { rnea_kernel<decltype(K)>(model, q.data(), qd, qdd, tau, env); });
 }
 
 }  // namespace mobman
