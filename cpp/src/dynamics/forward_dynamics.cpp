@@ -162,9 +162,8 @@ void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const 
 
 void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                       VectorJ& qdd, const Environment& env) noexcept {
-  // Measured on the 7-DOF LWA3 (bench/RESULTS.md): portable build ABA ~950
-  // ns, CRBA + Cholesky ~920 ns (within the machine's noise); -march=native
-  // ABA ~740 ns, Cholesky ~830 ns. ABA: faster or equal, and O(n).
+  // Measured on the 7-DOF LWA3 (bench/RESULTS.md): portable build ABA ~740
+  // ns, CRBA + Cholesky ~930 ns. ABA: faster, and O(n).
   forward_dynamics_aba(model, q, qd, tau, qdd, env);
 }
 
