@@ -36,9 +36,14 @@ void crba(const ArmModel& model, const double* q, MatrixJ& M) noexcept {
     // subchain by a unit qdd_i; its z moment in link j's frame is M_ji.
     Force F{B.I.col(2), Vector3d(-B.h.y(), B.h.x(), 0.0)};
     M(i, i) = F.n.z();
-    for (int j = i - 1; j >= 0; --j) {
+    for (int j = i - 1; j >= 1; --j) {
       F = to_parent(X[static_cast<size_t>(j + 1)], F);
       M(j, i) = M(i, j) = F.n.z();
+    }
+    if (i > 0) {  // into link 0 only the z moment is needed: (R n + p x R f).z
+      const Pose& X1 = X[1];
+      const double fx = X1.R.row(0).dot(F.f), fy = X1.R.row(1).dot(F.f);
+      M(0, i) = M(i, 0) = X1.R.row(2).dot(F.n) + X1.p.x() * fy - X1.p.y() * fx;
     }
   }
 }
