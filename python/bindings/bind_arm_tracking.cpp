@@ -4,6 +4,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <optional>
 
 #include "binders.hpp"
@@ -41,17 +42,11 @@ sim::CartesianPath path_from_dict(const py::dict& d, sim::JointReferenceOptions&
 
 sim::LoopSettings loop_from(const py::dict& d) {
   const std::string w = "simulation";
-  const double duration = number(d, "duration", w), dt = number(d, "dt", w);
-  if (!(dt > 0 && std::isfinite(dt))) throw py::value_error("simulation.dt: must be > 0 s, got " + std::to_string(dt));
-  if (!(duration >= dt && std::isfinite(duration)))
-    throw py::value_error("simulation.duration: must be >= dt, got " + std::to_string(duration));
-  sim::LoopSettings s;
-  s.dt = dt;
-  s.steps = static_cast<int>(std::llround(duration / dt));
   const double sub = number(d, "substeps", w);
-  if (!(sub >= 1 && sub == std::floor(sub) && sub <= 1000))
+  if (sub != std::floor(sub) || !std::isfinite(sub))
     throw py::value_error("simulation.substeps: must be an integer in [1, 1000], got " + std::to_string(sub));
-  s.substeps = static_cast<int>(sub);
+  sim::LoopSettings s = loop_settings(number(d, "duration", w), number(d, "dt", w),
+                                      static_cast<int>(std::clamp(sub, -1.0, 1001.0)));
   const py::handle in = require(d, "integrator", w);
   const std::string name = py::isinstance<py::str>(in) ? in.cast<std::string>() : "?";
   if (name == "rk4") s.integrator = sim::Integrator::RK4;

@@ -79,14 +79,9 @@ py::dict simulate(const BaseParams& plant, const BaseParams& model, const py::di
   const KinematicTrackingGains kg{number(gains, "k_x", w), number(gains, "k_y", w), number(gains, "k_theta", w)};
   const VelocityControllerGains vg{number(gains, "velocity_bandwidth", w), number(gains, "velocity_integral", w),
                                    number(gains, "current_bandwidth", w), boolean(gains, "model_feedforward", w)};
-  if (!(dt > 0 && std::isfinite(dt))) throw py::value_error("simulation.dt: must be > 0, got " + std::to_string(dt));
-  if (!(duration >= dt && std::isfinite(duration)))
-    throw py::value_error("simulation.duration: must be >= dt, got " + std::to_string(duration));
-  const BaseTrajectory ref = reference_from_dict(reference, model.x_icr);
   sim::BaseTrackingSettings s;
-  s.loop.dt = dt;
-  s.loop.steps = static_cast<int>(std::llround(duration / dt));
-  s.loop.substeps = substeps;
+  s.loop = loop_settings(duration, dt, substeps);
+  const BaseTrajectory ref = reference_from_dict(reference, model.x_icr);
   s.loop.integrator = integrator_from(integrator);
   s.plant = plant_from(plant_kind);
   s.initial_pose = vecN<3>(initial_pose, "initial_pose");

@@ -45,15 +45,6 @@ KinematicTrackingGains kinematic_from(const py::dict& k) {
   return {number(k, "k_x", w), number(k, "k_y", w), number(k, "k_theta", w)};
 }
 
-sim::LoopSettings loop_from(double duration, double dt) {
-  if (!(dt > 0 && std::isfinite(dt))) throw py::value_error("simulation.dt: must be > 0, got " + std::to_string(dt));
-  if (!(duration >= dt && std::isfinite(duration)))
-    throw py::value_error("simulation.duration: must be >= dt, got " + std::to_string(duration));
-  sim::LoopSettings s;
-  s.dt = dt;
-  s.steps = static_cast<int>(std::llround(duration / dt));
-  return s;
-}
 
 }  // namespace
 
@@ -68,7 +59,7 @@ void bind_base_mrac(py::module_& m) {
         const VelocityMracOptions o = options_from(controller, estimator);
         const BaseTrajectory ref = reference_from_dict(reference, model.x_icr);
         sim::BaseMracSettings s;
-        s.loop = loop_from(duration, dt);
+        s.loop = loop_settings(duration, dt);
         s.initial_pose = vecN<3>(initial_pose, "initial_pose");
         s.initial_body_velocity = vecN<3>(initial_velocity, "initial_velocity");
         if (plant_kind == "constrained") s.plant = sim::BasePlantKind::Constrained;
@@ -100,7 +91,7 @@ void bind_base_mrac(py::module_& m) {
          double m_hat, double J_hat, double step, double duration, double dt) {
         const VelocityMracOptions o = options_from(controller, estimator);
         const sim::Log log =
-            sim::base_mrac_step_response(plant, model, o, {m_hat, J_hat}, step, loop_from(duration, dt));
+            sim::base_mrac_step_response(plant, model, o, {m_hat, J_hat}, step, loop_settings(duration, dt));
         return log_to_dict(log, log.rows());
       },
       py::arg("plant"), py::arg("model"), py::arg("controller"), py::arg("estimator"), py::arg("m_hat"),

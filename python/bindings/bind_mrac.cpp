@@ -57,16 +57,6 @@ PlanarMracOptions options_from_dicts(const py::dict& c, const py::dict& mass, co
   return o;
 }
 
-sim::LoopSettings loop_from(double duration, double dt, int substeps) {
-  if (!(dt > 0 && std::isfinite(dt))) throw py::value_error("simulation.dt: must be > 0, got " + std::to_string(dt));
-  if (!(duration >= dt && std::isfinite(duration)))
-    throw py::value_error("simulation.duration: must be >= dt, got " + std::to_string(duration));
-  sim::LoopSettings s;
-  s.dt = dt;
-  s.steps = static_cast<int>(std::llround(duration / dt));
-  s.substeps = substeps;
-  return s;
-}
 
 }  // namespace
 
@@ -80,7 +70,7 @@ void bind_mrac(py::module_& m) {
         const PlanarMracOptions o = options_from_dicts(controller, mass, inertia);
         const BaseTrajectory ref = reference_from_dict(reference, 0.0);
         sim::PlanarMracSettings s;
-        s.loop = loop_from(duration, dt, substeps);
+        s.loop = loop_settings(duration, dt, substeps);
         s.initial_pose = vecN<3>(initial_pose, "initial_pose");
         s.initial_velocity = vecN<3>(initial_velocity, "initial_velocity");
         const sim::Log log = [&] {
@@ -111,7 +101,7 @@ void bind_mrac(py::module_& m) {
         if (!(m_hat > 0.0) || !(I_hat > 0.0)) throw py::value_error("m_hat, I_hat: must be > 0");
         const DecoupledPlanarPlant p = plant_from_dict(plant);
         const PlanarMracOptions o = options_from_dicts(controller, mass, inertia);
-        const sim::Log log = sim::planar_step_response(p, o, step, loop_from(duration, dt, 1));
+        const sim::Log log = sim::planar_step_response(p, o, step, loop_settings(duration, dt));
         return log_to_dict(log, log.rows());
       },
       py::arg("plant"), py::arg("controller"), py::arg("m_hat"), py::arg("I_hat"), py::arg("step") = 1.0,

@@ -1,6 +1,7 @@
 #include "scenario_args.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace mobman::py_bind {
 
@@ -82,6 +83,19 @@ BaseTrajectory reference_from_dict(const py::dict& d, double x_icr) {
   }();
   r.with_x_icr(x_icr);
   return r;
+}
+
+sim::LoopSettings loop_settings(double duration, double dt, int substeps) {
+  if (!(dt > 0 && std::isfinite(dt))) throw py::value_error("simulation.dt: must be > 0 s, got " + std::to_string(dt));
+  if (!(duration >= dt && std::isfinite(duration)))
+    throw py::value_error("simulation.duration: must be >= dt, got " + std::to_string(duration));
+  if (substeps < 1 || substeps > 1000)
+    throw py::value_error("simulation.substeps: must be an integer in [1, 1000], got " + std::to_string(substeps));
+  sim::LoopSettings s;
+  s.dt = dt;
+  s.steps = static_cast<int>(std::llround(duration / dt));
+  s.substeps = substeps;
+  return s;
 }
 
 py::dict log_to_dict(const sim::Log& log, py::ssize_t rows) {

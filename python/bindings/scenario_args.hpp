@@ -8,6 +8,7 @@
 #include "arrays.hpp"
 #include "mobman/base/base_trajectory.hpp"
 #include "mobman/sim/log.hpp"
+#include "mobman/sim/loop.hpp"
 
 namespace mobman::py_bind {
 
@@ -26,6 +27,10 @@ Eigen::Matrix<double, N, 1> vecN(py::handle v, const std::string& name) {
 
 // line, circle, figure_eight, sine or waypoints (keys: see docs/base.md).
 BaseTrajectory reference_from_dict(const py::dict& d, double x_icr);
+
+// Loop settings for `duration` [s] at period `dt` [s]; ValueError naming
+// simulation.dt / simulation.duration / simulation.substeps otherwise.
+sim::LoopSettings loop_settings(double duration, double dt, int substeps = 1);
 
 // The first `rows` samples of every channel: name -> (rows,) or (rows, width).
 py::dict log_to_dict(const sim::Log& log, py::ssize_t rows);
