@@ -24,13 +24,7 @@ namespace {
 using test::lwa3;
 using test::random_chain;
 using test::random_q;
-
-Eigen::VectorXd random_vector(int n, std::mt19937& rng, double scale) {
-  std::uniform_real_distribution<double> u(-scale, scale);
-  Eigen::VectorXd x(n);
-  for (int i = 0; i < n; ++i) x(i) = u(rng);
-  return x;
-}
+using test::random_vector;
 
 KDL::JntArray to_kdl(const Eigen::VectorXd& x) {
   KDL::JntArray a(static_cast<unsigned>(x.size()));

@@ -21,6 +21,14 @@ inline Eigen::VectorXd random_q(const ArmModel& m, std::mt19937& rng) {
   return q;
 }
 
+// Uniform in [-scale, scale]^n.
+inline Eigen::VectorXd random_vector(int n, std::mt19937& rng, double scale) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  Eigen::VectorXd x(n);
+  for (int i = 0; i < n; ++i) x(i) = u(rng);
+  return x;
+}
+
 inline Pose random_pose(std::mt19937& rng, double scale = 0.3) {
   std::normal_distribution<double> n(0.0, 1.0);
   Pose P;

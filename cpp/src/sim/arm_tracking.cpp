@@ -1,7 +1,6 @@
 #include "mobman/sim/arm_tracking.hpp"
 
 #include "mobman/kinematics/forward_kinematics.hpp"
-#include "mobman/sim/base_tracking.hpp"  // validate(LoopSettings)
 
 namespace mobman::sim {
 

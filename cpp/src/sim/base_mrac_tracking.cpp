@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "mobman/sim/base_tracking.hpp"  // validate(LoopSettings)
 
 namespace mobman::sim {
 namespace {

@@ -39,13 +39,6 @@ void BaseRecorder::record(int k, double t, const BaseMeasurement& y, const BaseR
   log_.put(limit_, k, ctl_.velocity().current_limit());
 }
 
-void validate(const LoopSettings& s) {
-  if (!(s.dt > 0 && std::isfinite(s.dt))) throw ModelError("simulation.dt: must be > 0, got " + std::to_string(s.dt));
-  if (s.steps < 1) throw ModelError("simulation.steps: must be >= 1, got " + std::to_string(s.steps));
-  if (s.substeps < 1) throw ModelError("simulation.substeps: must be >= 1, got " + std::to_string(s.substeps));
-  if (!std::isfinite(s.t0)) throw ModelError("simulation.t0: must be finite");
-}
-
 namespace {
 
 template <class Plant, class State>

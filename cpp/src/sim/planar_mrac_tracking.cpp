@@ -1,6 +1,5 @@
 #include "mobman/sim/planar_mrac_tracking.hpp"
 
-#include "mobman/sim/base_tracking.hpp"  // validate(LoopSettings)
 #include "mobman/sim/continuous_control.hpp"
 
 namespace mobman::sim {

@@ -58,6 +58,4 @@ BaseTrackingResult run_base_tracking(const BaseParams& plant, const BaseParams& 
                                      const KinematicTrackingGains& kinematic, const VelocityControllerGains& velocity,
                                      const BaseTrajectory& reference, const BaseTrackingSettings& settings);
 
-void validate(const LoopSettings& s);
-
 }  // namespace mobman::sim

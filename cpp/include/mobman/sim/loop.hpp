@@ -66,6 +66,10 @@ struct LoopSettings {
   double t0 = 0.0;
 };
 
+// Configuration-time check of the settings (ModelError naming simulation.dt,
+// simulation.steps, simulation.substeps or simulation.t0).
+void validate(const LoopSettings& s);
+
 enum class LoopStatus { Ok, NonFinite };
 
 struct LoopResult {
