@@ -5,10 +5,10 @@
 
 #include "binders.hpp"
 #include "mobman/sim/planar_mrac_tracking.hpp"
+#include "planar_mrac_args.hpp"
 #include "scenario_args.hpp"
 
 namespace mobman::py_bind {
-namespace {
 
 DecoupledPlanarPlant plant_from_dict(const py::dict& d) {
   const std::string w = "plant";
@@ -18,6 +18,8 @@ DecoupledPlanarPlant plant_from_dict(const py::dict& d) {
   return DecoupledPlanarPlant(before, {number(d, "payload_mass", w), number(d, "payload_yaw_inertia", w)},
                               number(d, "payload_time", w));
 }
+
+namespace {
 
 GradientEstimatorOptions estimator_from_dict(const py::dict& d, const std::string& w) {
   refuse_unknown(d, {"gamma", "initial", "lower", "upper", "alpha", "sigma", "dead_zone"}, w);

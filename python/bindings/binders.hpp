@@ -20,6 +20,7 @@ void bind_ik(PyArm& arm);
 void bind_control(py::module_& m);
 void bind_mrac(py::module_& m);
 void bind_base_mrac(py::module_& m);
+void bind_direct_mrac(py::module_& m);
 void bind_arm_tracking(py::module_& m);
 void bind_dynamics(PyArm& arm);
 

@@ -16,6 +16,7 @@ PYBIND11_MODULE(_core, m) {
   mobman::py_bind::bind_control(m);
   mobman::py_bind::bind_mrac(m);
   mobman::py_bind::bind_base_mrac(m);
+  mobman::py_bind::bind_direct_mrac(m);
   mobman::py_bind::bind_arm_tracking(m);
   mobman::py_bind::bind_dynamics(arm);
 }

@@ -64,6 +64,20 @@ ParameterVector GradientEstimator::rate(const ParameterVector& theta, const Meas
     const double e = eps.norm(), g = opt_.dead_zone / std::sqrt(ms2);
     eps *= e > g ? (e - g) / e : 0.0;
   }
+  return projected_rate(theta, Phi, eps);
+}
+
+ParameterVector GradientEstimator::rate_for_error(const ParameterVector& theta, double error,
+                                                  const ParameterVector& phi) const noexcept {
+  if (frozen_) return ParameterVector::Zero(theta.size());
+  double e = error;
+  if (opt_.dead_zone > 0.0) e = std::abs(e) > opt_.dead_zone ? e - std::copysign(opt_.dead_zone, e) : 0.0;
+  return projected_rate(theta, RegressorColumns(phi), MeasurementVector::Constant(1, e));
+}
+
+ParameterVector GradientEstimator::projected_rate(const ParameterVector& theta, const RegressorColumns& Phi,
+                                                  const MeasurementVector& eps) const noexcept {
+  const auto n = theta.size();
   ParameterVector y = opt_.gamma.cwiseProduct(Phi * eps - opt_.sigma * (theta - opt_.initial));
   // Box: no motion outwards through an active face (seed 4.27, corrected).
   for (int i = 0; i < n; ++i)

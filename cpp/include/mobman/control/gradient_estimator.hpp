@@ -52,6 +52,13 @@ class GradientEstimator {
   // m_s^2 = 1 + alpha |Phi|_F^2, dtheta/dt = Proj(Gamma (Phi eps - sigma (theta - theta_0))).
   ParameterVector rate(const ParameterVector& theta, const MeasurementVector& z,
                        const RegressorColumns& Phi) const noexcept;
+  // The same adaptive law for an error signal that is given rather than formed
+  // from a parametric model: dtheta/dt = Proj(Gamma (error phi - sigma (theta - theta_0))),
+  // dead zone on |error| (m_s = 1; alpha is not used). E.g. the Lyapunov law
+  // dtheta/dt = -Gamma e1 phi sgn(rho*) of a direct MRAC whose error equation
+  // e1 = rho* H(s)[(theta - theta*)^T phi] has H strictly positive real
+  // (Ioannou & Sun 6.4.2; control/direct_mrac.hpp): error = -e1 sgn(rho*).
+  ParameterVector rate_for_error(const ParameterVector& theta, double error, const ParameterVector& phi) const noexcept;
   // theta <- project(theta + dt * rate(theta)): one step of the adaptive law.
   void update(double z, const ParameterVector& phi, double dt) noexcept;
   // Sets the estimate (projected onto the set), e.g. after integrating
@@ -66,6 +73,10 @@ class GradientEstimator {
   bool contains(const ParameterVector& theta, double tol = 0.0) const noexcept;
 
  private:
+  // Gamma (Phi eps - sigma (theta - theta_0)), projected on the set's active faces.
+  ParameterVector projected_rate(const ParameterVector& theta, const RegressorColumns& Phi,
+                                 const MeasurementVector& eps) const noexcept;
+
   GradientEstimatorOptions opt_;
   ParameterVector theta_;
   bool frozen_ = false;

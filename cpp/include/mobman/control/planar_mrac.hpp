@@ -51,6 +51,8 @@ class PlanarMrac {
   State initial_state() const noexcept;
   // Estimates [m_hat used by the x law, m_hat used by the y law, I_hat].
   Eigen::Vector3d estimates(const State& xc) const noexcept;
+  // The raw mass estimates [m1_hat, m2_hat] of the x and y axes.
+  Eigen::Vector2d mass_estimates(const State& xc) const noexcept { return xc.segment<2>(3 * kFilterStates); }
   // The reference input r of each axis at a trajectory sample.
   Eigen::Vector3d reference_input(const BaseReferenceSample& r) const noexcept;
 
