@@ -440,3 +440,43 @@ def arm_error_comparison(logs: dict, path: Path, title: str = "") -> Path:
     ax.legend()
     ax.set_title(title or "Flange position error")
     return _save(fig, path)
+
+
+def mrac_direct_parameters(logs: dict, bounds: dict, path: Path) -> Path:
+    """Mode seed-direct: m implied by the x law (and the y law) and I by the theta law, per adaptive form."""
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    colors = ["tab:blue", "tab:green", "tab:orange", "tab:purple"]
+    for (name, log), c in zip(logs.items(), colors):
+        axes[0].plot(log["t"], log["estimates"][:, 0], color=c, lw=1.4, label=f"m̂ (x law), {name}")
+        if name.startswith("direct"):
+            axes[0].plot(log["t"], log["estimates"][:, 1], color=c, lw=0.8, ls=":", label=f"m̂ (y law), {name}")
+        axes[1].plot(log["t"], log["estimates"][:, 2], color=c, lw=1.4, label=f"Î, {name}")
+    first = next(iter(logs.values()))
+    axes[0].plot(first["t"], first["truth"][:, 0], "k--", lw=1.2, label="true m")
+    axes[1].plot(first["t"], first["truth"][:, 1], "k--", lw=1.2, label="true I")
+    for ax, key, unit in [(axes[0], "m", "kg"), (axes[1], "I", "kg m²")]:
+        lo, hi = bounds[key]
+        ax.axhspan(lo, hi, color="0.9", zorder=0, label="prior")
+        ax.set_ylabel(f"{key} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=7)
+    axes[1].set_xlabel("t [s]")
+    axes[0].set_title("Parameter convergence: direct and indirect forms (implied m, I)")
+    return _save(fig, path)
+
+
+def mrac_direct_step(logs: dict, model, size: float, path: Path) -> Path:
+    """Mode seed-direct: step response of x with each form's final parameters, against W_m's."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for (name, log), c in zip(logs.items(), ["tab:blue", "tab:green", "tab:orange"]):
+        ax.plot(log["t"], log["pose"][:, 0], color=c, lw=1.3, label=f"x, {name}")
+    t = next(iter(logs.values()))["t"]
+    ax.plot(t, size * model.step_response(t), "k--", lw=1.0, label="reference model W_m")
+    ax.axhspan(size * 0.98, size * 1.02, color="0.85", label="±2 % band")
+    ax.axvline(2.0, color="tab:red", lw=0.8, ls=":", label="2 s specification")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("x [m]")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title("Step response of x with the final parameters")
+    return _save(fig, path)

@@ -21,6 +21,10 @@ Modes:
                 straight-line run beside it measures what the estimates do
                 without excitation of omega.
   consistent-payload  consistent mode with the payload of seed-payload.
+  seed-direct   the direct form of the seed's MRAC (controller parameters
+                adapted from the tracking error, control/direct_mrac.hpp) on
+                the seed mode's plant, trajectory and step, against the
+                indirect form of mode seed (docs/mrac.md, "Direct form").
 """
 from __future__ import annotations
 
@@ -34,7 +38,7 @@ from mobman.scenarios import Result
 
 NAME = "mrac"
 DEFAULTS = "mrac.toml"
-MODES = ["seed", "seed-exact", "seed-payload", "consistent", "consistent-payload"]
+MODES = ["seed", "seed-exact", "seed-payload", "consistent", "consistent-payload", "seed-direct"]
 DEMO_MODES = MODES
 
 
@@ -70,6 +74,8 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         raise ValueError(f"mrac: --mode must be one of {MODES}, got {mode!r}")
     if mode.startswith("consistent"):
         return _run_consistent(config, out, mode)
+    if mode == "seed-direct":
+        return _run_seed_direct(config, out)
     payload = mode == "seed-payload"
     controller = dict(config["controller"])
     if mode == "seed-exact":
@@ -261,3 +267,96 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
                 f"{metrics['step_settling_time_s']:.2f} s / {metrics['step_overshoot_pct']:.1f} %, "
                 f"saturated {metrics['saturation_fraction'] * 100:.1f} %")
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
+
+
+# ---- mode seed-direct (issue 7, docs/mrac.md "Direct form") ----------------------------------------------
+
+def _direct_settings(config: dict, parametrization: str) -> dict:
+    d = {k: v for k, v in config["direct"].items() if k != "structured"}
+    d["parametrization"] = parametrization
+    if parametrization == "structured":
+        d.update(config["direct"]["structured"])
+    return d
+
+
+def _form_summary(t, m_hat, I_hat, truth, err, step_log, size) -> dict:
+    """The seed mode's comparison numbers of one adaptive form (m from the x law, I from the theta law)."""
+    out = {"m_hat_final": float(m_hat[-1]), "I_hat_final": float(I_hat[-1]),
+           "m_error_pct": float(abs(m_hat[-1] - truth[-1, 0]) / truth[-1, 0] * 100),
+           "I_error_pct": float(abs(I_hat[-1] - truth[-1, 1]) / truth[-1, 1] * 100),
+           "t_converge_1pct_m_s": convergence_time(t, m_hat, truth[:, 0]),
+           "t_converge_1pct_I_s": convergence_time(t, I_hat, truth[:, 1]),
+           "rms_tracking_error": {k: float(np.sqrt(np.mean(err[:, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])},
+           "final_tracking_error": {k: float(err[-1, i]) for i, k in enumerate(["x", "y", "theta"])}}
+    out.update(step_metrics(step_log["t"], step_log["pose"][:, 0], size))
+    return out
+
+
+def _run_seed_direct(config: dict, out: Path) -> Result:
+    start = time.perf_counter()
+    plant, controller, sim, step = dict(config["plant"]), dict(config["controller"]), config["simulation"], config["step"]
+    mass, inertia = config["mass_estimator"], config["inertia_estimator"]
+    final_plant = {"mass": plant["mass"], "yaw_inertia": plant["yaw_inertia"]}
+    logs, steps, forms = {}, {}, {}
+    for form in ("full", "structured"):
+        direct = _direct_settings(config, form)
+        log = _core.simulate_planar_direct_mrac(plant, controller, direct, mass, inertia, config["reference"],
+                                                sim["duration"], sim["dt"], sim["substeps"], sim["initial_pose"],
+                                                sim["initial_velocity"])
+        steps[form] = _core.planar_direct_step_response(final_plant, controller, direct, mass, inertia,
+                                                        log["parameters"][-1, :4], step["size"], step["duration"],
+                                                        sim["dt"])
+        logs[form] = log
+        err = log["pose"] - log["reference_pose"]
+        # m implied by the x law's parameters (the comparison's axis), I by the theta law's.
+        forms["direct_" + form] = _form_summary(log["t"], log["estimates"][:, 0], log["estimates"][:, 2],
+                                                log["truth"], err, steps[form], step["size"])
+        forms["direct_" + form]["m_hat_final_y_axis"] = float(log["estimates"][-1, 1])
+        forms["direct_" + form]["t_converge_1pct_m_y_axis_s"] = convergence_time(log["t"], log["estimates"][:, 1],
+                                                                                 log["truth"][:, 0])
+        forms["direct_" + form]["theta_x_final"] = [float(v) for v in log["parameters"][-1, :4]]
+        forms["direct_" + form]["max_abs_input"] = {
+            k: float(np.abs(log["input"][:, i]).max()) for i, k in enumerate(["u_x", "u_y", "u_theta"])}
+    # The indirect form of mode seed, on the same plant, trajectory and step.
+    ind = _core.simulate_planar_mrac(plant, controller, mass, inertia, config["reference"], sim["duration"], sim["dt"],
+                                     sim["substeps"], sim["initial_pose"], sim["initial_velocity"])
+    ind_m, ind_I = ind["estimates"][:, 0], ind["estimates"][:, 2]
+    steps["indirect"] = _core.planar_step_response(final_plant, controller, float(ind_m[-1]), float(ind_I[-1]),
+                                                   step["size"], step["duration"], sim["dt"])
+    forms["indirect"] = _form_summary(ind["t"], ind_m, ind_I, ind["truth"], ind["pose"] - ind["reference_pose"],
+                                      steps["indirect"], step["size"])
+    forms["indirect"]["m1_hat_final_x_axis"] = float(ind["mass_estimates"][-1, 0])
+    forms["indirect"]["t_converge_1pct_m1_x_axis_s"] = convergence_time(ind["t"], ind["mass_estimates"][:, 0],
+                                                                        ind["truth"][:, 0])
+    log, head = logs["full"], forms["direct_full"]
+    truth = log["truth"]
+    metrics = {
+        "mode": "seed-direct",
+        "parametrization": "full",
+        "axes": {"m": "x (implied by the x law's parameters)", "I": "theta (implied by the theta law's parameters)"},
+        "m_true": float(truth[-1, 0]), "I_true": float(truth[-1, 1]),
+        **{k: head[k] for k in ("m_hat_final", "I_hat_final", "m_error_pct", "I_error_pct", "t_converge_1pct_m_s",
+                                "t_converge_1pct_I_s", "rms_tracking_error", "final_tracking_error",
+                                "step_settling_time_s", "step_overshoot_pct")},
+        "comparison": forms,
+        "prefilter": bool(controller["prefilter"]),
+        "sim_time_s": float(sim["duration"]),
+    }
+    metrics["wall_time_s"] = time.perf_counter() - start
+    model = _core.ReferenceModel(controller["wn"], controller["zeta"])
+    bounds = {"m": (mass["lower"], mass["upper"]), "I": (inertia["lower"], inertia["upper"])}
+    figures = [
+        plots.mrac_trajectory(log, out / "mrac_trajectory.png"),
+        plots.mrac_states(log, out / "mrac_states.png"),
+        plots.mrac_errors(log, out / "mrac_errors.png"),
+        plots.mrac_direct_parameters({"direct (full)": log, "direct (structured)": logs["structured"],
+                                      "indirect (seed)": ind}, bounds, out / "mrac_parameters.png"),
+        plots.mrac_direct_step({"direct (full)": steps["full"], "direct (structured)": steps["structured"],
+                                "indirect (seed)": steps["indirect"]}, model, step["size"], out / "mrac_step.png"),
+    ]
+    s = forms["direct_structured"]
+    headline = (f"seed-direct: full m_hat(x) {head['m_hat_final']:.2f}/{metrics['m_true']:g} kg, step "
+                f"{head['step_settling_time_s']:.2f} s / {head['step_overshoot_pct']:.1f} %; structured "
+                f"{s['m_hat_final']:.2f} kg (1 % at {s['t_converge_1pct_m_s']:.2f} s); indirect "
+                f"{forms['indirect']['m_hat_final']:.2f} kg (1 % at {forms['indirect']['t_converge_1pct_m_s']:.2f} s)")
+    return Result(f"{NAME}-seed-direct", metrics, [str(f) for f in figures], headline)
