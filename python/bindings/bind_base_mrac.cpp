@@ -19,7 +19,7 @@ ParameterVector pair(const py::dict& d, const char* key, const std::string& w) {
 VelocityMracOptions options_from(const py::dict& c, const py::dict& e) {
   std::string w = "controller";
   refuse_unknown(c, {"settling_time_v", "settling_time_w", "filter_pole", "current_bandwidth", "prefilter",
-                     "freeze_when_saturated"}, w);
+                     "freeze_when_saturated", "measured_lateral_velocity"}, w);
   VelocityMracOptions o;
   o.settling_time_v = number(c, "settling_time_v", w);
   o.settling_time_w = number(c, "settling_time_w", w);
@@ -27,6 +27,7 @@ VelocityMracOptions options_from(const py::dict& c, const py::dict& e) {
   o.current_bandwidth = number(c, "current_bandwidth", w);
   o.prefilter = boolean(c, "prefilter", w);
   o.freeze_when_saturated = boolean(c, "freeze_when_saturated", w);
+  o.measured_lateral_velocity = boolean(c, "measured_lateral_velocity", w);
   w = "estimator";
   refuse_unknown(e, {"gamma", "initial", "lower", "upper", "alpha", "sigma", "dead_zone"}, w);
   o.estimator.gamma = pair(e, "gamma", w);

@@ -269,14 +269,16 @@ def mrac_step(log: dict, model, size: float, path: Path) -> Path:
     return _save(fig, path)
 
 
-def mrac_consistent_parameters(log: dict, line: dict, bounds: dict, path: Path) -> Path:
-    """Consistent mode: estimates of m and J = I + m x_ICR^2 on the sine and on a straight line."""
+def mrac_consistent_parameters(log: dict, line: dict, bounds: dict, path: Path, label: str = "sine",
+                               line_label: str = "straight line") -> Path:
+    """Consistent modes: estimates of m and J = I + m x_ICR^2 on the run (`label`) and on a comparison run
+    (`line_label`: the straight line, or the same path with the constrained model's friction)."""
     t = log["t"]
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for i, (key, unit, lab) in enumerate([("m", "kg", "m"), ("I", "kg m²", "J = I + m x_ICR²")]):
         ax = axes[i]
-        ax.plot(t, log["estimates"][:, i], color="tab:blue", lw=1.5, label=f"{lab} estimate (sine)")
-        ax.plot(line["t"], line["estimates"][:, i], color="tab:orange", lw=1.0, label=f"{lab} estimate (straight line)")
+        ax.plot(t, log["estimates"][:, i], color="tab:blue", lw=1.5, label=f"{lab} estimate ({label})")
+        ax.plot(line["t"], line["estimates"][:, i], color="tab:orange", lw=1.0, label=f"{lab} estimate ({line_label})")
         ax.plot(t, log["truth"][:, 0 if i == 0 else 2], "k--", lw=1.2, label=f"true {lab}")
         lo, hi = bounds[key]
         ax.axhspan(lo, hi, color="0.9", zorder=0, label="projection set")

@@ -65,6 +65,7 @@ void VelocityMrac::reset() noexcept {
   zf_.setZero();
   ef_.setZero();
   mf_.setZero();
+  df_ = 0;
   eta_m_.setZero();
   r_.setZero();
   saturated_ = false;
@@ -77,22 +78,28 @@ void VelocityMrac::set_estimates(const Eigen::Vector2d& theta) noexcept {
   est_.set_estimate(p);
 }
 
-Eigen::Vector2d VelocityMrac::mass_terms(const Eigen::Vector2d& eta) const noexcept {
-  const ReducedDynamics d = reduced_dynamics(unit_, eta, unit_.x_icr);  // m = 1: Rbar = rho, Cbar eta per unit mass
-  return d.R + d.C * eta;
+Eigen::Vector2d VelocityMrac::mass_terms(const Eigen::Vector2d& eta, double v_y) const noexcept {
+  // (3.121)-(3.124) with m = 1 (Rbar = rho) and the resistance at the given
+  // v_y: yaw equation minus x_ICR times the lateral one (header comment).
+  const double x = unit_.x_icr, v = eta(0), w = eta(1), delta = v_y + x * w;
+  const GroundResistance g = ground_resistance(unit_, v, v_y, w);
+  return {g.longitudinal + x * w * w - delta * w, -x * g.lateral + g.moment - x * v * w};
 }
 
 Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eigen::Vector2d& eta_c,
                                              const Eigen::Vector2d& eta_ff) noexcept {
   const Eigen::Vector2d eta(y.body_velocity(0), y.body_velocity(2));
   eta_m_ = r_ + decay_.cwiseProduct(eta_m_ - r_);  // the model advanced over the last period
-  const Eigen::Vector2d rho = mass_terms(eta);
+  const double v_y = lateral_velocity(y.body_velocity(1), eta(1));
+  const double delta = v_y + unit_.x_icr * eta(1);  // the skid off (3.87)
+  const Eigen::Vector2d rho = mass_terms(eta, v_y);
   // Parametric model from the torque actually applied (measured currents, 3.70).
   const Eigen::Vector2d force = B_ * side_torques(unit_, y.current);
   if (first_) {  // the signals before the first sample: constant
     force_prev_ = force;
     eta_prev_ = eta;
     rho_prev_ = rho;
+    delta_prev_ = delta;
     first_ = false;
   }
   zf_ = lf_decay_ * zf_ + lf_prev_ * force_prev_ + lf_now_ * force;
@@ -100,10 +107,13 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
   mf_ = lf_decay_ * mf_ + lf_prev_ * rho_prev_ + lf_now_ * rho;
   force_prev_ = force;
   eta_prev_ = eta;
+  df_ = lf_decay_ * df_ + lf_prev_ * delta_prev_ + lf_now_ * delta;
   rho_prev_ = rho;
+  delta_prev_ = delta;
   z_ = zf_;
   const Eigen::Vector2d s_eta = eta - opt_.filter_pole * ef_;  // s/(s+lambda) eta
-  phi_ << s_eta(0) + mf_(0), mf_(1), 0.0, s_eta(1);
+  const double s_delta = delta - opt_.filter_pole * df_;       // s/(s+lambda) delta
+  phi_ << s_eta(0) + mf_(0), mf_(1) - unit_.x_icr * s_delta, 0.0, s_eta(1);
   est_.set_frozen(hold_ || (opt_.freeze_when_saturated && saturated_));
   {
     const MeasurementVector zv = z_;
@@ -119,7 +129,7 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
   // The resistance at the middle of the hold period (the velocity predicted
   // by the model there): the held torque then matches its mean over the
   // period to second order in dt.
-  const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * mass_terms(eta + 0.5 * dt_ * accel);
+  const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * mass_terms(eta + 0.5 * dt_ * accel, v_y);
   tau_ = B_inv_ * F;
   return tau_;
 }

@@ -34,6 +34,7 @@ class Recorder {
     volt_ = log.add("voltage", 2);
     sat_ = log.add("saturated", 1);
     adapt_ = log.add("adapting", 1);
+    phi_ = log.add("regressor", 4);
   }
   template <class State>
   void operator()(int k, double t, const State&, const BaseMeasurement& y, const BaseReferenceSample& r,
@@ -58,6 +59,8 @@ class Recorder {
     log_.put(volt_, k, u);
     log_.put(sat_, k, m.saturated() ? 1.0 : 0.0);
     log_.put(adapt_, k, m.adapting() ? 1.0 : 0.0);
+    const Eigen::Matrix2d& phi = m.regressor();
+    log_.put(phi_, k, Eigen::Vector4d(phi(0, 0), phi(1, 0), phi(0, 1), phi(1, 1)));
   }
 
  private:
@@ -66,7 +69,7 @@ class Recorder {
   const Plant& plant_;
   double x_icr_;
   int t_, pose_, vel_, rpose_, reta_, etac_, rin_, model_, est_, truth_, err_, cur_, iref_, lim_, tau_, volt_, sat_,
-      adapt_;
+      adapt_, phi_;
 };
 
 // v command held at `step`, omega_c = 0 (the kinematic loop open).

@@ -21,6 +21,13 @@ Modes:
                 straight-line run beside it measures what the estimates do
                 without excitation of omega.
   consistent-payload  consistent mode with the payload of seed-payload.
+  consistent-slalom   the consistent mode on a path that excites the yaw
+                inertia persistently (a sine with +-45 deg heading swings at
+                0.2 m/s, within the drive limits also with the payload): J_hat
+                converges. Beside it the same run with the constrained
+                model's friction (v_y = -x_ICR omega instead of the measured
+                v_y) and on the constrained plant (docs/mrac.md).
+  consistent-slalom-payload  consistent-slalom with the payload.
 """
 from __future__ import annotations
 
@@ -34,7 +41,8 @@ from mobman.scenarios import Result
 
 NAME = "mrac"
 DEFAULTS = "mrac.toml"
-MODES = ["seed", "seed-exact", "seed-payload", "consistent", "consistent-payload"]
+MODES = ["seed", "seed-exact", "seed-payload", "consistent", "consistent-payload", "consistent-slalom",
+         "consistent-slalom-payload"]
 DEMO_MODES = MODES
 
 
@@ -143,12 +151,43 @@ def _consistent_vehicle(config: dict):
     return SkidSteer.rmp400().with_params(mass=plant["mass"], yaw_inertia=plant["yaw_inertia"])
 
 
-def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict | None, **changes) -> dict:
+def _estimator(config: dict, mode: str) -> dict:
+    """The estimator of a consistent mode: the slalom modes have their own adaptation gains."""
+    c = config["consistent"]
+    return dict(c["estimator"], gamma=c["slalom"]["gamma"]) if "slalom" in mode else dict(c["estimator"])
+
+
+def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict | None, estimator: dict | None = None,
+                         plant_kind: str = "free_body", **changes) -> dict:
     c = config["consistent"]
     controller = dict(c["controller"], **{k: v for k, v in changes.items() if k in c["controller"]})
-    return _core.simulate_base_mrac(vehicle, vehicle, payload, c["kinematic"], controller, c["estimator"], reference,
+    return _core.simulate_base_mrac(vehicle, vehicle, payload, c["kinematic"], controller,
+                                    estimator or c["estimator"], reference,
                                     changes.get("duration", c["duration"]), c["dt"],
-                                    changes.get("initial_pose", c["initial_pose"]), c["initial_velocity"])
+                                    changes.get("initial_pose", c["initial_pose"]), c["initial_velocity"],
+                                    plant_kind=plant_kind)
+
+
+def _excitation(log: dict, estimator: dict, t0: float = 10.0) -> dict:
+    """Adaptation rates gamma_i sum_ch phi_i,ch^2 / m_s^2 [1/s] after the start-up (t >= t0), the mean: how fast
+    the normalised gradient forgets an initial error of that parameter (time constant 1/rate)."""
+    phi = log["regressor"][log["t"] >= t0]  # [Phi_m,v, Phi_J,v, Phi_m,w, Phi_J,w]
+    ms2 = 1.0 + estimator["alpha"] * np.sum(phi ** 2, axis=1)
+    rate_m = estimator["gamma"][0] * np.mean((phi[:, 0] ** 2 + phi[:, 2] ** 2) / ms2)
+    rate_J = estimator["gamma"][1] * np.mean((phi[:, 1] ** 2 + phi[:, 3] ** 2) / ms2)
+    return {"from_s": t0, "rate_m_per_s": float(rate_m), "rate_J_per_s": float(rate_J),
+            "time_constant_J_s": float(1.0 / rate_J) if rate_J > 0 else float("inf"),
+            "rms_omega_dot_rad_s2": float(np.sqrt(np.mean(np.gradient(log["body_velocity"][:, 2], log["t"])[
+                log["t"] >= t0] ** 2)))}
+
+
+def _estimate_summary(log: dict) -> dict:
+    """Final estimates of a comparison run and their errors against its own truth."""
+    e, truth = log["estimates"][-1], log["truth"][-1]
+    return {"m_hat_final": float(e[0]), "J_hat_final": float(e[1]), "J_true": float(truth[2]),
+            "m_error_pct": float(abs(e[0] - truth[0]) / truth[0] * 100),
+            "J_error_pct": float(abs(e[1] - truth[2]) / truth[2] * 100),
+            "J_signed_error_pct": float((e[1] - truth[2]) / truth[2] * 100)}
 
 
 def _saturation_study(config: dict, vehicle) -> dict:
@@ -180,12 +219,15 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     start = time.perf_counter()
     c = config["consistent"]
     payload = None
-    if mode == "consistent-payload":
+    if mode.endswith("-payload"):
         p = config["payload"]
         payload = {"time": p["time"], "mass": p["mass"], "yaw_inertia": p["yaw_inertia"]}
     vehicle = _consistent_vehicle(config)
     x_icr = vehicle.params["x_icr"]
-    log = _simulate_consistent(config, vehicle, c["reference"], payload)
+    slalom = "slalom" in mode
+    reference = c["slalom"]["reference"] if slalom else c["reference"]
+    estimator = _estimator(config, mode)
+    log = _simulate_consistent(config, vehicle, reference, payload, estimator)
     t, est, truth = log["t"], log["estimates"], log["truth"]
     m_hat, J_hat = est[:, 0], est[:, 1]
     m_true, I_true, J_true = truth[:, 0], truth[:, 1], truth[:, 2]
@@ -194,11 +236,15 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     # Step response of v on the vehicle as it is at the end, with the final estimates.
     final = vehicle.with_params(mass=float(m_true[-1]), yaw_inertia=float(I_true[-1]))
     step = c["step"]
-    step_log = _core.base_mrac_step_response(final, final, c["controller"], c["estimator"], float(m_hat[-1]),
+    step_log = _core.base_mrac_step_response(final, final, c["controller"], estimator, float(m_hat[-1]),
                                              float(J_hat[-1]), step["size"], step["duration"], c["dt"])
     # The excitation and saturation studies run with mode consistent only (the
-    # payload does not change them); their straight line is also plotted.
-    line = _simulate_consistent(config, vehicle, c["line"], None)
+    # payload does not change them); their straight line is also plotted. The
+    # slalom modes compare with the constrained model's friction instead
+    # (the same path, v_y = -x_ICR omega in the regressor and the law).
+    line = None if slalom else _simulate_consistent(config, vehicle, c["line"], None)
+    constraint_model = _simulate_consistent(config, vehicle, reference, payload, estimator,
+                                            measured_lateral_velocity=False)
     metrics = {
         "mode": mode,
         "m_true": float(m_true[-1]), "m_hat_final": float(m_hat[-1]),
@@ -210,6 +256,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         "t_converge_1pct_m_s": convergence_time(t, m_hat, m_true),
         "t_converge_1pct_I_s": convergence_time(t, J_hat, J_true),
         "t_converge_10pct_I_s": convergence_time(t, J_hat, J_true, 0.10),
+        "t_converge_2pct_I_s": convergence_time(t, J_hat, J_true, 0.02),
         "rms_tracking_error": {k: float(np.sqrt(np.mean(err[:, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])},
         "final_tracking_error": {k: float(err[-1, i]) for i, k in enumerate(["x", "y", "theta"])},
         "rms_model_following_error": {k: float(np.sqrt(np.mean((log["body_velocity"][:, j] - log["model_velocity"][:, i]) ** 2)))
@@ -220,7 +267,16 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         "step_saturation_fraction": float(np.mean(step_log["saturated"])),
         "reference_model_pole_per_s": [float(-np.log(0.02) / c["controller"]["settling_time_v"]),
                                        float(-np.log(0.02) / c["controller"]["settling_time_w"])],
-        "straight_line": None if payload else {
+        "excitation": _excitation(log, estimator),
+        "measured_lateral_velocity": bool(c["controller"]["measured_lateral_velocity"]),
+        # the same run with the resistance at v_y = -x_ICR omega (the constraint 3.87), as (3.121) assumes
+        "constraint_model": _estimate_summary(constraint_model),
+        # the same run on the constrained plant (3.121) itself: the estimator's own model, no skid
+        "constrained_plant": _estimate_summary(_simulate_consistent(config, vehicle, reference, None, estimator,
+                                                                    plant_kind="constrained"))
+        if slalom and not payload else None,
+        "max_abs_lateral_velocity_m_s": float(np.abs(log["body_velocity"][:, 1]).max()),
+        "straight_line": None if payload or slalom else {
             "m_hat_final": float(line["estimates"][-1, 0]), "J_hat_final": float(line["estimates"][-1, 1]),
             "m_error_pct": float(abs(line["estimates"][-1, 0] - m_true[0]) / m_true[0] * 100),
             "J_error_pct": float(abs(line["estimates"][-1, 1] - J_true[0]) / J_true[0] * 100),
@@ -230,7 +286,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
             "t_converge_1pct_m_s": convergence_time(line["t"], line["estimates"][:, 0], line["truth"][:, 0]),
             "rms_omega_rad_s": float(np.sqrt(np.mean(line["body_velocity"][:, 2] ** 2))),
         },
-        "saturation_study": None if payload else _saturation_study(config, vehicle),
+        "saturation_study": None if payload or slalom else _saturation_study(config, vehicle),
         "sim_time_s": float(c["duration"]),
     }
     metrics.update(step_metrics(step_log["t"], step_log["body_velocity"][:, 0], step["size"]))
@@ -240,6 +296,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         metrics["t_reconverge_1pct_m_s"] = _reconvergence(t, m_hat, m_true, t_p)
         metrics["t_reconverge_1pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p)
         metrics["t_reconverge_10pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p, 0.10)
+        metrics["t_reconverge_2pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p, 0.02)
         late = t >= t_p + 10.0
         metrics["rms_tracking_error_after_payload_10s"] = {
             k: float(np.sqrt(np.mean(err[late, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])}
@@ -250,7 +307,10 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         plots.mrac_trajectory(log, out / "mrac_trajectory.png"),
         plots.mrac_states(log, out / "mrac_states.png"),
         plots.mrac_errors(log, out / "mrac_errors.png"),
-        plots.mrac_consistent_parameters(log, line, bounds, out / "mrac_parameters.png"),
+        plots.mrac_consistent_parameters(log, line if line is not None else constraint_model, bounds,
+                                         out / "mrac_parameters.png", label="slalom" if slalom else "sine",
+                                         line_label="straight line" if line is not None else
+                                         "constrained model's friction, v_y = -x_ICR ω"),
         plots.mrac_velocity_step(step_log, metrics["reference_model_pole_per_s"][0], step["size"],
                                  out / "mrac_step.png"),
         plots.mrac_consistent_drive(log, out / "mrac_drive.png"),

@@ -31,6 +31,22 @@
 // references (3.70), limited by the drive's I^2 t limiter, then the drive's
 // current loop (base/electric_drive.hpp).
 //
+// Lateral skid (measured_lateral_velocity, docs/mrac.md "Lateral skid"): the
+// free-body vehicle does not obey (3.87); its lateral velocity v_y departs
+// from -x_ICR omega by delta = v_y + x_ICR omega (the skid that carries the
+// centripetal force), and the friction moment at the true v_y differs from
+// the constrained model's by more than J omega_dot on any path that turns.
+// With the measured v_y (the body velocity's second component, measured like
+// v_x) the second row of (3.121) is the yaw equation minus x_ICR times the
+// lateral one, both exact in the free-body plant:
+//   m v_dot + m (rho_v + x_ICR omega^2 - delta omega)                             = F_v
+//   J omega_dot + m (rho_w(v, v_y, omega) - x_ICR v omega - x_ICR delta_dot)      = M_w
+// rho_w = (M_r - x_ICR sum F_l)/m at the measured v_y (3.124 without (3.87));
+// for delta = 0 this is the constrained model above. The regressor's m row of
+// the omega channel gets -x_ICR s/(s+lambda) delta; the control law omits
+// delta_dot (a lateral acceleration the two inputs do not command; zero for
+// the nominal x_ICR = 0 of rmp400.toml).
+//
 // Saturation: the parametric model uses the torque actually applied (from the
 // measured currents), so it stays valid while the drive limits the current;
 // in addition the estimator is frozen while a current reference is clamped
@@ -52,6 +68,9 @@ struct VelocityMracOptions {
   double current_bandwidth = 0;   // w_c of the drive's current loop [rad/s]
   bool prefilter = true;          // r = eta_c + eta_ff / a (else r = eta_c)
   bool freeze_when_saturated = true;
+  // Resistance and Coriolis terms at the measured lateral velocity v_y (true)
+  // or at the constraint's v_y = -x_ICR omega (false: the constrained model).
+  bool measured_lateral_velocity = true;
   GradientEstimatorOptions estimator;  // two parameters [m, J]
   // Throws ModelError naming the field (prefix "controller." / "estimator.").
   void validate(double dt) const;
@@ -95,9 +114,17 @@ class VelocityMrac {
   const Eigen::Vector2d& z() const noexcept { return z_; }
   const Eigen::Matrix2d& regressor() const noexcept { return phi_; }
 
-  // Resistance and Coriolis terms per unit mass, [rho_v + x_ICR w^2, rho_w - x_ICR v w]
-  // (so that (3.121) reads diag(m, J) eta_dot + m * this = Bbar tau).
-  Eigen::Vector2d mass_terms(const Eigen::Vector2d& eta) const noexcept;
+  // Resistance and Coriolis terms per unit mass at eta = [v, omega] and the
+  // lateral velocity v_y, [rho_v + x_ICR w^2 - delta w, rho_w - x_ICR v w],
+  // delta = v_y + x_ICR w (so that (3.121) reads diag(m, J) eta_dot + m * this
+  // = Bbar tau up to the -m x_ICR delta_dot of the skid; header comment).
+  // v_y = -x_ICR omega gives the constrained model's terms.
+  Eigen::Vector2d mass_terms(const Eigen::Vector2d& eta, double v_y) const noexcept;
+  // The lateral velocity the model uses for a measured v_y: v_y itself, or
+  // -x_ICR omega without measured_lateral_velocity.
+  double lateral_velocity(double v_y, double omega) const noexcept {
+    return opt_.measured_lateral_velocity ? v_y : -unit_.x_icr * omega;
+  }
 
  private:
   BaseParams unit_;  // the model with m = 1: its Rbar is rho
@@ -112,6 +139,7 @@ class VelocityMrac {
   bool hold_ = false, saturated_ = false, first_ = true;
   Eigen::Vector2d force_prev_ = Eigen::Vector2d::Zero(), eta_prev_ = Eigen::Vector2d::Zero(),
                   rho_prev_ = Eigen::Vector2d::Zero();
+  double delta_prev_ = 0, df_ = 0;  // skid delta = v_y + x_ICR omega at the last sample, its filter state
   // filter states: of F (2), of eta (2), of the mass terms (2)
   Eigen::Vector2d zf_ = Eigen::Vector2d::Zero(), ef_ = Eigen::Vector2d::Zero(), mf_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d eta_m_ = Eigen::Vector2d::Zero(), r_ = Eigen::Vector2d::Zero(), tau_ = Eigen::Vector2d::Zero(),

@@ -63,7 +63,8 @@ struct BaseMracSettings {
 // at t (x_ICR of the model); guide_error [e_x, e_y, e_th]; current [A];
 // current_reference [A]; current_limit [A]; side_torque [N m]; voltage [V];
 // saturated (1 while a current reference is clamped); adapting (1 while the
-// estimator runs). Throws ModelError on bad settings or a diverged run.
+// estimator runs); regressor [Phi_m,v, Phi_J,v, Phi_m,w, Phi_J,w] (the
+// parametric model's columns, VelocityMrac::regressor). Throws ModelError on bad settings or a diverged run.
 Log run_base_mrac(const BaseParams& plant, const BaseParams& model, const KinematicTrackingGains& kinematic,
                   const VelocityMracOptions& options, const BaseTrajectory& reference, const BaseMracSettings& settings);
 
