@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "alloc_counter.hpp"
 #include "mobman/io/number_table.hpp"
@@ -178,12 +179,114 @@ TEST(VelocityMrac, ConvergesOnTheFreeBodyPlantAndStaysInItsSet) {
     ASSERT_GE(est[2 * k + 1], 3.125);
     ASSERT_LE(est[2 * k + 1], 7.813);
   }
-  // m to 1 % (excited by the rolling resistance and the accelerations); J
-  // only to 10 %: the yaw channel is dominated by the friction moment and the
-  // free-body plant's lateral skid is outside the constrained model
-  // (docs/mrac.md, measured -6 %).
+  // m to 1 % (excited by the rolling resistance and the accelerations). The
+  // seed's sine hardly excites J after the start-up (omega_dot <= 0.01 rad/s^2,
+  // adaptation time constant ~900 s, docs/mrac.md): J_hat stays where the
+  // start-up left it, it moves by less than 0.5 % over the last 20 s.
   EXPECT_NEAR(est[2 * (n - 1)], 150.0, 1.5);
-  EXPECT_NEAR(est[2 * (n - 1) + 1], 4.25, 0.425);
+  EXPECT_NEAR(est[2 * (n - 1) + 1], est[2 * (n / 2) + 1], 0.005 * 4.25);
+}
+
+// The parametric model is exact on the free-body plant at the measured
+// lateral velocity: for random states and torques, with x_ICR != 0 (the
+// delta_dot term), diag(m, J) eta_dot + m kappa - [0, m x_ICR delta_dot] = Bbar tau,
+// eta_dot from the independent free-body dynamics (3.117).
+TEST(VelocityMrac, MassTermsAtTheMeasuredLateralVelocityAreExactOnTheFreeBodyPlant) {
+  BaseParams p = vehicle();
+  p.rear_axle = 0.25;  // asymmetric loads (3.94)
+  for (double x0 : {0.0, 0.1}) {
+    BaseParams model = p;
+    model.x_icr = x0;
+    const VelocityMrac mrac(model, options(150, 4.25), 1e-3);
+    const FreeBodyPlant plant(p);
+    std::srand(7);
+    auto rnd = [] { return 2.0 * std::rand() / RAND_MAX - 1.0; };
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::Vector3d pose(rnd(), rnd(), 3 * rnd()), bv(rnd(), 0.3 * rnd(), 2 * rnd());
+      const FreeBodyPlant::State x = FreeBodyPlant::state(pose, bv);
+      const Eigen::Vector2d tau(100 * rnd(), 100 * rnd());
+      const Eigen::Vector3d qdd = plant.acceleration(x, tau);
+      const double c = std::cos(pose(2)), s = std::sin(pose(2));
+      // body-frame rates of v_x, v_y (rotating frame)
+      const double vx_dot = c * qdd(0) + s * qdd(1) + bv(2) * bv(1), vy_dot = -s * qdd(0) + c * qdd(1) - bv(2) * bv(0);
+      const double w_dot = qdd(2), delta_dot = vy_dot + x0 * w_dot;
+      const Eigen::Vector2d kappa = mrac.mass_terms({bv(0), bv(2)}, bv(1));
+      const Eigen::Vector2d lhs(p.mass * vx_dot + p.mass * kappa(0),
+                                (p.yaw_inertia + p.mass * x0 * x0) * w_dot + p.mass * kappa(1) - p.mass * x0 * delta_dot);
+      const Eigen::Vector2d rhs = reduced_dynamics(model, Eigen::Vector2d::Zero(), x0).B * tau;
+      EXPECT_NEAR(lhs(0), rhs(0), 1e-9 * (1 + rhs.norm()));
+      EXPECT_NEAR(lhs(1), rhs(1), 1e-9 * (1 + rhs.norm()));
+      // At the constraint's v_y = -x_ICR omega: the constrained model's Rbar + Cbar eta (3.121).
+      const ReducedDynamics d = reduced_dynamics(model, {bv(0), bv(2)}, x0);
+      const Eigen::Vector2d k0 = mrac.mass_terms({bv(0), bv(2)}, -x0 * bv(2));
+      EXPECT_NEAR((k0 * p.mass - d.R - d.C * Eigen::Vector2d(bv(0), bv(2))).norm(), 0.0, 1e-9);
+    }
+  }
+}
+
+// The identification path of modes consistent-slalom (data/mrac.toml): a sine
+// with +-45 deg heading swings at 0.2 m/s.
+BaseTrajectory slalom() { return BaseTrajectory::sine({0, 0}, 0.2, 0.5, 2.0); }
+
+VelocityMracOptions slalom_options(bool measured) {
+  VelocityMracOptions o = options(175.0, 5.469);
+  o.estimator.gamma(1) = 1000.0;
+  o.measured_lateral_velocity = measured;
+  return o;
+}
+
+double final_J_error(const sim::Log& log) {
+  const auto& est = log.channel("estimates").data;
+  const auto& truth = log.channel("truth").data;
+  const size_t n = est.size() / 2;
+  return est[2 * (n - 1) + 1] / truth[3 * (n - 1) + 2] - 1.0;
+}
+
+TEST(VelocityMrac, SlalomIdentifiesJOnTheFreeBodyPlant) {
+  // Persistent yaw excitation and the resistance at the measured v_y: J_hat
+  // within 2 % in 20 s (measured -0.6 %: the 1 kHz sampling of the stiff
+  // friction, see the next test). With the constrained model's v_y = -x_ICR
+  // omega the skid's moment error (comparable to J omega_dot) drives J_hat
+  // to its bound.
+  const BaseParams p = vehicle();
+  sim::BaseMracSettings s = settings(20.0);
+  s.initial_pose << 0.0, -0.2, 0.0;
+  EXPECT_LT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(true), slalom(), s))),
+            0.02);
+  EXPECT_GT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(false), slalom(), s))),
+            0.10);
+  // The payload (150 -> 190 kg at 10 s, the inertia with it): J_hat re-converges within 15 s.
+  s = settings(25.0);
+  s.initial_pose << 0.0, -0.2, 0.0;
+  s.payload = true;
+  s.load = {10.0, 190.0, 5.383};
+  EXPECT_LT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(true), slalom(), s))),
+            0.02);
+  EXPECT_GT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(false), slalom(), s))),
+            0.05);
+}
+
+TEST(VelocityMrac, UnbiasedOnPersistentlyExcitingDataOnTheConstrainedPlant) {
+  // On the model the design assumes (noise-free, no skid) the slalom's
+  // excitation identifies J; what remains is the discretisation of the
+  // parametric model at the loop period (J omega_dot is ~1e-3 of the friction
+  // moment), which falls with dt^2: the estimator itself is unbiased.
+  const BaseParams p = vehicle();
+  double err[2];
+  for (int i = 0; i < 2; ++i) {
+    sim::BaseMracSettings s;
+    s.loop.dt = i == 0 ? 1e-3 : 5e-4;
+    s.loop.steps = static_cast<int>(std::lround(20.0 / s.loop.dt));
+    s.initial_pose << 0.0, -0.2, 0.0;
+    s.plant = sim::BasePlantKind::Constrained;
+    const sim::Log log = sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(true), slalom(), s);
+    err[i] = std::abs(final_J_error(log));
+    const auto& est = log.channel("estimates").data;
+    EXPECT_NEAR(est[est.size() - 2], 150.0, 0.15);
+  }
+  EXPECT_LT(err[0], 0.015);   // measured 0.78 %
+  EXPECT_LT(err[1], 0.005);   // measured 0.19 %
+  EXPECT_LT(err[1], err[0] / 2);
 }
 
 TEST(VelocityMrac, OnTheConstrainedModelBothEstimatesConverge) {

@@ -92,8 +92,11 @@ def test_consistent_mode_converges(consistent_runs):
     assert m["m_true"] == 150.0 and m["I_true"] == 4.25 and m["J_true"] == 4.25  # x_ICR = 0: J = I
     # m is excited by the rolling resistance and the accelerations: to 1 % within 10 s.
     assert m["t_converge_1pct_m_s"] < 10.0 and m["m_error_pct"] < 0.1
-    # J only weakly (the yaw channel is dominated by the friction moment): within 10 %.
-    assert m["I_error_pct"] < 10.0 and m["t_converge_10pct_I_s"] < 15.0
+    # J hardly: after the start-up the sine's omega_dot excites it with an adaptation time constant
+    # of ~900 s, so J_hat stays where the start-up left it (docs/mrac.md; the slalom modes identify it).
+    assert m["excitation"]["time_constant_J_s"] > 100.0 and m["I_error_pct"] < 20.0
+    # With the constrained model's friction (v_y = -x_ICR omega) the start-up's skid leaves another value.
+    assert m["measured_lateral_velocity"] and abs(m["constraint_model"]["J_hat_final"] - m["J_hat_final"]) > 0.05
     # The tracking converges: final pose error below 1 mm / 1 mrad.
     assert max(abs(e) for e in m["final_tracking_error"].values()) < 1e-3
     # Step of v with the estimates: the first-order model's 0.4 s, no overshoot.
@@ -112,6 +115,40 @@ def test_consistent_payload_reconverges(consistent_runs):
     assert m["t_reconverge_1pct_m_s"] < 10.0 and m["m_error_pct"] < 0.1
     assert m["I_error_pct"] < 20.0
     assert max(m["rms_tracking_error_after_payload_10s"].values()) < 0.01
+
+
+@pytest.fixture(scope="module")
+def slalom_runs(tmp_path_factory):
+    out = tmp_path_factory.mktemp("mrac-slalom")
+    return {mode: scenarios.run("mrac", out=out, mode=mode)
+            for mode in ["consistent-slalom", "consistent-slalom-payload"]}
+
+
+def test_slalom_identifies_J(slalom_runs):
+    m = slalom_runs["consistent-slalom"].metrics
+    # Persistent yaw excitation (adaptation time constant < 1 s against the sine's ~900 s), within the drive limits.
+    assert m["excitation"]["time_constant_J_s"] < 1.0 and m["saturation_fraction"] < 0.01
+    # J_hat to 2 % within 10 s and to 1 % at the end (measured -0.55 %), m to 0.1 %.
+    assert m["I_error_pct"] < 1.0 and m["t_converge_2pct_I_s"] < 10.0 and m["m_error_pct"] < 0.1
+    # The estimator's own model (constrained plant) gives the same: the residual is the 1 kHz sampling.
+    assert m["constrained_plant"]["J_error_pct"] < 1.5
+    # The position is tracked to a few cm (the lateral skid, up to 0.6 m/s in the start-up, is outside the
+    # kinematic law's model; the heading then differs from the path's by the side-slip angle).
+    assert m["rms_tracking_error"]["x"] < 0.05 and m["rms_tracking_error"]["y"] < 0.05
+
+
+def test_slalom_payload_reconverges_and_the_skid_model_matters(slalom_runs):
+    m = slalom_runs["consistent-slalom-payload"].metrics
+    assert m["J_true"] == pytest.approx(5.383) and m["m_true"] == 190.0
+    assert m["t_reconverge_2pct_I_s"] < 15.0 and m["I_error_pct"] < 1.0 and m["t_reconverge_1pct_m_s"] < 10.0
+    # Without the measured lateral velocity the skid's moment error biases J_hat (measured +41 %).
+    assert m["constraint_model"]["J_error_pct"] > 10.0
+    assert m["saturation_fraction"] < 0.01
+
+
+def test_slalom_modes_are_in_the_demo():
+    from mobman.scenarios import mrac
+    assert {"consistent-slalom", "consistent-slalom-payload"} <= set(mrac.DEMO_MODES)
 
 
 def test_consistent_metrics_and_figures(consistent_runs):
