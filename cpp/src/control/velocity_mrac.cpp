@@ -129,7 +129,10 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
   // The resistance at the middle of the hold period (the velocity predicted
   // by the model there): the held torque then matches its mean over the
   // period to second order in dt.
-  const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * mass_terms(eta + 0.5 * dt_ * accel, v_y);
+  // The skid delta is held over the period (its rate is not commanded), so
+  // v_y there is -x_ICR omega + delta.
+  const Eigen::Vector2d eta_mid = eta + 0.5 * dt_ * accel;
+  const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * mass_terms(eta_mid, delta - unit_.x_icr * eta_mid(1));
   tau_ = B_inv_ * F;
   return tau_;
 }
