@@ -29,14 +29,39 @@ struct ArticulatedInertia {
   }
 };
 
-// X^T Ia X: the inertia of the child's articulated body seen from the parent.
-// With A, B, C rotated into the parent's axes and P = [p]x:
+// The articulated inertia that joint i passes on to its parent, Ia - U U^T / D
+// with U = Ia S, D = S^T U (S = (e_z, 0)). It annihilates S: the row and
+// column 2 of its A and the row 2 of its B are zero, so it is kept as the
+// 2x2 block of A, the 2x3 block of B and C, and products and rotations skip
+// those zeros.
+struct PassedInertia {
+  Eigen::Matrix2d A;
+  Eigen::Matrix<double, 2, 3> B;
+  Matrix3d C;
+  PassedInertia(const ArticulatedInertia& Ia, const Force& U, double D) noexcept {
+    const Eigen::Vector2d un = U.n.head<2>() / D;
+    A = Ia.A.topLeftCorner<2, 2>() - un * U.n.head<2>().transpose();
+    B = Ia.B.topRows<2>() - un * U.f.transpose();
+    C = Ia.C - (U.f / D) * U.f.transpose();
+  }
+  Force operator*(const Motion& m) const noexcept {
+    Force out;
+    out.n << A * m.w.head<2>() + B * m.v, 0.0;
+    out.f = B.transpose() * m.w.head<2>() + C * m.v;
+    return out;
+  }
+};
+
+// X^T Ib X: the inertia of the child's articulated body seen from the parent.
+// With A, B, C rotated into the parent's axes (A and B through the first two
+// columns of R only) and P = [p]x:
 //   A' = A - B P + P B^T - P C P,  B' = B + P C,  C' = C,
 // products by P as cross products (P^T = -P: B P has rows b_r x p, and
 // P B^T = -(B P)^T).
-ArticulatedInertia to_parent(const Pose& X, const ArticulatedInertia& I) noexcept {
+ArticulatedInertia to_parent(const Pose& X, const PassedInertia& I) noexcept {
   ArticulatedInertia out;
-  const Matrix3d A = X.R * I.A * X.R.transpose(), B = X.R * I.B * X.R.transpose(), C = X.R * I.C * X.R.transpose();
+  const Eigen::Matrix<double, 3, 2> R2 = X.R.leftCols<2>();
+  const Matrix3d A = R2 * I.A * R2.transpose(), B = R2 * I.B * X.R.transpose(), C = X.R * I.C * X.R.transpose();
   const Vector3d& p = X.p;
   Matrix3d PC, BP, PCP;
   for (int k = 0; k < 3; ++k) PC.col(k) = p.cross(C.col(k));
@@ -71,7 +96,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     v = to_child(X[k], v);
     v.w.z() += qd(i);
     c[k] = Motion{cross_z(v.w) * qd(i), cross_z(v.v) * qd(i)};
-    const BodyInertia I = body_inertia(model.joint(i).link);
+    const BodyInertia& I = model.link_inertia(i);
     IA[k] = ArticulatedInertia(I);
     pA[k] = cross(v, I * v);
   }
@@ -82,11 +107,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     D[k] = U[k].n.z();
     u[k] = tau(i) - pA[k].n.z();
     if (i > 0) {
-      ArticulatedInertia Ib = Ia;
-      const Force UD{U[k].n / D[k], U[k].f / D[k]};
-      Ib.A.noalias() -= UD.n * U[k].n.transpose();
-      Ib.B.noalias() -= UD.n * U[k].f.transpose();
-      Ib.C.noalias() -= UD.f * U[k].f.transpose();
+      const PassedInertia Ib(Ia, U[k], D[k]);
       Force pb = pA[k];
       pb += Ib * c[k];
       const double s = u[k] / D[k];

@@ -21,21 +21,38 @@ Eigen::Matrix<double, 3, 6> inertia_action(const Vector3d& w) noexcept {
   return L;
 }
 
-using BodyRegressor = Eigen::Matrix<double, 6, kInertialParameters>;  // rows: moment n, force f
-
-// Force of body i, f = I a + v x* I v, as a linear map of (m, h, I):
-//   n = (L(dw) + [w]x L(w)) I - [a']x h,   f = a' m + ([dw]x + [w]x^2) h,
-// with a' = a + w x v the classical acceleration of the frame origin.
-BodyRegressor body_regressor(const Motion& v, const Motion& a) noexcept {
-  BodyRegressor R = BodyRegressor::Zero();
-  const Vector3d ac = a.v + v.w.cross(v.v);
-  const Matrix3d W = skew(v.w);
-  R.block<3, 3>(0, 1) = -skew(ac);
-  R.block<3, 6>(0, 4) = inertia_action(a.w) + W * inertia_action(v.w);
-  R.block<3, 1>(3, 0) = ac;
-  R.block<3, 3>(3, 1) = skew(a.w) + W * W;
-  return R;
-}
+// Link j's force f = I a + v x* I v is linear in its parameters pi_j =
+// (m, h, I): f = R_j pi_j with the 6 x 10 body regressor (rows: moment n,
+// force f)
+//   R_j = [[0,  -[a']x,         L(dw) + [w]x L(w)],
+//          [a', [dw]x + [w]x^2, 0               ]],
+// a' = a + w x v the classical acceleration of the frame origin. Joint i <= j
+// carries the z moment of that force moved back into link i, S_i^T X*_{i<-j}
+// f = s^T f with s = X_{j<-i} S_i joint i's axis expressed in link j (a column
+// of the link-j-frame Jacobian). So Y's block (i, j) is the row s^T R_j: with
+// s = (s_w, s_v) and the zero blocks of R_j skipped, 39 multiplications, plus
+// 24 to move s one link on, instead of moving all 10 columns of R_j back link
+// by link (150 per pair).
+struct BodyRegressor {
+  Vector3d ac;                              // a'
+  Eigen::Matrix<double, 3, 9> NL;           // moment rows of columns 1..9
+  Matrix3d K;                               // force rows of columns 1..3
+  BodyRegressor(const Motion& v, const Motion& a) noexcept {
+    ac = a.v + v.w.cross(v.v);
+    const Matrix3d W = skew(v.w);
+    NL.leftCols<3>() = -skew(ac);
+    NL.rightCols<6>() = inertia_action(a.w) + W * inertia_action(v.w);
+    K = skew(a.w) + W * W;
+  }
+  // s^T R_j, columns 0..9.
+  Eigen::Matrix<double, 1, kInertialParameters> row(const Motion& s) const noexcept {
+    Eigen::Matrix<double, 1, kInertialParameters> r;
+    r(0) = s.v.dot(ac);
+    r.tail<9>() = s.w.transpose() * NL;
+    r.segment<3>(1) += s.v.transpose() * K;
+    return r;
+  }
+};
 
 // The regressor for the kernel K (link_frames.hpp: unrolled for a known joint
 // count), all sines and cosines first.
@@ -45,33 +62,27 @@ void regressor_kernel(const ArmModel& model, const double* q, const VectorRef& q
   constexpr int kCap = chain::kCapacity<K::N>;
   const int n = chain::dof<K::N>(model);
   const chain::Trig<K::N> t(model, q);
-  std::array<Pose, kCap> X;
+  std::array<Motion, kCap> S;  // joint axes 0..j in link j's frame
   Y.setZero(n, kParametersPerJoint * n);
   Motion v{env.base.angular_velocity, env.base.linear_velocity};
   Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
   for (int j = 0; j < n; ++j) {
-    const auto k = static_cast<size_t>(j);
-    X[k] = rotate_z(model.joint(j).placement, t.c[j], t.s[j]);
-    v = to_child(X[k], v);
-    a = to_child(X[k], a);
+    const Pose X = rotate_z(model.joint(j).placement, t.c[j], t.s[j]);
+    v = to_child(X, v);
+    a = to_child(X, a);
     v.w.z() += qd(j);
     a.w += cross_z(v.w) * qd(j);
     a.w.z() += qdd(j);
     a.v += cross_z(v.v) * qd(j);
-    // Link j's force moves back to every joint i <= j; joint i sees its z
-    // moment. Columns 4..9 (inertia) have no force part and keep none.
-    BodyRegressor R = body_regressor(v, a);
-    for (int i = j;; --i) {
-      Y.block<1, kInertialParameters>(i, kInertialParameters * j) = R.row(2);
-      if (i == 0) break;
-      const auto& Xi = X[static_cast<size_t>(i)];
-      for (int c = 0; c < 4; ++c) {
-        const Force f = to_parent(Xi, Force{R.block<3, 1>(0, c), R.block<3, 1>(3, c)});
-        R.block<3, 1>(0, c) = f.n;
-        R.block<3, 1>(3, c) = f.f;
-      }
-      for (int c = 4; c < kInertialParameters; ++c) R.block<3, 1>(0, c) = Xi.R * R.block<3, 1>(0, c);
+    const BodyRegressor R(v, a);
+    const int col = kInertialParameters * j;
+    for (int i = 0; i < j; ++i) {
+      S[static_cast<size_t>(i)] = to_child(X, S[static_cast<size_t>(i)]);
+      Y.block<1, kInertialParameters>(i, col) = R.row(S[static_cast<size_t>(i)]);
     }
+    // Joint j itself: s = (e_z, 0), the z row of R_j (its column 0 is zero).
+    S[static_cast<size_t>(j)] = Motion{Vector3d::UnitZ(), Vector3d::Zero()};
+    Y.block<1, 9>(j, col + 1) = R.NL.row(2);
   }
   for (int k = 0; k < n; ++k)
     Y.block<1, kFrictionParameters>(k, kInertialParameters * n + kFrictionParameters * k) =
@@ -90,7 +101,7 @@ ParameterVector dynamic_parameters(const ArmModel& model) noexcept {
   const int n = model.dof();
   ParameterVector pi(kParametersPerJoint * n);
   for (int i = 0; i < n; ++i) {
-    const BodyInertia B = body_inertia(model.joint(i).link);
+    const BodyInertia& B = model.link_inertia(i);
     pi.segment<kInertialParameters>(kInertialParameters * i) << B.m, B.h, B.I(0, 0), B.I(0, 1), B.I(1, 1), B.I(0, 2),
         B.I(1, 2), B.I(2, 2);
     const JointFriction& F = model.joint(i).friction;

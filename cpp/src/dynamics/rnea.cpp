@@ -35,9 +35,14 @@ void rnea_kernel(const ArmModel& model, const double* q, const VectorRef& qd, co
     ai.w += cross_z(vi.w) * qd(i);
     ai.w.z() += qdd(i);
     ai.v += cross_z(vi.v) * qd(i);
-    const BodyInertia I = body_inertia(model.joint(i).link);
-    f[k] = I * ai;
-    f[k] += cross(vi, I * vi);
+    // f = I a + v x* I v, written with the classical acceleration of the
+    // frame origin a' = a_v + w x v (the Newton-Euler equations about the
+    // origin): 57 multiplications instead of 66.
+    const BodyInertia& I = model.link_inertia(i);
+    const Vector3d ac = ai.v + vi.w.cross(vi.v);
+    const Vector3d wh = vi.w.cross(I.h);
+    f[k].n = I.I * ai.w + vi.w.cross(I.I * vi.w) + I.h.cross(ac);
+    f[k].f = I.m * ac + ai.w.cross(I.h) + vi.w.cross(wh);
     v = vi;
     a = ai;
   }

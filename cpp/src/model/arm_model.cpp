@@ -113,7 +113,10 @@ ArmModel::ArmModel(std::string name, std::string base_link, std::string tip_link
       joints_(std::move(joints)),
       tip_(tip_placement) {
   validate();
-  for (const Joint& j : joints_) total_mass_ += j.link.mass;
+  for (const Joint& j : joints_) {
+    total_mass_ += j.link.mass;
+    link_inertia_.push_back(body_inertia(j.link));
+  }
   auto about_x = [](const Pose& P) {
     return P.R(0, 0) == 1.0 && P.R(1, 0) == 0.0 && P.R(2, 0) == 0.0 && P.R(0, 1) == 0.0 && P.R(0, 2) == 0.0;
   };

@@ -28,17 +28,7 @@ struct Force {
     return *this;
   }
 };
-struct BodyInertia {
-  double m = 0.0;
-  Vector3d h = Vector3d::Zero();
-  Matrix3d I = Matrix3d::Zero();
-  BodyInertia& operator+=(const BodyInertia& o) noexcept {
-    m += o.m;
-    h += o.h;
-    I += o.I;
-    return *this;
-  }
-};
+using mobman::BodyInertia;  // arm_model.hpp: {m, h, I} about the frame origin
 
 inline Matrix3d skew(const Vector3d& a) noexcept {
   Matrix3d S;
@@ -48,15 +38,6 @@ inline Matrix3d skew(const Vector3d& a) noexcept {
 
 // a x e_z: the cross product with a joint axis (local z).
 inline Vector3d cross_z(const Vector3d& a) noexcept { return Vector3d(a.y(), -a.x(), 0.0); }
-
-// Link inertial (about the CoM) as a BodyInertia about the link-frame origin.
-inline BodyInertia body_inertia(const Inertial& in) noexcept {
-  BodyInertia B;
-  B.m = in.mass;
-  B.h = in.mass * in.com;
-  B.I = in.inertia + in.mass * (in.com.squaredNorm() * Matrix3d::Identity() - in.com * in.com.transpose());
-  return B;
-}
 
 // Motion of the parent expressed in the child frame X (X: child in parent).
 // (Dense 3x3 products on X.R: measured faster than products structured for
@@ -84,9 +65,14 @@ inline BodyInertia to_parent(const Pose& X, const BodyInertia& B) noexcept {
   out.m = B.m;
   out.h = y + B.m * p;
   const Vector3d w = y + 0.5 * B.m * p;  // y p^T + p y^T + m p p^T = w p^T + p w^T
-  out.I.noalias() = X.R * B.I * X.R.transpose();
-  out.I.noalias() -= w * p.transpose() + p * w.transpose();
-  out.I.diagonal().array() += 2.0 * p.dot(y) + B.m * p.squaredNorm();
+  // R I R^T is symmetric: T = R I, then the 6 entries r <= c of T R^T (45
+  // multiplications instead of 54).
+  Matrix3d T;
+  T.noalias() = X.R * B.I;
+  const double d = 2.0 * p.dot(y) + B.m * p.squaredNorm();
+  for (int r = 0; r < 3; ++r)
+    for (int c = r; c < 3; ++c)
+      out.I(r, c) = out.I(c, r) = T.row(r).dot(X.R.row(c)) - w(r) * p(c) - p(r) * w(c) + (r == c ? d : 0.0);
   return out;
 }
 

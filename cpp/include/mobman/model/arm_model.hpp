@@ -37,6 +37,30 @@ struct Inertial {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      // about the CoM, link-frame axes [kg m^2]
 };
 
+// The same body about its link-frame origin, the form in which the dynamics
+// recursions use it: mass, first moment h = m c and the rotational inertia
+// I = I_c + m [c]x^T [c]x (parallel-axis theorem), link-frame axes. ArmModel
+// keeps one per link (link_inertia) so that no kernel recomputes it per call.
+struct BodyInertia {
+  double m = 0.0;                                 // [kg]
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();    // [kg m]
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();    // [kg m^2]
+  BodyInertia& operator+=(const BodyInertia& o) noexcept {
+    m += o.m;
+    h += o.h;
+    I += o.I;
+    return *this;
+  }
+};
+
+inline BodyInertia body_inertia(const Inertial& in) noexcept {
+  BodyInertia B;
+  B.m = in.mass;
+  B.h = in.mass * in.com;
+  B.I = in.inertia + in.mass * (in.com.squaredNorm() * Eigen::Matrix3d::Identity() - in.com * in.com.transpose());
+  return B;
+}
+
 struct JointLimits {
   double lower = -std::numeric_limits<double>::infinity();   // [rad]
   double upper = std::numeric_limits<double>::infinity();    // [rad]
@@ -95,6 +119,8 @@ class ArmModel {
   const std::vector<Joint>& joints() const noexcept { return joints_; }
   const Joint& joint(int i) const noexcept { return joints_[static_cast<size_t>(i)]; }
   const Pose& tip_placement() const noexcept { return tip_; }
+  // body_inertia(joint(i).link), computed at construction.
+  const BodyInertia& link_inertia(int i) const noexcept { return link_inertia_[static_cast<size_t>(i)]; }
   const std::optional<std::vector<DHRow>>& dh() const noexcept { return dh_; }
 
   double total_mass() const noexcept { return total_mass_; }
@@ -118,6 +144,7 @@ class ArmModel {
 
   std::string name_, base_link_, tip_link_;
   std::vector<Joint> joints_;
+  std::vector<BodyInertia> link_inertia_;
   Pose tip_;
   std::optional<std::vector<DHRow>> dh_;
   double total_mass_ = 0.0;
