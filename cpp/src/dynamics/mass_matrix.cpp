@@ -36,6 +36,15 @@ inline void to_parent(const Pose& X, int j, int n, bool z_only, double (&Fn)[3][
   }
 }
 
+// spatial::to_parent(X, B).I(2, 2) alone: with y = R h and r = R's row 2,
+// r^T I r - 2 p_z (y_z + m p_z / 2) + 2 p.y + m |p|^2.
+inline double zz_in_parent(const Pose& X, const BodyInertia& B) noexcept {
+  const Vector3d r = X.R.row(2).transpose();
+  const Vector3d& p = X.p;
+  const Vector3d y = X.R * B.h;
+  return r.dot(B.I * r) - 2.0 * p.z() * (y.z() + 0.5 * B.m * p.z()) + 2.0 * p.dot(y) + B.m * p.squaredNorm();
+}
+
 // The CRBA for the kernel K (link_frames.hpp: joint count fixed at compile
 // time so that the loops unroll), all sines and cosines first, in one
 // backward sweep: at link j the composite inertia Ic_j of links j..n-1 gives
@@ -52,16 +61,21 @@ void crba(const ArmModel& model, const double* q, MatrixJ& M) noexcept {
   M.resize(n, n);
   double Fn[3][kCap], Ff[3][kCap];  // moment and force rows of F, link-j frame
   BodyInertia Ic = model.link_inertia(n - 1);
-  for (int j = n - 1;; --j) {
+  M(0, 0) = Ic.I(2, 2);  // n = 1; otherwise overwritten at j = 1
+  for (int j = n - 1; j > 0; --j) {
     Fn[0][j] = Ic.I(0, 2), Fn[1][j] = Ic.I(1, 2), Fn[2][j] = Ic.I(2, 2);
     Ff[0][j] = -Ic.h.y(), Ff[1][j] = Ic.h.x(), Ff[2][j] = 0.0;
     for (int i = j; i < n; ++i) M(j, i) = M(i, j) = Fn[2][i];
-    if (j == 0) break;
     const Pose X = rotate_z(model.joint(j).placement, t.c[j], t.s[j]);
     to_parent<kCap>(X, j, n, j == 1, Fn, Ff);
-    Ic = spatial::to_parent(X, Ic);
-    Ic += model.link_inertia(j - 1);
+    if (j > 1) {
+      Ic = spatial::to_parent(X, Ic);
+      Ic += model.link_inertia(j - 1);
+    } else {  // of Ic_0 only M_00 = Ic_0.I(2, 2) is needed
+      M(0, 0) = model.link_inertia(0).I(2, 2) + zz_in_parent(X, Ic);
+    }
   }
+  for (int i = 1; i < n; ++i) M(0, i) = M(i, 0) = Fn[2][i];
 }
 
 }  // namespace

@@ -12,15 +12,6 @@ using namespace spatial;
 
 namespace {
 
-// L(w) with I w = L(w) [I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]^T.
-Eigen::Matrix<double, 3, 6> inertia_action(const Vector3d& w) noexcept {
-  Eigen::Matrix<double, 3, 6> L;
-  L << w.x(), w.y(), 0, w.z(), 0, 0,  //
-      0, w.x(), w.y(), 0, w.z(), 0,   //
-      0, 0, 0, w.x(), w.y(), w.z();
-  return L;
-}
-
 // Link j's force f = I a + v x* I v is linear in its parameters pi_j =
 // (m, h, I): f = R_j pi_j with the 6 x 10 body regressor (rows: moment n,
 // force f)
@@ -39,10 +30,20 @@ struct BodyRegressor {
   Matrix3d K;                               // force rows of columns 1..3
   BodyRegressor(const Motion& v, const Motion& a) noexcept {
     ac = a.v + v.w.cross(v.v);
-    const Matrix3d W = skew(v.w);
     NL.leftCols<3>() = -skew(ac);
-    NL.rightCols<6>() = inertia_action(a.w) + W * inertia_action(v.w);
-    K = skew(a.w) + W * W;
+    // L(w) with I w = L(w) [I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]^T; the
+    // columns of L(dw) + [w]x L(w) written out (w x each column of L(w)),
+    // and [w]x^2 = w w^T - |w|^2 1: 6 products of w's components.
+    const Vector3d& w = v.w;
+    const Vector3d& d = a.w;
+    const double xx = w.x() * w.x(), yy = w.y() * w.y(), zz = w.z() * w.z();
+    const double xy = w.x() * w.y(), xz = w.x() * w.z(), yz = w.y() * w.z();
+    NL.rightCols<6>() << d.x(), d.y() - xz, -yz, d.z() + xy, yy - zz, yz,  //
+        xz, d.x() + yz, d.y(), zz - xx, d.z() - xy, -xz,                  //
+        -xy, xx - yy, xy, d.x() - yz, d.y() + xz, d.z();
+    K << -yy - zz, xy - d.z(), xz + d.y(),  //
+        xy + d.z(), -xx - zz, yz - d.x(),   //
+        xz - d.y(), yz + d.x(), -xx - yy;
   }
   // s^T R_j, columns 0..9.
   Eigen::Matrix<double, 1, kInertialParameters> row(const Motion& s) const noexcept {
