@@ -38,11 +38,13 @@ struct PassedInertia {
   Eigen::Matrix2d A;
   Eigen::Matrix<double, 2, 3> B;
   Matrix3d C;
-  PassedInertia(const ArticulatedInertia& Ia, const Force& U, double D) noexcept {
-    const Eigen::Vector2d un = U.n.head<2>() / D;
+  // D_inv = 1 / D (one division per joint: a division costs ~10
+  // multiplications).
+  PassedInertia(const ArticulatedInertia& Ia, const Force& U, double D_inv) noexcept {
+    const Eigen::Vector2d un = U.n.head<2>() * D_inv;
     A = Ia.A.topLeftCorner<2, 2>() - un * U.n.head<2>().transpose();
     B = Ia.B.topRows<2>() - un * U.f.transpose();
-    C = Ia.C - (U.f / D) * U.f.transpose();
+    C = Ia.C - (U.f * D_inv) * U.f.transpose();
   }
   Force operator*(const Motion& m) const noexcept {
     Force out;
@@ -88,7 +90,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
   std::array<ArticulatedInertia, kCap> IA;
   std::array<Force, kCap> pA;   // articulated bias force
   std::array<Force, kCap> U;    // IA_i S_i
-  std::array<double, kCap> D, u;
+  std::array<double, kCap> D_inv, u;  // 1 / S^T IA_i S, tau_i - S^T pA_i
   Motion v{env.base.angular_velocity, env.base.linear_velocity};
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
@@ -104,13 +106,13 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     const auto k = static_cast<size_t>(i);
     const ArticulatedInertia& Ia = IA[k];
     U[k] = Force{Ia.A.col(2), Ia.B.row(2).transpose()};
-    D[k] = U[k].n.z();
+    D_inv[k] = 1.0 / U[k].n.z();
     u[k] = tau(i) - pA[k].n.z();
     if (i > 0) {
-      const PassedInertia Ib(Ia, U[k], D[k]);
+      const PassedInertia Ib(Ia, U[k], D_inv[k]);
       Force pb = pA[k];
       pb += Ib * c[k];
-      const double s = u[k] / D[k];
+      const double s = u[k] * D_inv[k];
       pb.n += s * U[k].n;
       pb.f += s * U[k].f;
       IA[k - 1] += to_parent(X[k], Ib);
@@ -124,7 +126,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     a = to_child(X[k], a);
     a.w += c[k].w;
     a.v += c[k].v;
-    qdd(i) = (u[k] - U[k].n.dot(a.w) - U[k].f.dot(a.v)) / D[k];
+    qdd(i) = (u[k] - U[k].n.dot(a.w) - U[k].f.dot(a.v)) * D_inv[k];
     a.w.z() += qdd(i);
   }
 }

@@ -65,14 +65,11 @@ inline BodyInertia to_parent(const Pose& X, const BodyInertia& B) noexcept {
   out.m = B.m;
   out.h = y + B.m * p;
   const Vector3d w = y + 0.5 * B.m * p;  // y p^T + p y^T + m p p^T = w p^T + p w^T
-  // R I R^T is symmetric: T = R I, then the 6 entries r <= c of T R^T (45
-  // multiplications instead of 54).
-  Matrix3d T;
-  T.noalias() = X.R * B.I;
-  const double d = 2.0 * p.dot(y) + B.m * p.squaredNorm();
-  for (int r = 0; r < 3; ++r)
-    for (int c = r; c < 3; ++c)
-      out.I(r, c) = out.I(c, r) = T.row(r).dot(X.R.row(c)) - w(r) * p(c) - p(r) * w(c) + (r == c ? d : 0.0);
+  // Dense R I R^T: measured faster than computing only its 6 entries r <= c
+  // (45 multiplications instead of 54, but scalar code).
+  out.I.noalias() = X.R * B.I * X.R.transpose();
+  out.I.noalias() -= w * p.transpose() + p * w.transpose();
+  out.I.diagonal().array() += 2.0 * p.dot(y) + B.m * p.squaredNorm();
   return out;
 }
 
