@@ -165,8 +165,8 @@ void bind_dynamics(PyArm& arm) {
           py::arg("gravity") = py::none(), py::arg("base_velocity") = py::none(),
           py::arg("base_acceleration") = py::none(),
           doc("Forward dynamics: joint accelerations qdd = M^-1 (tau - C qd - g) [rad/s^2] of the rigid arm (friction "
-              "not included: pass tau - arm.friction(qd)): (..., dof) x3 -> (..., dof). method: 'default' (= 'aba', "
-              "the faster, bench/RESULTS.md), 'aba' or 'cholesky'.")
+              "not included: pass tau - arm.friction(qd)): (..., dof) x3 -> (..., dof). method: 'default' (= 'cholesky' "
+              "up to 7 joints, the faster there, bench/RESULTS.md; 'aba' for longer chains), 'aba' or 'cholesky'.")
               .c_str())
       .def(
           "energy",

@@ -139,35 +139,51 @@ void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const Vecto
   chain::dispatch_dof(model, [&](auto K) { aba<decltype(K)>(model, q.data(), qd, tau, qdd, env); });
 }
 
-bool cholesky_factor(MatrixJ& A) noexcept {
-  const int n = static_cast<int>(A.rows());
+namespace {
+
+// The Cholesky factorisation and substitution for n = N at compile time (N >
+// 0: the loops unroll) or n = A's size (N = 0). Written so that the
+// dependency chains are short (measured: the dot-product forms spent most of
+// their time waiting on one accumulator): the factorisation is right-looking
+// (column j done, it updates the trailing lower triangle, independent
+// updates), the substitutions update all later entries once one is known,
+// and divisions are reciprocals taken once per column.
+template <int N>
+bool cholesky_factor_n(MatrixJ& A) noexcept {
+  const int n = N > 0 ? N : static_cast<int>(A.rows());
   for (int j = 0; j < n; ++j) {
-    double d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    const double d = A(j, j);
     if (!(d > 0.0)) return false;
-    d = std::sqrt(d);
-    A(j, j) = d;
-    for (int i = j + 1; i < n; ++i) {
-      double s = A(i, j);
-      for (int k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
-      A(i, j) = s / d;
-    }
+    const double l = std::sqrt(d), r = 1.0 / l;
+    A(j, j) = l;
+    for (int i = j + 1; i < n; ++i) A(i, j) *= r;
+    for (int k = j + 1; k < n; ++k)
+      for (int i = k; i < n; ++i) A(i, k) -= A(i, j) * A(k, j);
   }
   return true;
 }
 
+template <int N>
+void cholesky_substitute_n(const MatrixJ& A, VectorJ& b) noexcept {
+  const int n = N > 0 ? N : static_cast<int>(A.rows());
+  double r[kMaxDof];
+  for (int i = 0; i < n; ++i) r[i] = 1.0 / A(i, i);
+  for (int k = 0; k < n; ++k) {  // L y = b
+    b(k) *= r[k];
+    for (int i = k + 1; i < n; ++i) b(i) -= A(i, k) * b(k);
+  }
+  for (int k = n - 1; k >= 0; --k) {  // L^T x = y
+    b(k) *= r[k];
+    for (int i = 0; i < k; ++i) b(i) -= A(k, i) * b(k);
+  }
+}
+
+}  // namespace
+
+bool cholesky_factor(MatrixJ& A) noexcept { return A.rows() == 7 ? cholesky_factor_n<7>(A) : cholesky_factor_n<0>(A); }
+
 void cholesky_substitute(const MatrixJ& A, VectorJ& b) noexcept {
-  const int n = static_cast<int>(A.rows());
-  for (int i = 0; i < n; ++i) {  // L y = b
-    double s = b(i);
-    for (int k = 0; k < i; ++k) s -= A(i, k) * b(k);
-    b(i) = s / A(i, i);
-  }
-  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-    double s = b(i);
-    for (int k = i + 1; k < n; ++k) s -= A(k, i) * b(k);
-    b(i) = s / A(i, i);
-  }
+  A.rows() == 7 ? cholesky_substitute_n<7>(A, b) : cholesky_substitute_n<0>(A, b);
 }
 
 void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
@@ -185,9 +201,13 @@ void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const 
 
 void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                       VectorJ& qdd, const Environment& env) noexcept {
-  // Measured on the 7-DOF LWA3 (bench/RESULTS.md): portable build ABA ~740
-  // ns, CRBA + Cholesky ~930 ns. ABA: faster, and O(n).
-  forward_dynamics_aba(model, q, qd, tau, qdd, env);
+  // Measured on the 7-DOF LWA3 (bench/RESULTS.md, portable build, one
+  // interleaved run): CRBA + Cholesky ~660 ns, ABA ~700 ns. Longer chains:
+  // ABA, whose cost grows as n instead of n^3.
+  if (model.dof() <= 7)
+    forward_dynamics_cholesky(model, q, qd, tau, qdd, env);
+  else
+    forward_dynamics_aba(model, q, qd, tau, qdd, env);
 }
 
 }  // namespace mobman

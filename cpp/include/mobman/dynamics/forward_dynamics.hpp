@@ -5,8 +5,9 @@
 // F(qd) from tau). Two algorithms, same result:
 //  - forward_dynamics_aba: articulated-body algorithm, O(n) (Featherstone 7.3);
 //  - forward_dynamics_cholesky: CRBA + RNEA bias + Cholesky solve, O(n^3).
-// forward_dynamics is ABA: on the 7-DOF LWA3 it is ~20 % faster than Cholesky
-// in the portable build (bench/RESULTS.md). Hot path: no allocation, noexcept.
+// forward_dynamics is Cholesky up to 7 joints (on the 7-DOF LWA3 ~5 % faster
+// than ABA in the portable build, bench/RESULTS.md) and ABA for longer
+// chains. Hot path: no allocation, noexcept.
 #include "mobman/dynamics/rnea.hpp"
 
 namespace mobman {
