@@ -29,14 +29,41 @@ struct ArticulatedInertia {
   }
 };
 
-// X^T Ia X: the inertia of the child's articulated body seen from the parent.
-// With A, B, C rotated into the parent's axes and P = [p]x:
+// The articulated inertia that joint i passes on to its parent, Ia - U U^T / D
+// with U = Ia S, D = S^T U (S = (e_z, 0)). It annihilates S: the row and
+// column 2 of its A and the row 2 of its B are zero, so it is kept as the
+// 2x2 block of A, the 2x3 block of B and C, and products and rotations skip
+// those zeros.
+struct PassedInertia {
+  Eigen::Matrix2d A;
+  Eigen::Matrix<double, 2, 3> B;
+  Matrix3d C;
+  // D_inv = 1 / D (one division per joint: a division costs ~10
+  // multiplications).
+  PassedInertia(const ArticulatedInertia& Ia, const Force& U, double D_inv) noexcept {
+    const Eigen::Vector2d un = U.n.head<2>() * D_inv;
+    A = Ia.A.topLeftCorner<2, 2>() - un * U.n.head<2>().transpose();
+    B = Ia.B.topRows<2>() - un * U.f.transpose();
+    C = Ia.C - (U.f * D_inv) * U.f.transpose();
+  }
+  Force operator*(const Motion& m) const noexcept {
+    Force out;
+    out.n << A * m.w.head<2>() + B * m.v, 0.0;
+    out.f = B.transpose() * m.w.head<2>() + C * m.v;
+    return out;
+  }
+};
+
+// X^T Ib X: the inertia of the child's articulated body seen from the parent.
+// With A, B, C rotated into the parent's axes (A and B through the first two
+// columns of R only) and P = [p]x:
 //   A' = A - B P + P B^T - P C P,  B' = B + P C,  C' = C,
 // products by P as cross products (P^T = -P: B P has rows b_r x p, and
 // P B^T = -(B P)^T).
-ArticulatedInertia to_parent(const Pose& X, const ArticulatedInertia& I) noexcept {
+ArticulatedInertia to_parent(const Pose& X, const PassedInertia& I) noexcept {
   ArticulatedInertia out;
-  const Matrix3d A = X.R * I.A * X.R.transpose(), B = X.R * I.B * X.R.transpose(), C = X.R * I.C * X.R.transpose();
+  const Eigen::Matrix<double, 3, 2> R2 = X.R.leftCols<2>();
+  const Matrix3d A = R2 * I.A * R2.transpose(), B = R2 * I.B * X.R.transpose(), C = X.R * I.C * X.R.transpose();
   const Vector3d& p = X.p;
   Matrix3d PC, BP, PCP;
   for (int k = 0; k < 3; ++k) PC.col(k) = p.cross(C.col(k));
@@ -63,7 +90,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
   std::array<ArticulatedInertia, kCap> IA;
   std::array<Force, kCap> pA;   // articulated bias force
   std::array<Force, kCap> U;    // IA_i S_i
-  std::array<double, kCap> D, u;
+  std::array<double, kCap> D_inv, u;  // 1 / S^T IA_i S, tau_i - S^T pA_i
   Motion v{env.base.angular_velocity, env.base.linear_velocity};
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
@@ -71,7 +98,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     v = to_child(X[k], v);
     v.w.z() += qd(i);
     c[k] = Motion{cross_z(v.w) * qd(i), cross_z(v.v) * qd(i)};
-    const BodyInertia I = body_inertia(model.joint(i).link);
+    const BodyInertia& I = model.link_inertia(i);
     IA[k] = ArticulatedInertia(I);
     pA[k] = cross(v, I * v);
   }
@@ -79,17 +106,13 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     const auto k = static_cast<size_t>(i);
     const ArticulatedInertia& Ia = IA[k];
     U[k] = Force{Ia.A.col(2), Ia.B.row(2).transpose()};
-    D[k] = U[k].n.z();
+    D_inv[k] = 1.0 / U[k].n.z();
     u[k] = tau(i) - pA[k].n.z();
     if (i > 0) {
-      ArticulatedInertia Ib = Ia;
-      const Force UD{U[k].n / D[k], U[k].f / D[k]};
-      Ib.A.noalias() -= UD.n * U[k].n.transpose();
-      Ib.B.noalias() -= UD.n * U[k].f.transpose();
-      Ib.C.noalias() -= UD.f * U[k].f.transpose();
+      const PassedInertia Ib(Ia, U[k], D_inv[k]);
       Force pb = pA[k];
       pb += Ib * c[k];
-      const double s = u[k] / D[k];
+      const double s = u[k] * D_inv[k];
       pb.n += s * U[k].n;
       pb.f += s * U[k].f;
       IA[k - 1] += to_parent(X[k], Ib);
@@ -103,7 +126,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     a = to_child(X[k], a);
     a.w += c[k].w;
     a.v += c[k].v;
-    qdd(i) = (u[k] - U[k].n.dot(a.w) - U[k].f.dot(a.v)) / D[k];
+    qdd(i) = (u[k] - U[k].n.dot(a.w) - U[k].f.dot(a.v)) * D_inv[k];
     a.w.z() += qdd(i);
   }
 }
@@ -116,35 +139,51 @@ void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const Vecto
   chain::dispatch_dof(model, [&](auto K) { aba<decltype(K)>(model, q.data(), qd, tau, qdd, env); });
 }
 
-bool cholesky_factor(MatrixJ& A) noexcept {
-  const int n = static_cast<int>(A.rows());
+namespace {
+
+// The Cholesky factorisation and substitution for n = N at compile time (N >
+// 0: the loops unroll) or n = A's size (N = 0). Written so that the
+// dependency chains are short (measured: the dot-product forms spent most of
+// their time waiting on one accumulator): the factorisation is right-looking
+// (column j done, it updates the trailing lower triangle, independent
+// updates), the substitutions update all later entries once one is known,
+// and divisions are reciprocals taken once per column.
+template <int N>
+bool cholesky_factor_n(MatrixJ& A) noexcept {
+  const int n = N > 0 ? N : static_cast<int>(A.rows());
   for (int j = 0; j < n; ++j) {
-    double d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    const double d = A(j, j);
     if (!(d > 0.0)) return false;
-    d = std::sqrt(d);
-    A(j, j) = d;
-    for (int i = j + 1; i < n; ++i) {
-      double s = A(i, j);
-      for (int k = 0; k < j; ++k) s -= A(i, k) * A(j, k);
-      A(i, j) = s / d;
-    }
+    const double l = std::sqrt(d), r = 1.0 / l;
+    A(j, j) = l;
+    for (int i = j + 1; i < n; ++i) A(i, j) *= r;
+    for (int k = j + 1; k < n; ++k)
+      for (int i = k; i < n; ++i) A(i, k) -= A(i, j) * A(k, j);
   }
   return true;
 }
 
+template <int N>
+void cholesky_substitute_n(const MatrixJ& A, VectorJ& b) noexcept {
+  const int n = N > 0 ? N : static_cast<int>(A.rows());
+  double r[kMaxDof];
+  for (int i = 0; i < n; ++i) r[i] = 1.0 / A(i, i);
+  for (int k = 0; k < n; ++k) {  // L y = b
+    b(k) *= r[k];
+    for (int i = k + 1; i < n; ++i) b(i) -= A(i, k) * b(k);
+  }
+  for (int k = n - 1; k >= 0; --k) {  // L^T x = y
+    b(k) *= r[k];
+    for (int i = 0; i < k; ++i) b(i) -= A(k, i) * b(k);
+  }
+}
+
+}  // namespace
+
+bool cholesky_factor(MatrixJ& A) noexcept { return A.rows() == 7 ? cholesky_factor_n<7>(A) : cholesky_factor_n<0>(A); }
+
 void cholesky_substitute(const MatrixJ& A, VectorJ& b) noexcept {
-  const int n = static_cast<int>(A.rows());
-  for (int i = 0; i < n; ++i) {  // L y = b
-    double s = b(i);
-    for (int k = 0; k < i; ++k) s -= A(i, k) * b(k);
-    b(i) = s / A(i, i);
-  }
-  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-    double s = b(i);
-    for (int k = i + 1; k < n; ++k) s -= A(k, i) * b(k);
-    b(i) = s / A(i, i);
-  }
+  A.rows() == 7 ? cholesky_substitute_n<7>(A, b) : cholesky_substitute_n<0>(A, b);
 }
 
 void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
@@ -162,9 +201,13 @@ void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const 
 
 void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                       VectorJ& qdd, const Environment& env) noexcept {
-  // Measured on the 7-DOF LWA3 (bench/RESULTS.md): portable build ABA ~740
-  // ns, CRBA + Cholesky ~930 ns. ABA: faster, and O(n).
-  forward_dynamics_aba(model, q, qd, tau, qdd, env);
+  // Measured on the 7-DOF LWA3 (bench/RESULTS.md, portable build, one
+  // interleaved run): CRBA + Cholesky ~660 ns, ABA ~700 ns. Longer chains:
+  // ABA, whose cost grows as n instead of n^3.
+  if (model.dof() <= 7)
+    forward_dynamics_cholesky(model, q, qd, tau, qdd, env);
+  else
+    forward_dynamics_aba(model, q, qd, tau, qdd, env);
 }
 
 }  // namespace mobman
