@@ -28,7 +28,7 @@ void coriolis_kernel(const ArmModel& model, const double* q, const VectorRef& qd
   Vector6d v = Vector6d::Zero();
   chain::for_each_link_frame<K>(model, t, [&](int i, const Pose& F) {
     const auto k = static_cast<size_t>(i);
-    Y[k] = to_parent(F, body_inertia(model.joint(i).link));
+    Y[k] = to_parent(F, model.link_inertia(i));
     S[k] = joint_motion(F);
     v += S[k] * qd(i);
     dS[k] = motion_cross(v, S[k]);

@@ -24,7 +24,7 @@ double kinetic_energy_kernel(const ArmModel& model, const double* q, const Vecto
   for (int i = 0; i < n; ++i) {
     v = to_child(rotate_z(model.joint(i).placement, t.c[i], t.s[i]), v);
     v.w.z() += qd(i);
-    const Force p = body_inertia(model.joint(i).link) * v;
+    const Force p = model.link_inertia(i) * v;
     T += 0.5 * (v.w.dot(p.n) + v.v.dot(p.f));
   }
   return T;
