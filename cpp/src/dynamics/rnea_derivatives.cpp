@@ -12,61 +12,113 @@ using namespace spatial;
 
 namespace {
 
+// The velocity-product matrix of a body (or a sum of bodies) in the base
+// frame: B = v x* Y - Y v x + (Y v) x̄*, with x̄* the matrix of m -> m x* (Y v)
+// (2 x IDSVA's B^C, Singh, Russell & Wensing, RA-L 2022; Pinocchio's
+// Inertia::variation + addForceCrossMatrix). In the (linear, angular) layout
+// it is [[0, -[t]x], [[b]x, K]] with b = a - (Y v)_lin, a = m v + w x h
+// (spatial.hpp's InertiaVariation), and (Y v)_lin = m v - h x w = a: b is
+// identically zero. So B = [[0, -[t]x], [0, K]], t = 2 (Y v)_lin, and
+//   B x = (x_w x t, K x_w),   B^T x = (0, t x x_v + K^T x_w):
+// 12 numbers, products in 15 multiplications, and B^T S has no linear part
+// (the dot products with it are 3-vector ones).
+struct VelocityProduct {
+  Vector3d t = Vector3d::Zero();
+  Matrix3d K = Matrix3d::Zero();
+
+  VelocityProduct() noexcept = default;
+  // Y: the body's inertia, vel = (v, w) its velocity, h = Y vel.
+  VelocityProduct(const BodyInertia& Y, const Vector6d& vel, const Vector6d& h) noexcept {
+    const Vector3d v = vel.head<3>(), w = vel.tail<3>();
+    t = 2.0 * h.head<3>();
+    Matrix3d WI;  // [w]x I
+    for (int k = 0; k < 3; ++k) WI.col(k) = w.cross(Y.I.col(k));
+    // K = [w]x I - I [w]x - (c v^T + v c^T) + 2 (v.c) 1 - [n]x, c = Y.h, n = h_ang.
+    K = WI + WI.transpose();
+    K.noalias() -= Y.h * v.transpose() + v * Y.h.transpose();
+    K.diagonal().array() += 2.0 * v.dot(Y.h);
+    K -= skew(h.tail<3>());
+  }
+  VelocityProduct& operator+=(const VelocityProduct& o) noexcept {
+    t += o.t;
+    K += o.K;
+    return *this;
+  }
+  Vector6d operator*(const Vector6d& x) const noexcept {
+    Vector6d out;
+    out.head<3>() = x.tail<3>().cross(t);
+    out.tail<3>() = K * x.tail<3>();
+    return out;
+  }
+  // The angular part of B^T x (the linear part is zero).
+  Vector3d transpose_times(const Vector6d& x) const noexcept { return t.cross(x.head<3>()) + K.transpose() * x.tail<3>(); }
+};
+
+// Base-frame algorithm (Carpentier & Mansard 2018, section IV; the serial-chain
+// form of Singh, Russell & Wensing 2022). Per joint j: S_j its axis, psi_j =
+// v_{j-1} x S_j (= dS_j/dt), phi_j = a_{j-1} x S_j + v_{j-1} x psi_j; per
+// subchain j..n-1: composite inertia Yc_j, velocity product Bc_j, force F_j.
+// Moving joint j changes the velocity of each link k >= j by S_j x v_k +
+// psi_j and its acceleration by S_j x a_k + phi_j + psi_j x v_k; the S_j x
+// parts rotate the subchain rigidly. Hence, for i >= j (row i a descendant):
+//   dtau_i/dq_j  = (Yc_i S_i).phi_j + (Bc_i^T S_i).psi_j,
+//   dtau_i/dqd_j = (Yc_i S_i).(2 psi_j) + (Bc_i^T S_i).S_j,
+// and for i <= j (row i an ancestor, S_i fixed):
+//   dtau_i/dq_j  = S_i.D_j, D_j = Bc_j psi_j + Yc_j phi_j + S_j x* F_j,
+//   dtau_i/dqd_j = S_i.E_j, E_j = Bc_j S_j + Yc_j (2 psi_j),
+//   M_ij = S_i.(Yc_j S_j).
 template <class K>
 void derivatives_kernel(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& qdd,
                         MatrixJ& dtau_dq, MatrixJ& dtau_dqd, MatrixJ& M, const Environment& env) noexcept {
   constexpr int kCap = chain::kCapacity<K::N>;
   const int n = chain::dof<K::N>(model);
   const chain::Trig<K::N> t(model, q);
-  // Every quantity in the base frame. Per joint i: S (joint motion), dS =
-  // v_i x S, dV/dq_i, dA/dq_i, dA/dqd_i (the effect of joint i on the
-  // velocity and acceleration of the links after it), and per subchain the
-  // composite inertia Y, its variation dY and the transmitted force f (Y, dY
-  // in their structured forms, spatial.hpp).
-  std::array<BodyInertia, kCap> Y;
-  std::array<InertiaVariation, kCap> dY;
-  std::array<Vector6d, kCap> S, dVdq, dAdq, dAdv, f, dFda, dFdq, dFdv, dYtS;
+  std::array<BodyInertia, kCap> Y;  // link i's inertia, then the composite of links i..n-1
+  std::array<VelocityProduct, kCap> B;
+  std::array<Vector6d, kCap> S, psi, phi, F, P, D, E;
+  std::array<Vector3d, kCap> Q;  // angular part of Bc_i^T S_i
   Vector6d v, a;  // of the parent; a includes gravity as an upward base acceleration
   v << env.base.linear_velocity, env.base.angular_velocity;
   a << env.base.linear_acceleration - env.gravity, env.base.angular_acceleration;
-  chain::for_each_link_frame<K>(model, t, [&](int i, const Pose& F) {
+  chain::for_each_link_frame<K>(model, t, [&](int i, const Pose& L) {
     const auto k = static_cast<size_t>(i);
-    S[k] = joint_motion(F);
-    const Vector6d vi = v + S[k] * qd(i);
-    const Vector6d dS = motion_cross(vi, S[k]);
-    const Vector6d ai = a + S[k] * qdd(i) + dS * qd(i);
-    Y[k] = to_parent(F, body_inertia(model.joint(i).link));
-    const Vector6d h = Y[k] * vi;
-    f[k] = Y[k] * ai + force_cross(vi, h);
-    dVdq[k] = motion_cross(v, S[k]);
-    dAdq[k] = motion_cross(a, S[k]) + motion_cross(v, dVdq[k]);
-    dAdv[k] = dS + dVdq[k];
-    dY[k] = InertiaVariation(Y[k], vi, h);
-    v = vi;
-    a = ai;
+    S[k] = joint_motion(L);
+    psi[k] = motion_cross(v, S[k]);
+    phi[k] = motion_cross(a, S[k]) + motion_cross(v, psi[k]);
+    v += S[k] * qd(i);
+    a += S[k] * qdd(i) + psi[k] * qd(i);
+    Y[k] = to_parent(L, body_inertia(model.joint(i).link));
+    const Vector6d h = Y[k] * v;
+    F[k] = Y[k] * a + force_cross(v, h);
+    B[k] = VelocityProduct(Y[k], v, h);
   });
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<size_t>(i);
+    P[k] = Y[k] * S[k];
+    Q[k] = B[k].transpose_times(S[k]);
+    E[k] = B[k] * S[k] + 2.0 * (Y[k] * psi[k]);
+    D[k] = B[k] * psi[k] + Y[k] * phi[k] + force_cross(S[k], F[k]);
+    if (i > 0) {
+      Y[k - 1] += Y[k];
+      B[k - 1] += B[k];
+      F[k - 1] += F[k];
+    }
+  }
   dtau_dq.resize(n, n);
   dtau_dqd.resize(n, n);
   M.resize(n, n);
-  for (int i = n - 1; i >= 0; --i) {
-    const auto k = static_cast<size_t>(i);
-    dFda[k] = Y[k] * S[k];
-    for (int j = i; j < n; ++j) M(i, j) = M(j, i) = S[k].dot(dFda[static_cast<size_t>(j)]);
-    dFdq[k] = dY[k] * dVdq[k] + Y[k] * dAdq[k];
-    dYtS[k] = dY[k].transpose_times(S[k]);
-    for (int j = i + 1; j < n; ++j) {
-      const auto l = static_cast<size_t>(j);
-      dtau_dq(j, i) = dFda[l].dot(dAdq[k]) + dYtS[l].dot(dVdq[k]);
-      dtau_dqd(j, i) = dFda[l].dot(dAdv[k]) + dYtS[l].dot(S[k]);
+  for (int j = 0; j < n; ++j) {
+    const auto l = static_cast<size_t>(j);
+    for (int i = 0; i <= j; ++i) {
+      const Vector6d& Si = S[static_cast<size_t>(i)];
+      M(i, j) = M(j, i) = Si.dot(P[l]);
+      dtau_dq(i, j) = Si.dot(D[l]);
+      dtau_dqd(i, j) = Si.dot(E[l]);
     }
-    for (int j = i; j < n; ++j) dtau_dq(i, j) = S[k].dot(dFdq[static_cast<size_t>(j)]);
-    dFdq[k] += force_cross(S[k], f[k]);
-    dFdv[k] = dY[k] * S[k] + Y[k] * dAdv[k];
-    for (int j = i; j < n; ++j) dtau_dqd(i, j) = S[k].dot(dFdv[static_cast<size_t>(j)]);
-    if (i > 0) {
-      Y[k - 1] += Y[k];
-      dY[k - 1] += dY[k];
-      f[k - 1] += f[k];
+    for (int i = j + 1; i < n; ++i) {
+      const auto k = static_cast<size_t>(i);
+      dtau_dq(i, j) = P[k].dot(phi[l]) + Q[k].dot(psi[l].template tail<3>());
+      dtau_dqd(i, j) = 2.0 * P[k].dot(psi[l]) + Q[k].dot(S[l].template tail<3>());
     }
   }
 }
