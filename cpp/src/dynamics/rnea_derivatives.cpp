@@ -6,6 +6,16 @@
 #include "link_frames.hpp"
 #include "mobman/dynamics/spatial.hpp"
 
+// The kernel is too large for GCC's inliner, which then calls the spatial
+// helpers (motion_cross, to_parent, BodyInertia * x, ...) out of line with
+// their 6-vectors through memory: flattening it inlines them all (measured
+// 1443 -> 1041 ns, interleaved).
+#if defined(__GNUC__)
+#define MOBMAN_FLATTEN __attribute__((flatten))
+#else
+#define MOBMAN_FLATTEN
+#endif
+
 namespace mobman {
 
 using namespace spatial;
@@ -68,7 +78,7 @@ struct VelocityProduct {
 //   dtau_i/dqd_j = S_i.E_j, E_j = Bc_j S_j + Yc_j (2 psi_j),
 //   M_ij = S_i.(Yc_j S_j).
 template <class K>
-void derivatives_kernel(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& qdd,
+MOBMAN_FLATTEN void derivatives_kernel(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& qdd,
                         MatrixJ& dtau_dq, MatrixJ& dtau_dqd, MatrixJ& M, const Environment& env) noexcept {
   constexpr int kCap = chain::kCapacity<K::N>;
   const int n = chain::dof<K::N>(model);
