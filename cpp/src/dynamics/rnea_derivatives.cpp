@@ -26,42 +26,56 @@ namespace {
 // frame: B = v x* Y - Y v x + (Y v) x̄*, with x̄* the matrix of m -> m x* (Y v)
 // (2 x IDSVA's B^C, Singh, Russell & Wensing, RA-L 2022; Pinocchio's
 // Inertia::variation + addForceCrossMatrix). In the (linear, angular) layout
-// it is [[0, -[t]x], [[b]x, K]] with b = a - (Y v)_lin, a = m v + w x h
-// (spatial.hpp's InertiaVariation), and (Y v)_lin = m v - h x w = a: b is
-// identically zero. So B = [[0, -[t]x], [0, K]], t = 2 (Y v)_lin, and
-//   B x = (x_w x t, K x_w),   B^T x = (0, t x x_v + K^T x_w):
-// 12 numbers, products in 15 multiplications, and B^T S has no linear part
-// (the dot products with it are 3-vector ones).
+// it is [[0, -[t]x], [[b]x, K]] with b = a - (Y v)_lin, a = m v + w x c
+// (spatial.hpp's InertiaVariation, c = Y.h the first moment), and (Y v)_lin =
+// m v - c x w = a: b is identically zero. With h = Y v the momentum,
+//   B = [[0, -2 [h_lin]x], [0, Ks - [h_ang]x]],
+//   Ks = [w]x I - I [w]x - (c v^T + v c^T) + 2 (v.c) 1   (symmetric),
+// so a sum over bodies is the summed momentum and the summed Ks (12 numbers),
+//   B x = (2 x_w x h_lin, Ks x_w - h_ang x x_w),
+//   B^T x = (0, 2 h_lin x x_v + Ks x_w + h_ang x x_w),
+// and B^T S has no linear part (its dot products are 3-vector ones).
 struct VelocityProduct {
-  Vector3d t = Vector3d::Zero();
-  Matrix3d K = Matrix3d::Zero();
+  Vector6d h = Vector6d::Zero();  // momentum (linear, angular)
+  double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;  // Ks
 
   VelocityProduct() noexcept = default;
-  // Y: the body's inertia, vel = (v, w) its velocity, h = Y vel.
-  VelocityProduct(const BodyInertia& Y, const Vector6d& vel, const Vector6d& h) noexcept {
-    const Vector3d v = vel.head<3>(), w = vel.tail<3>();
-    t = 2.0 * h.head<3>();
-    Matrix3d WI;  // [w]x I
-    for (int k = 0; k < 3; ++k) WI.col(k) = w.cross(Y.I.col(k));
-    // K = [w]x I - I [w]x - (c v^T + v c^T) + 2 (v.c) 1 - [n]x, c = Y.h, n = h_ang.
-    K = WI + WI.transpose();
-    K.noalias() -= Y.h * v.transpose() + v * Y.h.transpose();
-    K.diagonal().array() += 2.0 * v.dot(Y.h);
-    K -= skew(h.tail<3>());
+  // Y: the body's inertia, vel = (v, w) its velocity, mom = Y vel. Ks
+  // entry by entry ([w]x I + ([w]x I)^T for the symmetric I): 30
+  // multiplications instead of 45 for the dense products.
+  VelocityProduct(const BodyInertia& Y, const Vector6d& vel, const Vector6d& mom) noexcept : h(mom) {
+    const double vx = vel(0), vy = vel(1), vz = vel(2), wx = vel(3), wy = vel(4), wz = vel(5);
+    const double cx = Y.h.x(), cy = Y.h.y(), cz = Y.h.z();
+    const Matrix3d& I = Y.I;
+    const double px = cx * vx, py = cy * vy, pz = cz * vz;
+    xx = 2.0 * (wy * I(2, 0) - wz * I(1, 0) + py + pz);
+    yy = 2.0 * (wz * I(0, 1) - wx * I(2, 1) + px + pz);
+    zz = 2.0 * (wx * I(1, 2) - wy * I(0, 2) + px + py);
+    xy = wz * (I(0, 0) - I(1, 1)) + wy * I(2, 1) - wx * I(2, 0) - cx * vy - vx * cy;
+    xz = wy * (I(2, 2) - I(0, 0)) + wx * I(1, 0) - wz * I(1, 2) - cx * vz - vx * cz;
+    yz = wx * (I(1, 1) - I(2, 2)) + wz * I(0, 2) - wy * I(0, 1) - cy * vz - vy * cz;
   }
   VelocityProduct& operator+=(const VelocityProduct& o) noexcept {
-    t += o.t;
-    K += o.K;
+    h += o.h;
+    xx += o.xx, yy += o.yy, zz += o.zz, xy += o.xy, xz += o.xz, yz += o.yz;
     return *this;
   }
+  Vector3d ks_times(const Vector3d& x) const noexcept {
+    return Vector3d(xx * x.x() + xy * x.y() + xz * x.z(), xy * x.x() + yy * x.y() + yz * x.z(),
+                    xz * x.x() + yz * x.y() + zz * x.z());
+  }
   Vector6d operator*(const Vector6d& x) const noexcept {
+    const Vector3d xw = x.tail<3>();
     Vector6d out;
-    out.head<3>() = x.tail<3>().cross(t);
-    out.tail<3>() = K * x.tail<3>();
+    out.head<3>() = 2.0 * xw.cross(h.head<3>());
+    out.tail<3>() = ks_times(xw) - h.tail<3>().cross(xw);
     return out;
   }
   // The angular part of B^T x (the linear part is zero).
-  Vector3d transpose_times(const Vector6d& x) const noexcept { return t.cross(x.head<3>()) + K.transpose() * x.tail<3>(); }
+  Vector3d transpose_times(const Vector6d& x) const noexcept {
+    const Vector3d xw = x.tail<3>();
+    return 2.0 * h.head<3>().cross(x.head<3>()) + ks_times(xw) + h.tail<3>().cross(xw);
+  }
 };
 
 // Base-frame algorithm (Carpentier & Mansard 2018, section IV; the serial-chain
