@@ -1,15 +1,13 @@
 #include "mobman/dynamics/rnea_derivatives.hpp"
 
-#include <array>
 #include <cassert>
 
+#include "lanes.hpp"
 #include "link_frames.hpp"
-#include "mobman/dynamics/spatial.hpp"
 
-// The kernel is too large for GCC's inliner, which then calls the spatial
-// helpers (motion_cross, to_parent, BodyInertia * x, ...) out of line with
-// their 6-vectors through memory: flattening it inlines them all (measured
-// 1443 -> 1041 ns, interleaved).
+// The kernel is too large for GCC's inliner, which then calls small helpers
+// out of line with their operands through memory: flattening it inlines them
+// all (measured 1443 -> 1041 ns, interleaved, in the per-joint version).
 #if defined(__GNUC__)
 #define MOBMAN_FLATTEN __attribute__((flatten))
 #else
@@ -18,133 +16,179 @@
 
 namespace mobman {
 
-using namespace spatial;
-
 namespace {
 
-// The velocity-product matrix of a body (or a sum of bodies) in the base
-// frame: B = v x* Y - Y v x + (Y v) x̄*, with x̄* the matrix of m -> m x* (Y v)
-// (2 x IDSVA's B^C, Singh, Russell & Wensing, RA-L 2022; Pinocchio's
-// Inertia::variation + addForceCrossMatrix). In the (linear, angular) layout
-// it is [[0, -[t]x], [[b]x, K]] with b = a - (Y v)_lin, a = m v + w x c
-// (spatial.hpp's InertiaVariation, c = Y.h the first moment), and (Y v)_lin =
-// m v - c x w = a: b is identically zero. With h = Y v the momentum,
-//   B = [[0, -2 [h_lin]x], [0, Ks - [h_ang]x]],
-//   Ks = [w]x I - I [w]x - (c v^T + v c^T) + 2 (v.c) 1   (symmetric),
-// so a sum over bodies is the summed momentum and the summed Ks (12 numbers),
-//   B x = (2 x_w x h_lin, Ks x_w - h_ang x x_w),
-//   B^T x = (0, 2 h_lin x x_v + Ks x_w + h_ang x x_w),
-// and B^T S has no linear part (its dot products are 3-vector ones).
-struct VelocityProduct {
-  Vector6d h = Vector6d::Zero();  // momentum (linear, angular)
-  double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;  // Ks
-
-  VelocityProduct() noexcept = default;
-  // Y: the body's inertia, vel = (v, w) its velocity, mom = Y vel. Ks
-  // entry by entry ([w]x I + ([w]x I)^T for the symmetric I): 30
-  // multiplications instead of 45 for the dense products.
-  VelocityProduct(const BodyInertia& Y, const Vector6d& vel, const Vector6d& mom) noexcept : h(mom) {
-    const double vx = vel(0), vy = vel(1), vz = vel(2), wx = vel(3), wy = vel(4), wz = vel(5);
-    const double cx = Y.h.x(), cy = Y.h.y(), cz = Y.h.z();
-    const Matrix3d& I = Y.I;
-    const double px = cx * vx, py = cy * vy, pz = cz * vz;
-    xx = 2.0 * (wy * I(2, 0) - wz * I(1, 0) + py + pz);
-    yy = 2.0 * (wz * I(0, 1) - wx * I(2, 1) + px + pz);
-    zz = 2.0 * (wx * I(1, 2) - wy * I(0, 2) + px + py);
-    xy = wz * (I(0, 0) - I(1, 1)) + wy * I(2, 1) - wx * I(2, 0) - cx * vy - vx * cy;
-    xz = wy * (I(2, 2) - I(0, 0)) + wx * I(1, 0) - wz * I(1, 2) - cx * vz - vx * cz;
-    yz = wx * (I(1, 1) - I(2, 2)) + wz * I(0, 2) - wy * I(0, 1) - cy * vz - vy * cz;
-  }
-  VelocityProduct& operator+=(const VelocityProduct& o) noexcept {
-    h += o.h;
-    xx += o.xx, yy += o.yy, zz += o.zz, xy += o.xy, xz += o.xz, yz += o.yz;
-    return *this;
-  }
-  Vector3d ks_times(const Vector3d& x) const noexcept {
-    return Vector3d(xx * x.x() + xy * x.y() + xz * x.z(), xy * x.x() + yy * x.y() + yz * x.z(),
-                    xz * x.x() + yz * x.y() + zz * x.z());
-  }
-  Vector6d operator*(const Vector6d& x) const noexcept {
-    const Vector3d xw = x.tail<3>();
-    Vector6d out;
-    out.head<3>() = 2.0 * xw.cross(h.head<3>());
-    out.tail<3>() = ks_times(xw) - h.tail<3>().cross(xw);
-    return out;
-  }
-  // The angular part of B^T x (the linear part is zero).
-  Vector3d transpose_times(const Vector6d& x) const noexcept {
-    const Vector3d xw = x.tail<3>();
-    return 2.0 * h.head<3>().cross(x.head<3>()) + ks_times(xw) + h.tail<3>().cross(xw);
-  }
-};
-
-// Base-frame algorithm (Carpentier & Mansard 2018, section IV; the serial-chain
-// form of Singh, Russell & Wensing 2022). Per joint j: S_j its axis, psi_j =
-// v_{j-1} x S_j (= dS_j/dt), phi_j = a_{j-1} x S_j + v_{j-1} x psi_j; per
-// subchain j..n-1: composite inertia Yc_j, velocity product Bc_j, force F_j.
-// Moving joint j changes the velocity of each link k >= j by S_j x v_k +
-// psi_j and its acceleration by S_j x a_k + phi_j + psi_j x v_k; the S_j x
-// parts rotate the subchain rigidly. Hence, for i >= j (row i a descendant):
+// Base-frame algorithm (Carpentier & Mansard, RSS 2018, section IV; the
+// serial-chain form of Singh, Russell & Wensing, RA-L 2022), every spatial
+// vector in the base frame in (linear, angular) layout. Per joint j: S_j its
+// axis (p_j x z_j, z_j), psi_j = v_{j-1} x S_j (= dS_j/dt), phi_j = a_{j-1} x
+// S_j + v_{j-1} x psi_j; per subchain j..n-1: the composite inertia Yc_j, the
+// velocity-product matrix Bc_j and the force F_j. Moving joint j changes the
+// velocity of each link k >= j by S_j x v_k + psi_j and its acceleration by
+// S_j x a_k + phi_j + psi_j x v_k; the S_j x parts rotate the subchain
+// rigidly. Hence for i >= j (row i a descendant)
 //   dtau_i/dq_j  = (Yc_i S_i).phi_j + (Bc_i^T S_i).psi_j,
 //   dtau_i/dqd_j = (Yc_i S_i).(2 psi_j) + (Bc_i^T S_i).S_j,
-// and for i <= j (row i an ancestor, S_i fixed):
-//   dtau_i/dq_j  = S_i.D_j, D_j = Bc_j psi_j + Yc_j phi_j + S_j x* F_j,
-//   dtau_i/dqd_j = S_i.E_j, E_j = Bc_j S_j + Yc_j (2 psi_j),
+// and for i <= j (row i an ancestor, S_i fixed)
+//   dtau_i/dq_j  = S_i.D_j,  D_j = Bc_j psi_j + Yc_j phi_j + S_j x* F_j,
+//   dtau_i/dqd_j = S_i.E_j,  E_j = Bc_j S_j + Yc_j (2 psi_j),
 //   M_ij = S_i.(Yc_j S_j).
+// The velocity-product matrix of a body, B = v x* Y - Y v x + (Y v) x̄*
+// (x̄*: the matrix of m -> m x* (Y v); 2 x IDSVA's B^C; Pinocchio's
+// Inertia::variation + addForceCrossMatrix), is [[0, -[t]x], [[b]x, K]] with
+// b = (m v + w x c) - (Y v)_lin = 0 identically (c = m com, the first
+// moment). With h = Y v the momentum,
+//   B = [[0, -2 [h_lin]x], [0, Ks - [h_ang]x]],
+//   Ks = [w]x I - I [w]x - (c v^T + v c^T) + 2 (v.c) 1   (symmetric),
+// so Bc is the summed momentum H and the summed Ks (12 numbers), and
+//   B x = (2 x_w x H_lin, Ks x_w - H_ang x x_w),
+//   B^T x = (0, 2 H_lin x x_v + Ks x_w + H_ang x x_w):
+// B^T S has no linear part (Q below; its dot products are 3-vector ones).
+// Layout: the recursions along the chain (frames, velocities,
+// accelerations, subchain sums) run joint by joint; every per-joint term
+// (inertias, momenta, forces, Ks, the subchain products) is computed for all
+// joints at once, a component per array of lanes (lanes.hpp), so that it
+// vectorises (measured 8xx -> ... ns against the per-joint 6-vector code).
 template <class K>
-MOBMAN_FLATTEN void derivatives_kernel(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& qdd,
-                        MatrixJ& dtau_dq, MatrixJ& dtau_dqd, MatrixJ& M, const Environment& env) noexcept {
-  constexpr int kCap = chain::kCapacity<K::N>;
+MOBMAN_FLATTEN void derivatives_kernel(const ArmModel& model, const double* q, const VectorRef& qd,
+                                       const VectorRef& qdd, MatrixJ& dtau_dq, MatrixJ& dtau_dqd, MatrixJ& M,
+                                       const Environment& env) noexcept {
+  constexpr int L = lanes::kLanes<chain::kCapacity<K::N>>;
+  using A = lanes::Lanes<L>;
+  using V = lanes::V3<L>;
+  using Sym = lanes::Sym3<L>;
   const int n = chain::dof<K::N>(model);
   const chain::Trig<K::N> t(model, q);
-  std::array<BodyInertia, kCap> Y;  // link i's inertia, then the composite of links i..n-1
-  std::array<VelocityProduct, kCap> B;
-  std::array<Vector6d, kCap> S, psi, phi, F, P, D, E;
-  std::array<Vector3d, kCap> Q;  // angular part of Bc_i^T S_i
-  Vector6d v, a;  // of the parent; a includes gravity as an upward base acceleration
-  v << env.base.linear_velocity, env.base.angular_velocity;
-  a << env.base.linear_acceleration - env.gravity, env.base.angular_acceleration;
-  chain::for_each_link_frame<K>(model, t, [&](int i, const Pose& L) {
-    const auto k = static_cast<size_t>(i);
-    S[k] = joint_motion(L);
-    psi[k] = motion_cross(v, S[k]);
-    phi[k] = motion_cross(a, S[k]) + motion_cross(v, psi[k]);
-    v += S[k] * qd(i);
-    a += S[k] * qdd(i) + psi[k] * qd(i);
-    Y[k] = to_parent(L, body_inertia(model.joint(i).link));
-    const Vector6d h = Y[k] * v;
-    F[k] = Y[k] * a + force_cross(v, h);
-    B[k] = VelocityProduct(Y[k], v, h);
+
+  // Link frames (columns r0, r1, r2 of R, origin p) and the model's links.
+  V r0, r1, r2, p, com;
+  A m = A::Zero(), qdl = A::Zero(), qddl = A::Zero();
+  Sym Icom;  // about the CoM, link axes
+  chain::for_each_link_frame<K>(model, t, [&](int i, const Pose& F) {
+    r0.set(i, F.R.col(0));
+    r1.set(i, F.R.col(1));
+    r2.set(i, F.R.col(2));
+    p.set(i, F.p);
+    const Inertial& in = model.joint(i).link;
+    m(i) = in.mass;
+    com.set(i, in.com);
+    Icom.set(i, in.inertia);
+    qdl(i) = qd(i);
+    qddl(i) = qdd(i);
   });
-  for (int i = n - 1; i >= 0; --i) {
-    const auto k = static_cast<size_t>(i);
-    P[k] = Y[k] * S[k];
-    Q[k] = B[k].transpose_times(S[k]);
-    E[k] = B[k] * S[k] + 2.0 * (Y[k] * psi[k]);
-    D[k] = B[k] * psi[k] + Y[k] * phi[k] + force_cross(S[k], F[k]);
-    if (i > 0) {
-      Y[k - 1] += Y[k];
-      B[k - 1] += B[k];
-      F[k - 1] += F[k];
+  // Joint axes S = (sv, sw).
+  const V& sw = r2;
+  const V sv = cross(p, r2);
+  // Velocities: of the parent (vpl, vpw) and of the link (vl, vw).
+  V vpl, vpw, vl, vw;
+  {
+    Eigen::Vector3d cl = env.base.linear_velocity, cw = env.base.angular_velocity;
+    for (int i = 0; i < n; ++i) {
+      vpl.set(i, cl);
+      vpw.set(i, cw);
+      cl += sv.get(i) * qd(i);
+      cw += sw.get(i) * qd(i);
+      vl.set(i, cl);
+      vw.set(i, cw);
     }
   }
+  const V psl = cross(vpw, sv) + cross(vpl, sw), psw = cross(vpw, sw);  // psi
+  // Accelerations (gravity as an upward acceleration of the base), of the
+  // parent (apl, apw) and of the link (al, aw): a_i = a_{i-1} + S qdd + psi qd.
+  V apl, apw, al, aw;
+  {
+    const V dl = sv * qddl + psl * qdl, dw = sw * qddl + psw * qdl;
+    Eigen::Vector3d cl = env.base.linear_acceleration - env.gravity, cw = env.base.angular_acceleration;
+    for (int i = 0; i < n; ++i) {
+      apl.set(i, cl);
+      apw.set(i, cw);
+      cl += dl.get(i);
+      cw += dw.get(i);
+      al.set(i, cl);
+      aw.set(i, cw);
+    }
+  }
+  const V phl = cross(apw, sv) + cross(apl, sw) + cross(vpw, psl) + cross(vpl, psw);  // phi
+  const V phw = cross(apw, sw) + cross(vpw, psw);
+
+  // Each link's inertia in the base frame: first moment mc = m c with the CoM
+  // c = p + R com, and I = R Icom R^T + m (|c|^2 1 - c c^T) (parallel axes at
+  // the base origin), R Icom R^T = sum_b u_b r_b^T with u_b = R Icom e_b.
+  const V c = p + r0 * com.x + r1 * com.y + r2 * com.z;
+  V mc = c * m;
+  Sym I;
+  {
+    const V u0 = r0 * Icom.xx + r1 * Icom.xy + r2 * Icom.xz;
+    const V u1 = r0 * Icom.xy + r1 * Icom.yy + r2 * Icom.yz;
+    const V u2 = r0 * Icom.xz + r1 * Icom.yz + r2 * Icom.zz;
+    const A mc2 = dot(mc, c);
+    I.xx = u0.x * r0.x + u1.x * r1.x + u2.x * r2.x - mc.x * c.x + mc2;
+    I.yy = u0.y * r0.y + u1.y * r1.y + u2.y * r2.y - mc.y * c.y + mc2;
+    I.zz = u0.z * r0.z + u1.z * r1.z + u2.z * r2.z - mc.z * c.z + mc2;
+    I.xy = u0.x * r0.y + u1.x * r1.y + u2.x * r2.y - mc.x * c.y;
+    I.xz = u0.x * r0.z + u1.x * r1.z + u2.x * r2.z - mc.x * c.z;
+    I.yz = u0.y * r0.z + u1.y * r1.z + u2.y * r2.z - mc.y * c.z;
+  }
+  // Momentum h = Y v, force f = Y a + v x* h, and Ks.
+  V hl = vl * m - cross(mc, vw), ha = cross(mc, vl) + I * vw;
+  V fl = al * m - cross(mc, aw) + cross(vw, hl);
+  V fa = cross(mc, al) + I * aw + cross(vw, ha) + cross(vl, hl);
+  Sym Ks;
+  {
+    const A px = mc.x * vl.x, py = mc.y * vl.y, pz = mc.z * vl.z;
+    Ks.xx = 2.0 * (vw.y * I.xz - vw.z * I.xy + py + pz);
+    Ks.yy = 2.0 * (vw.z * I.xy - vw.x * I.yz + px + pz);
+    Ks.zz = 2.0 * (vw.x * I.yz - vw.y * I.xz + px + py);
+    Ks.xy = vw.z * (I.xx - I.yy) + vw.y * I.yz - vw.x * I.xz - mc.x * vl.y - vl.x * mc.y;
+    Ks.xz = vw.y * (I.zz - I.xx) + vw.x * I.xy - vw.z * I.yz - mc.x * vl.z - vl.x * mc.z;
+    Ks.yz = vw.x * (I.yy - I.zz) + vw.z * I.xz - vw.y * I.xy - mc.y * vl.z - vl.y * mc.z;
+  }
+  // Sums over the subchains: Yc = (m, mc, I), Bc = (H, Ks), F.
+  lanes::suffix_sum(m, n);
+  lanes::suffix_sum(mc, n);
+  lanes::suffix_sum(I, n);
+  lanes::suffix_sum(hl, n);
+  lanes::suffix_sum(ha, n);
+  lanes::suffix_sum(Ks, n);
+  lanes::suffix_sum(fl, n);
+  lanes::suffix_sum(fa, n);
+  // Products with the subchain quantities. Y x = (m x_v - mc x x_w, mc x x_v + I x_w).
+  const auto inertia_times = [&](const V& xv, const V& xw, V& ol, V& oa) {
+    ol = xv * m - cross(mc, xw);
+    oa = cross(mc, xv) + I * xw;
+  };
+  V Pl, Pa;  // Yc S
+  inertia_times(sv, sw, Pl, Pa);
+  const V ksw = Ks * sw, hsw = cross(ha, sw);
+  const V Q = 2.0 * cross(hl, sv) + ksw + hsw;  // angular part of Bc^T S
+  V El, Ea;                                      // Bc S + 2 Yc psi
+  inertia_times(psl, psw, El, Ea);
+  El = 2.0 * El + 2.0 * cross(sw, hl);
+  Ea = 2.0 * Ea + ksw - hsw;
+  V Dl, Da;  // Bc psi + Yc phi + S x* F
+  inertia_times(phl, phw, Dl, Da);
+  Dl = Dl + 2.0 * cross(psw, hl) + cross(sw, fl);
+  Da = Da + Ks * psw - cross(ha, psw) + cross(sw, fa) + cross(sv, fl);
+
   dtau_dq.resize(n, n);
   dtau_dqd.resize(n, n);
   M.resize(n, n);
+  double* const Mp = M.data();
+  double* const Dq = dtau_dq.data();
+  double* const Dv = dtau_dqd.data();
   for (int j = 0; j < n; ++j) {
-    const auto l = static_cast<size_t>(j);
     for (int i = 0; i <= j; ++i) {
-      const Vector6d& Si = S[static_cast<size_t>(i)];
-      M(i, j) = M(j, i) = Si.dot(P[l]);
-      dtau_dq(i, j) = Si.dot(D[l]);
-      dtau_dqd(i, j) = Si.dot(E[l]);
+      Mp[j * n + i] = sv.dot(i, Pl, j) + sw.dot(i, Pa, j);
+      Dq[j * n + i] = sv.dot(i, Dl, j) + sw.dot(i, Da, j);
+      Dv[j * n + i] = sv.dot(i, El, j) + sw.dot(i, Ea, j);
     }
     for (int i = j + 1; i < n; ++i) {
-      const auto k = static_cast<size_t>(i);
-      dtau_dq(i, j) = P[k].dot(phi[l]) + Q[k].dot(psi[l].template tail<3>());
-      dtau_dqd(i, j) = 2.0 * P[k].dot(psi[l]) + Q[k].dot(S[l].template tail<3>());
+      Dq[j * n + i] = Pl.dot(i, phl, j) + Pa.dot(i, phw, j) + Q.dot(i, psw, j);
+      Dv[j * n + i] = 2.0 * (Pl.dot(i, psl, j) + Pa.dot(i, psw, j)) + Q.dot(i, sw, j);
     }
   }
+  for (int j = 0; j < n; ++j)
+    for (int i = j + 1; i < n; ++i) Mp[j * n + i] = Mp[i * n + j];
 }
 
 }  // namespace
