@@ -48,7 +48,18 @@ namespace {
 // accelerations, subchain sums) run joint by joint; every per-joint term
 // (inertias, momenta, forces, Ks, the subchain products) is computed for all
 // joints at once, a component per array of lanes (lanes.hpp), so that it
-// vectorises (measured 8xx -> ... ns against the per-joint 6-vector code).
+// vectorises (measured 850 -> 761 ns, interleaved, against the same algebra
+// in per-joint 6-vectors). Tried and not kept (no measurable gain): the lane
+// terms as one loop body over the lanes in scalar form (vectorised by GCC
+// across lanes, intermediates in registers); register running sums for the
+// subchain sums; the pair products packed over the rows i (Eigen lanes or
+// plain loops) or as packed 6-vector dot products on per-joint copies.
+// Where the time goes (7 joints, ~750 ns, portable SSE2): ~680 lane
+// operations per link (~4800 flops for 7 links: frames to base-frame
+// inertias ~110 per link, momenta and forces ~120, Ks ~50, phi ~65, psi ~30,
+// the four subchain products ~300), the pairs 18 multiply-adds per entry
+// (~1700 flops for the three 7x7 matrices), the chain recursions and sines
+// ~700: ~7000 flops against ~1900 for rnea.
 template <class K>
 MOBMAN_FLATTEN void derivatives_kernel(const ArmModel& model, const double* q, const VectorRef& qd,
                                        const VectorRef& qdd, MatrixJ& dtau_dq, MatrixJ& dtau_dqd, MatrixJ& M,
