@@ -178,12 +178,29 @@ void cholesky_substitute_n(const MatrixJ& A, VectorJ& b) noexcept {
   }
 }
 
+template <int N>
+void cholesky_substitute_rows_n(const MatrixJ& A, RightHandSides& X) noexcept {
+  const int n = N > 0 ? N : static_cast<int>(A.rows());
+  for (int k = 0; k < n; ++k) {  // L Y = X
+    X.row(k) *= 1.0 / A(k, k);
+    for (int i = k + 1; i < n; ++i) X.row(i) -= A(i, k) * X.row(k);
+  }
+  for (int k = n - 1; k >= 0; --k) {  // L^T Z = Y
+    X.row(k) *= 1.0 / A(k, k);
+    for (int i = 0; i < k; ++i) X.row(i) -= A(k, i) * X.row(k);
+  }
+}
+
 }  // namespace
 
 bool cholesky_factor(MatrixJ& A) noexcept { return A.rows() == 7 ? cholesky_factor_n<7>(A) : cholesky_factor_n<0>(A); }
 
 void cholesky_substitute(const MatrixJ& A, VectorJ& b) noexcept {
   A.rows() == 7 ? cholesky_substitute_n<7>(A, b) : cholesky_substitute_n<0>(A, b);
+}
+
+void cholesky_substitute_rows(const MatrixJ& A, RightHandSides& X) noexcept {
+  A.rows() == 7 ? cholesky_substitute_rows_n<7>(A, X) : cholesky_substitute_rows_n<0>(A, X);
 }
 
 void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,

@@ -14,24 +14,17 @@ void linearize(const ArmModel& model, const VectorRef& q, const VectorRef& qd, c
     friction_derivative(model, qd, dF, *friction);
     dv.diagonal() += dF;
   }
-  // One factorisation of M (3.144's A^0, symmetric positive definite) for
-  // the 3n right-hand sides [dtau/dq, dtau/dqd, I].
+  // One factorisation of M (3.144's A^0, symmetric positive definite) and
+  // one substitution for the 3n right-hand sides [-dtau/dq, -dtau/dqd, I].
   cholesky_factor(M);
+  RightHandSides X(n, 3 * n);
+  X << -dq, -dv, MatrixJ::Identity(n, n);
+  cholesky_substitute_rows(M, X);
   A.setZero(2 * n, 2 * n);
-  B.setZero(2 * n, n);
   A.topRightCorner(n, n).setIdentity();
-  for (int j = 0; j < n; ++j) {
-    VectorJ c = -dq.col(j);
-    cholesky_substitute(M, c);
-    A.block(n, j, n, 1) = c;
-    c = -dv.col(j);
-    cholesky_substitute(M, c);
-    A.block(n, n + j, n, 1) = c;
-    c.setZero(n);
-    c(j) = 1.0;
-    cholesky_substitute(M, c);
-    B.block(n, j, n, 1) = c;
-  }
+  A.bottomRows(n) = X.leftCols(2 * n);
+  B.setZero(2 * n, n);
+  B.bottomRows(n) = X.rightCols(n);
 }
 
 }  // namespace mobman
