@@ -105,6 +105,14 @@ MOBMAN_BENCH(mobman_nonlinear_effects, {
   nonlinear_effects(m, q, qd, h);
   benchmark::DoNotOptimize(h);
 })
+// C(q, qd) qd alone, the quantity KDL's ChainDynParam::JntToCoriolis returns:
+// the nonlinear effects without gravity.
+MOBMAN_BENCH(mobman_coriolis_vector, {
+  static const Environment no_gravity{Eigen::Vector3d::Zero()};
+  VectorJ c;
+  nonlinear_effects(m, q, qd, c, no_gravity);
+  benchmark::DoNotOptimize(c);
+})
 MOBMAN_BENCH(mobman_forward_dynamics_aba, {
   VectorJ a;
   forward_dynamics_aba(m, q, qd, tau, a);

@@ -36,13 +36,20 @@ def test_bad_config_is_refused_with_the_key(tmp_path, capsys):
     assert "not valid TOML" in capsys.readouterr().err
 
 
+def _strict_json(path):
+    """The file parsed as strict JSON: NaN and Infinity are refused (a never-reached time is null)."""
+    def refuse(constant):
+        raise ValueError(f"{path}: {constant} is not JSON")
+    return json.loads(path.read_text(), parse_constant=refuse)
+
+
 def test_demo_runs_every_scenario(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "mobman.cli", "demo", "--out", str(tmp_path)],
                           capture_output=True, text=True, check=True)
-    combined = json.loads((tmp_path / "metrics.json").read_text())
+    combined = _strict_json(tmp_path / "metrics.json")
     for name in scenarios.names():
         runs = [key for key in combined if key == name or key.startswith(name + "-")]
         assert runs, name
         for key in runs:  # one directory per scenario (and mode)
             assert key in proc.stdout
-            assert (tmp_path / key / "metrics.json").exists()
+            assert _strict_json(tmp_path / key / "metrics.json") == combined[key]

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib
 import json
+import math
 import os
 import time
 import tomllib
@@ -86,8 +87,26 @@ def run(name: str, config: str | os.PathLike | None = None, out: str | os.PathLi
     start = time.perf_counter()
     result = module.run(cfg, out_dir, mode)
     result.metrics.setdefault("wall_time_s", time.perf_counter() - start)
-    (out_dir / "metrics.json").write_text(json.dumps(result.metrics, indent=2, default=float) + "\n")
+    _write_metrics(out_dir / "metrics.json", result.metrics)
     return result
+
+
+def _strict_json(value):
+    """value with every non-finite float (a time that never came, a ratio of nothing) as None:
+    metrics.json is strict JSON (null), which NaN and Infinity are not."""
+    if isinstance(value, dict):
+        return {k: _strict_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_strict_json(v) for v in value]
+    if hasattr(value, "tolist"):  # numpy scalars and arrays
+        return _strict_json(value.tolist())
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _write_metrics(path: Path, metrics: dict) -> None:
+    path.write_text(json.dumps(_strict_json(metrics), indent=2, allow_nan=False) + "\n")
 
 
 def run_all(out: str | os.PathLike = "mobman-out") -> list[Result]:
@@ -98,7 +117,7 @@ def run_all(out: str | os.PathLike = "mobman-out") -> list[Result]:
         for mode in getattr(module, "DEMO_MODES", [None]):
             results.append(run(name, out=out, mode=mode))
     combined = {r.name: r.metrics for r in results}
-    Path(out, "metrics.json").write_text(json.dumps(combined, indent=2, default=float) + "\n")
+    _write_metrics(Path(out, "metrics.json"), combined)
     return results
 
 

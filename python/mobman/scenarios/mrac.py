@@ -59,12 +59,17 @@ def _plant(config: dict, payload: bool) -> dict:
 
 
 def convergence_time(t: np.ndarray, estimate: np.ndarray, truth: np.ndarray, tol: float = 0.01) -> float:
-    """First time after which |estimate - truth| <= tol |truth| for good (nan if never)."""
+    """First time after which |estimate - truth| <= tol |truth| for good (nan if never: null in metrics.json)."""
     outside = np.abs(estimate - truth) > tol * np.abs(truth)
     if outside[-1]:
         return float("nan")
     idx = np.nonzero(outside)[0]
     return float(t[0]) if idx.size == 0 else float(t[idx[-1] + 1])
+
+
+def _at(t: float) -> str:
+    """A convergence time for a headline: "at 0.23 s", or "never" (nan)."""
+    return "never" if np.isnan(t) else f"at {t:.2f} s"
 
 
 def step_metrics(t: np.ndarray, y: np.ndarray, size: float, band: float = 0.02) -> dict:
@@ -143,7 +148,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         plots.mrac_step(step_log, model, step["size"], out / "mrac_step.png"),
     ]
     headline = (f"{mode}: m_hat {metrics['m_hat_final']:.2f}/{metrics['m_true']:g} kg "
-                f"(1 % at {metrics['t_converge_1pct_m_s']:.2f} s), I_hat {metrics['I_hat_final']:.3f}/"
+                f"(1 % {_at(metrics['t_converge_1pct_m_s'])}), I_hat {metrics['I_hat_final']:.3f}/"
                 f"{metrics['I_true']:g}, step {metrics['step_settling_time_s']:.2f} s / "
                 f"{metrics['step_overshoot_pct']:.1f} %")
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
@@ -322,8 +327,8 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
         plots.mrac_consistent_drive(log, out / "mrac_drive.png"),
     ]
     headline = (f"{mode}: m_hat {metrics['m_hat_final']:.2f}/{metrics['m_true']:g} kg "
-                f"(1 % at {metrics['t_converge_1pct_m_s']:.2f} s), J_hat {metrics['J_hat_final']:.3f}/"
-                f"{metrics['J_true']:g} (1 % at {metrics['t_converge_1pct_I_s']:.2f} s), step of v "
+                f"(1 % {_at(metrics['t_converge_1pct_m_s'])}), J_hat {metrics['J_hat_final']:.3f}/"
+                f"{metrics['J_true']:g} (1 % {_at(metrics['t_converge_1pct_I_s'])}), step of v "
                 f"{metrics['step_settling_time_s']:.2f} s / {metrics['step_overshoot_pct']:.1f} %, "
                 f"saturated {metrics['saturation_fraction'] * 100:.1f} %")
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
@@ -417,6 +422,6 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
     s = forms["direct_structured"]
     headline = (f"seed-direct: full m_hat(x) {head['m_hat_final']:.2f}/{metrics['m_true']:g} kg, step "
                 f"{head['step_settling_time_s']:.2f} s / {head['step_overshoot_pct']:.1f} %; structured "
-                f"{s['m_hat_final']:.2f} kg (1 % at {s['t_converge_1pct_m_s']:.2f} s); indirect "
-                f"{forms['indirect']['m_hat_final']:.2f} kg (1 % at {forms['indirect']['t_converge_1pct_m_s']:.2f} s)")
+                f"{s['m_hat_final']:.2f} kg (1 % {_at(s['t_converge_1pct_m_s'])}); indirect "
+                f"{forms['indirect']['m_hat_final']:.2f} kg (1 % {_at(forms['indirect']['t_converge_1pct_m_s'])})")
     return Result(f"{NAME}-seed-direct", metrics, [str(f) for f in figures], headline)
