@@ -163,6 +163,7 @@ void crba(const ArmModel& model, const double* q, MatrixJ& M) noexcept {
   double Fn[3][kCap], Ff[3][kCap];  // moment and force rows of F, link-j frame
   Composite Ic(model.link_inertia(n - 1));
   M(0, 0) = Ic.I[2][2];  // n = 1; otherwise overwritten at j = 1
+#pragma GCC unroll 12
   for (int j = n - 1; j > 0; --j) {
     Fn[0][j] = Ic.I[0][2], Fn[1][j] = Ic.I[1][2], Fn[2][j] = Ic.I[2][2];
     Ff[0][j] = -Ic.h[1], Ff[1][j] = Ic.h[0], Ff[2][j] = 0.0;
