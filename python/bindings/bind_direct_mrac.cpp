@@ -77,10 +77,8 @@ void bind_direct_mrac(py::module_& m) {
         const DecoupledPlanarPlant p = plant_from_dict(plant);
         const PlanarDirectMracOptions o = options_from_dicts(controller, direct, mass, inertia);
         const BaseTrajectory ref = reference_from_dict(reference, 0.0);
-        sim::PlanarMracSettings s;
-        s.loop = loop_settings(duration, dt, substeps);
-        s.initial_pose = vecN<3>(initial_pose, "initial_pose");
-        s.initial_velocity = vecN<3>(initial_velocity, "initial_velocity");
+        const sim::PlanarMracSettings s =
+            planar_mrac_settings(duration, dt, substeps, initial_pose, initial_velocity);
         const sim::Log log = [&] {
           py::gil_scoped_release release;
           return sim::run_planar_direct_mrac(p, o, ref, s);

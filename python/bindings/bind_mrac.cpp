@@ -19,6 +19,15 @@ DecoupledPlanarPlant plant_from_dict(const py::dict& d) {
                               number(d, "payload_time", w));
 }
 
+sim::PlanarMracSettings planar_mrac_settings(double duration, double dt, int substeps, py::handle initial_pose,
+                                             py::handle initial_velocity) {
+  sim::PlanarMracSettings s;
+  s.loop = loop_settings(duration, dt, substeps);
+  s.initial_pose = vecN<3>(initial_pose, "initial_pose");
+  s.initial_velocity = vecN<3>(initial_velocity, "initial_velocity");
+  return s;
+}
+
 namespace {
 
 GradientEstimatorOptions estimator_from_dict(const py::dict& d, const std::string& w) {
@@ -71,10 +80,8 @@ void bind_mrac(py::module_& m) {
         const DecoupledPlanarPlant p = plant_from_dict(plant);
         const PlanarMracOptions o = options_from_dicts(controller, mass, inertia);
         const BaseTrajectory ref = reference_from_dict(reference, 0.0);
-        sim::PlanarMracSettings s;
-        s.loop = loop_settings(duration, dt, substeps);
-        s.initial_pose = vecN<3>(initial_pose, "initial_pose");
-        s.initial_velocity = vecN<3>(initial_velocity, "initial_velocity");
+        const sim::PlanarMracSettings s =
+            planar_mrac_settings(duration, dt, substeps, initial_pose, initial_velocity);
         const sim::Log log = [&] {
           py::gil_scoped_release release;
           return sim::run_planar_mrac(p, o, ref, s);

@@ -232,6 +232,16 @@ def mrac_errors(log: dict, path: Path) -> Path:
     return _save(fig, path)
 
 
+def _mass_inertia_axes(axes, bounds: dict, set_label: str, fontsize: int) -> None:
+    """Labels, grid, legend and the parameter set (bounds["m"], bounds["I"]) of an m / I figure pair."""
+    for ax, key, unit in [(axes[0], "m", "kg"), (axes[1], "I", "kg m²")]:
+        lo, hi = bounds[key]
+        ax.axhspan(lo, hi, color="0.9", zorder=0, label=set_label)
+        ax.set_ylabel(f"{key} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=fontsize)
+
+
 def mrac_parameters(log: dict, bounds: dict, path: Path) -> Path:
     """Fig 5.4: estimates of m (m1 from x, m2 from y, their mean) and I against the truth."""
     t = log["t"]
@@ -242,12 +252,7 @@ def mrac_parameters(log: dict, bounds: dict, path: Path) -> Path:
     axes[0].plot(t, log["truth"][:, 0], "k--", lw=1.2, label="true m")
     axes[1].plot(t, log["estimates"][:, 2], color="tab:blue", lw=1.5, label="Î")
     axes[1].plot(t, log["truth"][:, 1], "k--", lw=1.2, label="true I")
-    for ax, key, unit in [(axes[0], "m", "kg"), (axes[1], "I", "kg m²")]:
-        lo, hi = bounds[key]
-        ax.axhspan(lo, hi, color="0.9", zorder=0, label="projection set")
-        ax.set_ylabel(f"{key} [{unit}]")
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
+    _mass_inertia_axes(axes, bounds, "projection set", fontsize=8)
     axes[1].set_xlabel("t [s]")
     axes[0].set_title("Parameter convergence")
     return _save(fig, path)
@@ -456,12 +461,7 @@ def mrac_direct_parameters(logs: dict, bounds: dict, path: Path) -> Path:
     first = next(iter(logs.values()))
     axes[0].plot(first["t"], first["truth"][:, 0], "k--", lw=1.2, label="true m")
     axes[1].plot(first["t"], first["truth"][:, 1], "k--", lw=1.2, label="true I")
-    for ax, key, unit in [(axes[0], "m", "kg"), (axes[1], "I", "kg m²")]:
-        lo, hi = bounds[key]
-        ax.axhspan(lo, hi, color="0.9", zorder=0, label="prior")
-        ax.set_ylabel(f"{key} [{unit}]")
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=7)
+    _mass_inertia_axes(axes, bounds, "prior", fontsize=7)
     axes[1].set_xlabel("t [s]")
     axes[0].set_title("Parameter convergence: direct and indirect forms (implied m, I)")
     return _save(fig, path)
