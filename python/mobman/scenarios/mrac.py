@@ -328,7 +328,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     ]
     headline = (f"{mode}: m_hat {metrics['m_hat_final']:.2f}/{metrics['m_true']:g} kg "
                 f"(1 % {_at(metrics['t_converge_1pct_m_s'])}), J_hat {metrics['J_hat_final']:.3f}/"
-                f"{metrics['J_true']:g} (1 % {_at(metrics['t_converge_1pct_I_s'])}), step of v "
+                f"{metrics['J_true']:g} ({metrics['I_error_pct']:.2f} %; 2 % {_at(metrics['t_converge_2pct_I_s'])}), step of v "
                 f"{metrics['step_settling_time_s']:.2f} s / {metrics['step_overshoot_pct']:.1f} %, "
                 f"saturated {metrics['saturation_fraction'] * 100:.1f} %")
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
