@@ -47,7 +47,7 @@ void bind_control(py::module_& m) {
            py::arg("t"), "Unit step response at times t [s] (exact).")
       .def("settling_time", &ReferenceModel::settling_time, py::arg("band") = 0.02)
       .def_property_readonly("overshoot_pct", &ReferenceModel::overshoot_pct)
-      .def("inverse", &ReferenceModel::inverse, py::arg("yd"), py::arg("yd_dot"), py::arg("yd_ddot"),
+      .def("inverse", &ReferenceModel::inverse<double>, py::arg("yd"), py::arg("yd_dot"), py::arg("yd_ddot"),
            "r = W_m^-1 y_d: the input that makes the model output follow y_d.")
       .def("__repr__", [](const ReferenceModel& r) {
         return "ReferenceModel(wn=" + std::to_string(r.wn()) + ", zeta=" + std::to_string(r.zeta()) + ")";

@@ -258,11 +258,13 @@ def mrac_parameters(log: dict, bounds: dict, path: Path) -> Path:
     return _save(fig, path)
 
 
-def mrac_step(log: dict, model, size: float, path: Path) -> Path:
-    """Fig 5.5: step response of x with the estimated parameters, against W_m's."""
-    t = log["t"]
+def mrac_step(logs: dict, model, size: float, path: Path, title: str = "Step response of x") -> Path:
+    """Fig 5.5: step response of x of each run (label -> log, the run's final parameters frozen),
+    against W_m's."""
     fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot(t, log["pose"][:, 0], color="tab:blue", lw=1.5, label="x, estimated parameters")
+    for (name, log), c in zip(logs.items(), ["tab:blue", "tab:green", "tab:orange"]):
+        ax.plot(log["t"], log["pose"][:, 0], color=c, lw=1.4, label=f"x, {name}")
+    t = next(iter(logs.values()))["t"]
     ax.plot(t, size * model.step_response(t), "k--", lw=1.0, label="reference model W_m")
     ax.axhspan(size * 0.98, size * 1.02, color="0.85", label="±2 % band")
     ax.axvline(2.0, color="tab:red", lw=0.8, ls=":", label="2 s specification")
@@ -270,7 +272,7 @@ def mrac_step(log: dict, model, size: float, path: Path) -> Path:
     ax.set_ylabel("x [m]")
     ax.grid(alpha=0.3)
     ax.legend()
-    ax.set_title("Step response of x")
+    ax.set_title(title)
     return _save(fig, path)
 
 
@@ -371,23 +373,34 @@ def arm_ee_path(log: dict, path: Path, title: str = "") -> Path:
     return _save(fig, path)
 
 
-def arm_joint_angles(log: dict, limits, path: Path, title: str = "") -> Path:
-    """Figs 3.8-3.14: the seven joint angles, desired and actual, against time."""
-    t = log["t"]
+def _joint_panels():
+    """A 4 x 2 grid for the seven joints (the eighth panel off), shared time axis."""
     fig, axes = plt.subplots(4, 2, figsize=(11, 9), sharex=True)
     axes = axes.ravel()
+    axes[7].axis("off")
+    return fig, axes
+
+
+def _finish_joint_panels(fig, axes, name: str, title: str, legend_loc: str) -> None:
+    for ax in axes[:7]:
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc=legend_loc, fontsize=8)
+    axes[5].set_xlabel("t [s]")
+    axes[5].tick_params(labelbottom=True)
+    axes[6].set_xlabel("t [s]")
+    fig.suptitle(name + (f" — {title}" if title else ""))
+
+
+def arm_joint_angles(log: dict, path: Path, title: str = "") -> Path:
+    """Figs 3.8-3.14: the seven joint angles, desired and actual, against time."""
+    t = log["t"]
+    fig, axes = _joint_panels()
     for i in range(7):
         ax = axes[i]
         ax.plot(t, log["q_d"][:, i], "k--", lw=1.5, label="desired")
         ax.plot(t, log["q"][:, i], color="tab:blue", lw=1.0, label="actual")
         ax.set_ylabel(f"q{i + 1} [rad]")
-        ax.grid(alpha=0.3)
-    axes[0].legend(loc="best", fontsize=8)
-    axes[5].set_xlabel("t [s]")
-    axes[5].tick_params(labelbottom=True)
-    axes[6].set_xlabel("t [s]")
-    axes[7].axis("off")
-    fig.suptitle(("Joint angles" + (f" — {title}" if title else "")))
+    _finish_joint_panels(fig, axes, "Joint angles", title, "best")
     return _save(fig, path)
 
 
@@ -413,8 +426,7 @@ def arm_joint_errors(log: dict, path: Path, title: str = "") -> Path:
 def arm_torques(log: dict, peak, path: Path, title: str = "") -> Path:
     """Applied joint torques against their peak limits (Table 2.2), one panel per joint."""
     t = log["t"]
-    fig, axes = plt.subplots(4, 2, figsize=(11, 9), sharex=True)
-    axes = axes.ravel()
+    fig, axes = _joint_panels()
     for i in range(7):
         ax = axes[i]
         ax.plot(t, log["tau"][:, i], color="tab:blue", lw=1.0, label="applied τ")
@@ -425,13 +437,7 @@ def arm_torques(log: dict, peak, path: Path, title: str = "") -> Path:
         ax.set_ylabel(f"τ{i + 1} [N m]")
         ax.text(0.99, 0.95, f"peak ±{peak[i]:g} N m, max |τ| {lim:.2f}", transform=ax.transAxes, ha="right",
                 va="top", fontsize=8)
-        ax.grid(alpha=0.3)
-    axes[0].legend(loc="lower left", fontsize=8)
-    axes[5].set_xlabel("t [s]")
-    axes[5].tick_params(labelbottom=True)
-    axes[6].set_xlabel("t [s]")
-    axes[7].axis("off")
-    fig.suptitle("Joint torques" + (f" — {title}" if title else ""))
+    _finish_joint_panels(fig, axes, "Joint torques", title, "lower left")
     return _save(fig, path)
 
 
@@ -464,21 +470,4 @@ def mrac_direct_parameters(logs: dict, bounds: dict, path: Path) -> Path:
     _mass_inertia_axes(axes, bounds, "prior", fontsize=7)
     axes[1].set_xlabel("t [s]")
     axes[0].set_title("Parameter convergence: direct and indirect forms (implied m, I)")
-    return _save(fig, path)
-
-
-def mrac_direct_step(logs: dict, model, size: float, path: Path) -> Path:
-    """Mode seed-direct: step response of x with each form's final parameters, against W_m's."""
-    fig, ax = plt.subplots(figsize=(8, 4))
-    for (name, log), c in zip(logs.items(), ["tab:blue", "tab:green", "tab:orange"]):
-        ax.plot(log["t"], log["pose"][:, 0], color=c, lw=1.3, label=f"x, {name}")
-    t = next(iter(logs.values()))["t"]
-    ax.plot(t, size * model.step_response(t), "k--", lw=1.0, label="reference model W_m")
-    ax.axhspan(size * 0.98, size * 1.02, color="0.85", label="±2 % band")
-    ax.axvline(2.0, color="tab:red", lw=0.8, ls=":", label="2 s specification")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("x [m]")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    ax.set_title("Step response of x with the final parameters")
     return _save(fig, path)

@@ -36,18 +36,25 @@ sim::LoopSettings loop(double duration) {
 
 const sim::Log::Channel& channel(const sim::Log& log, const char* name) { return log.channel(name); }
 
+// Largest |x(t) - W_m step(t)| of a logged unit step of x.
+double worst_step_departure(const sim::Log& log, const ReferenceModel& model) {
+  const auto& t = channel(log, "t").data;
+  const auto& pose = channel(log, "pose").data;
+  double worst = 0.0;
+  for (size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::abs(pose[3 * k] - model.step_response(t[k])));
+  return worst;
+}
+
 TEST(PlanarMrac, WithTheTrueParametersTheClosedLoopIsTheReferenceModel) {
   PlanarMracOptions o = seed_options();
   o.mass.initial(0) = 150.0;
   o.inertia.initial(0) = 4.25;
   const DecoupledPlanarPlant plant({150.0, 4.25}, {150.0, 4.25});
   const sim::Log log = sim::planar_step_response(plant, o, 1.0, loop(5.0));
+  EXPECT_LT(worst_step_departure(log, o.model), 1e-6);
+  // y and theta stay at rest.
   const auto& t = channel(log, "t").data;
   const auto& pose = channel(log, "pose").data;
-  double worst = 0.0;
-  for (size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::abs(pose[3 * k] - o.model.step_response(t[k])));
-  EXPECT_LT(worst, 1e-6);
-  // y and theta stay at rest.
   for (size_t k = 0; k < t.size(); ++k) EXPECT_EQ(pose[3 * k + 1], 0.0);
 }
 
@@ -57,11 +64,7 @@ TEST(PlanarMrac, WrongFrozenEstimatesDepartFromTheModel) {
   o.mass.initial(0) = 200.0;
   const DecoupledPlanarPlant plant({150.0, 4.25}, {150.0, 4.25});
   const sim::Log log = sim::planar_step_response(plant, o, 1.0, loop(5.0));
-  const auto& t = channel(log, "t").data;
-  const auto& pose = channel(log, "pose").data;
-  double worst = 0.0;
-  for (size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::abs(pose[3 * k] - o.model.step_response(t[k])));
-  EXPECT_GT(worst, 1e-3);
+  EXPECT_GT(worst_step_departure(log, o.model), 1e-3);
 }
 
 TEST(PlanarMrac, SeedModeConvergesOnTheSine) {

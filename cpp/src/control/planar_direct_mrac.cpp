@@ -42,10 +42,7 @@ Eigen::Vector3d PlanarDirectMrac::model_output(const State& xc) const noexcept {
 }
 
 Eigen::Vector3d PlanarDirectMrac::reference_input(const BaseReferenceSample& r) const noexcept {
-  if (!opt_.prefilter) return r.q;
-  Eigen::Vector3d in;
-  for (int i = 0; i < 3; ++i) in(i) = opt_.mass.model.inverse(r.q(i), r.q_dot(i), r.q_ddot(i));
-  return in;
+  return opt_.prefilter ? opt_.mass.model.inverse(r.q, r.q_dot, r.q_ddot) : r.q;
 }
 
 PlanarDirectMrac::Input PlanarDirectMrac::output(const State& xc, const Measurement& y, const BaseReferenceSample& r,

@@ -35,10 +35,7 @@ Eigen::Vector3d PlanarMrac::estimates(const State& xc) const noexcept {
 }
 
 Eigen::Vector3d PlanarMrac::reference_input(const BaseReferenceSample& r) const noexcept {
-  if (!opt_.prefilter) return r.q;
-  Eigen::Vector3d in;
-  for (int i = 0; i < 3; ++i) in(i) = opt_.model.inverse(r.q(i), r.q_dot(i), r.q_ddot(i));
-  return in;
+  return opt_.prefilter ? opt_.model.inverse(r.q, r.q_dot, r.q_ddot) : r.q;
 }
 
 PlanarMrac::Input PlanarMrac::output(const State& xc, const Measurement& y, const BaseReferenceSample& r,

@@ -83,8 +83,4 @@ Eigen::Matrix2d ReferenceModel::A() const noexcept {
 
 Eigen::Vector2d ReferenceModel::b() const noexcept { return {0.0, wn_ * wn_}; }
 
-double ReferenceModel::inverse(double yd, double yd_dot, double yd_ddot) const noexcept {
-  return (yd_ddot + 2.0 * zeta_ * wn_ * yd_dot + wn_ * wn_ * yd) / (wn_ * wn_);
-}
-
 }  // namespace mobman

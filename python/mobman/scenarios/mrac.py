@@ -145,7 +145,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         plots.mrac_states(log, out / "mrac_states.png"),
         plots.mrac_errors(log, out / "mrac_errors.png"),
         plots.mrac_parameters(log, bounds, out / "mrac_parameters.png"),
-        plots.mrac_step(step_log, model, step["size"], out / "mrac_step.png"),
+        plots.mrac_step({"estimated parameters": step_log}, model, step["size"], out / "mrac_step.png"),
     ]
     headline = (f"{mode}: m_hat {metrics['m_hat_final']:.2f}/{metrics['m_true']:g} kg "
                 f"(1 % {_at(metrics['t_converge_1pct_m_s'])}), I_hat {metrics['I_hat_final']:.3f}/"
@@ -416,8 +416,9 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
         plots.mrac_errors(log, out / "mrac_errors.png"),
         plots.mrac_direct_parameters({"direct (full)": log, "direct (structured)": logs["structured"],
                                       "indirect (seed)": ind}, bounds, out / "mrac_parameters.png"),
-        plots.mrac_direct_step({"direct (full)": steps["full"], "direct (structured)": steps["structured"],
-                                "indirect (seed)": steps["indirect"]}, model, step["size"], out / "mrac_step.png"),
+        plots.mrac_step({"direct (full)": steps["full"], "direct (structured)": steps["structured"],
+                         "indirect (seed)": steps["indirect"]}, model, step["size"], out / "mrac_step.png",
+                        "Step response of x with the final parameters"),
     ]
     s = forms["direct_structured"]
     headline = (f"seed-direct: full m_hat(x) {head['m_hat_final']:.2f}/{metrics['m_true']:g} kg, step "

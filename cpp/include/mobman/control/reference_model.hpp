@@ -33,7 +33,12 @@ class ReferenceModel {
 
   // The input r = W_m^{-1} y_d that makes the model output y_d exactly:
   // r = (yd'' + 2 zeta wn yd' + wn^2 yd) / wn^2.
-  double inverse(double yd, double yd_dot, double yd_ddot) const noexcept;
+  // For one axis (double) or several at once (Eigen vectors, each axis through
+  // this model).
+  template <class T>
+  T inverse(const T& yd, const T& yd_dot, const T& yd_ddot) const noexcept {
+    return (yd_ddot + 2.0 * zeta_ * wn_ * yd_dot + wn_ * wn_ * yd) / (wn_ * wn_);
+  }
 
  private:
   double wn_, zeta_;
