@@ -8,7 +8,7 @@
 
 #include "mobman/io/urdf.hpp"
 #include "mobman/model/model_scaling.hpp"
-#include "mobman/sim/arm_tracking.hpp"
+#include "mobman/experiments/arm_tracking.hpp"
 
 namespace {
 
@@ -66,13 +66,13 @@ void closed_loop(benchmark::State& state, Controller ctl, sim::Integrator integr
 JointGains gains() { return JointGains::from_frequency(Vector7d::Constant(10.0), Vector7d::Constant(1.0)); }
 
 void BM_Arm60s_ComputedTorque_RK4(benchmark::State& s) {
-  closed_loop(s, ComputedTorque(arm(), gains()), sim::Integrator::RK4);
+  closed_loop(s, ComputedTorque(arm(), gains()), sim::Integrator::kRk4);
 }
 void BM_Arm60s_ComputedTorque_SemiImplicitEuler(benchmark::State& s) {
-  closed_loop(s, ComputedTorque(arm(), gains()), sim::Integrator::SemiImplicitEuler);
+  closed_loop(s, ComputedTorque(arm(), gains()), sim::Integrator::kSemiImplicitEuler);
 }
 void BM_Arm60s_PdGravity_RK4(benchmark::State& s) {
-  closed_loop(s, PdGravity(arm(), gains(), reference().sample(0).q), sim::Integrator::RK4);
+  closed_loop(s, PdGravity(arm(), gains(), reference().sample(0).q), sim::Integrator::kRk4);
 }
 
 void BM_ArmReference60s(benchmark::State& state) {

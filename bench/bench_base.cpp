@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "mobman/io/number_table.hpp"
-#include "mobman/sim/base_tracking.hpp"
+#include "mobman/experiments/base_tracking.hpp"
 
 namespace {
 
@@ -43,11 +43,11 @@ void closed_loop(benchmark::State& state, sim::Integrator integrator) {
                                                      benchmark::Counter::kIsRate);
 }
 
-void BM_Base100s_FreeBody_RK4(benchmark::State& s) { closed_loop<FreeBodyPlant>(s, sim::Integrator::RK4); }
+void BM_Base100s_FreeBody_RK4(benchmark::State& s) { closed_loop<FreeBodyPlant>(s, sim::Integrator::kRk4); }
 void BM_Base100s_FreeBody_SemiImplicitEuler(benchmark::State& s) {
-  closed_loop<FreeBodyPlant>(s, sim::Integrator::SemiImplicitEuler);
+  closed_loop<FreeBodyPlant>(s, sim::Integrator::kSemiImplicitEuler);
 }
-void BM_Base100s_Constrained_RK4(benchmark::State& s) { closed_loop<ConstrainedPlant>(s, sim::Integrator::RK4); }
+void BM_Base100s_Constrained_RK4(benchmark::State& s) { closed_loop<ConstrainedPlant>(s, sim::Integrator::kRk4); }
 
 // One control step alone (kinematic law + velocity controller + current loop).
 void BM_BaseControllerStep(benchmark::State& state) {

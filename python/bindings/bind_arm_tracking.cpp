@@ -9,7 +9,7 @@
 
 #include "binders.hpp"
 #include "mobman/model/model_scaling.hpp"
-#include "mobman/sim/arm_tracking.hpp"
+#include "mobman/experiments/arm_tracking.hpp"
 #include "scenario_args.hpp"
 
 namespace mobman::py_bind {
@@ -49,8 +49,8 @@ sim::LoopSettings loop_from(const py::dict& d) {
                                       static_cast<int>(std::clamp(sub, -1.0, 1001.0)));
   const py::handle in = require(d, "integrator", w);
   const std::string name = py::isinstance<py::str>(in) ? in.cast<std::string>() : "?";
-  if (name == "rk4") s.integrator = sim::Integrator::RK4;
-  else if (name == "semi_implicit_euler") s.integrator = sim::Integrator::SemiImplicitEuler;
+  if (name == "rk4") s.integrator = sim::Integrator::kRk4;
+  else if (name == "semi_implicit_euler") s.integrator = sim::Integrator::kSemiImplicitEuler;
   else throw py::value_error("simulation.integrator: expected 'rk4' or 'semi_implicit_euler', got " +
                              py::repr(in).cast<std::string>());
   return s;
@@ -117,8 +117,8 @@ void bind_arm_tracking(py::module_& m) {
         s.initial_error = vec7(simulation, "initial_error", "simulation");
         const py::handle kind = require(controller, "kind", "controller");
         const std::string k = py::isinstance<py::str>(kind) ? kind.cast<std::string>() : "?";
-        if (k == "computed_torque") s.controller = sim::ArmControllerKind::ComputedTorque;
-        else if (k == "pd_gravity") s.controller = sim::ArmControllerKind::PdGravity;
+        if (k == "computed_torque") s.controller = sim::ArmControllerKind::kComputedTorque;
+        else if (k == "pd_gravity") s.controller = sim::ArmControllerKind::kPdGravity;
         else throw py::value_error("controller.kind: expected 'computed_torque' or 'pd_gravity', got " +
                                    py::repr(kind).cast<std::string>());
         s.gains = JointGains::from_frequency(vec7(controller, "natural_frequency", "controller"),
@@ -151,7 +151,7 @@ void bind_arm_tracking(py::module_& m) {
         py::gil_scoped_acquire acquire;
         out["report"] = report_to_dict(report);
         out["log"] = res ? py::object(log_to_dict(res->log, res->loop.steps_done)) : py::object(py::none());
-        out["status"] = !res ? "not_simulated" : res->loop.status == sim::LoopStatus::Ok ? "ok" : "non_finite";
+        out["status"] = !res ? "not_simulated" : res->loop.status == sim::LoopStatus::kOk ? "ok" : "non_finite";
         return out;
       },
       py::arg("arm"), py::arg("trajectory"), py::arg("controller"), py::arg("model"), py::arg("plant"),

@@ -5,7 +5,7 @@
 #include "binders.hpp"
 #include "scenario_args.hpp"
 #include "mobman/base/skid_steer_kinematics.hpp"
-#include "mobman/sim/base_tracking.hpp"
+#include "mobman/experiments/base_tracking.hpp"
 
 namespace mobman::py_bind {
 namespace {
@@ -59,14 +59,14 @@ Array map_rows(py::handle x, const char* name, F&& f) {
 }
 
 sim::Integrator integrator_from(const std::string& s) {
-  if (s == "rk4") return sim::Integrator::RK4;
-  if (s == "semi_implicit_euler") return sim::Integrator::SemiImplicitEuler;
+  if (s == "rk4") return sim::Integrator::kRk4;
+  if (s == "semi_implicit_euler") return sim::Integrator::kSemiImplicitEuler;
   throw py::value_error("simulation.integrator: unknown '" + s + "'; allowed: rk4, semi_implicit_euler");
 }
 
 sim::BasePlantKind plant_from(const std::string& s) {
-  if (s == "free_body") return sim::BasePlantKind::FreeBody;
-  if (s == "constrained") return sim::BasePlantKind::Constrained;
+  if (s == "free_body") return sim::BasePlantKind::kFreeBody;
+  if (s == "constrained") return sim::BasePlantKind::kConstrained;
   throw py::value_error("simulation.plant: unknown '" + s + "'; allowed: free_body, constrained");
 }
 
@@ -91,7 +91,7 @@ py::dict simulate(const BaseParams& plant, const BaseParams& model, const py::di
     return sim::run_base_tracking(plant, model, kg, vg, ref, s);
   }();
   py::dict out = log_to_dict(r.log, r.loop.steps_done);
-  out["status"] = r.loop.status == sim::LoopStatus::Ok ? "ok" : "non_finite";
+  out["status"] = r.loop.status == sim::LoopStatus::kOk ? "ok" : "non_finite";
   return out;
 }
 

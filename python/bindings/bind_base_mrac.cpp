@@ -5,7 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "binders.hpp"
-#include "mobman/sim/base_mrac_tracking.hpp"
+#include "mobman/experiments/base_mrac.hpp"
 #include "scenario_args.hpp"
 
 namespace mobman::py_bind {
@@ -63,7 +63,7 @@ void bind_base_mrac(py::module_& m) {
         s.loop = loop_settings(duration, dt);
         s.initial_pose = vecN<3>(initial_pose, "initial_pose");
         s.initial_body_velocity = vecN<3>(initial_velocity, "initial_velocity");
-        if (plant_kind == "constrained") s.plant = sim::BasePlantKind::Constrained;
+        if (plant_kind == "constrained") s.plant = sim::BasePlantKind::kConstrained;
         else if (plant_kind != "free_body")
           throw py::value_error("plant: unknown '" + plant_kind + "'; allowed: free_body, constrained");
         if (!payload.is_none()) {
@@ -85,7 +85,7 @@ void bind_base_mrac(py::module_& m) {
       py::arg("plant_kind") = "free_body",
       "Adaptive velocity control on (3.121) inside the kinematic tracking loop, on the free-body friction plant "
       "(plant_kind 'free_body'; payload: None or dict time, mass, yaw_inertia) or on the constrained model "
-      "(3.121) with the drive ('constrained', no payload). Dict of logged arrays (sim/base_mrac_tracking.hpp).");
+      "(3.121) with the drive ('constrained', no payload). Dict of logged arrays (experiments/base_mrac.hpp).");
   m.def(
       "base_mrac_step_response",
       [](const BaseParams& plant, const BaseParams& model, const py::dict& controller, const py::dict& estimator,

@@ -4,8 +4,8 @@
 #include <pybind11/stl.h>
 
 #include "binders.hpp"
-#include "mobman/control/gradient_estimator.hpp"
-#include "mobman/control/mrac.hpp"
+#include "mobman/control/adaptive/gradient_estimator.hpp"
+#include "mobman/control/adaptive/indirect_mrac.hpp"
 
 namespace mobman::py_bind {
 namespace {

@@ -1,4 +1,4 @@
-// The direct form of the seed's MRAC (control/direct_mrac.hpp) from Python:
+// The direct form of the seed's MRAC (control/adaptive/direct_mrac.hpp) from Python:
 // mobman._core.simulate_planar_direct_mrac and planar_direct_step_response,
 // configured with the dicts of data/mrac.toml ([controller], [direct],
 // [mass_estimator], [inertia_estimator]; docs/mrac.md, "Direct form").
@@ -6,7 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "binders.hpp"
-#include "mobman/sim/planar_direct_mrac_tracking.hpp"
+#include "mobman/experiments/planar_direct_mrac.hpp"
 #include "planar_mrac_args.hpp"
 #include "scenario_args.hpp"
 

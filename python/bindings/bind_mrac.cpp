@@ -4,7 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "binders.hpp"
-#include "mobman/sim/planar_mrac_tracking.hpp"
+#include "mobman/experiments/planar_mrac.hpp"
 #include "planar_mrac_args.hpp"
 #include "scenario_args.hpp"
 

@@ -4,8 +4,8 @@
 // data/mrac.toml, with the optional payload keys) and the run settings.
 #include <pybind11/pybind11.h>
 
-#include "mobman/base/decoupled_planar_plant.hpp"
-#include "mobman/sim/planar_mrac_tracking.hpp"
+#include "mobman/plants/decoupled_planar_plant.hpp"
+#include "mobman/experiments/planar_mrac.hpp"
 
 namespace mobman::py_bind {
 namespace py = pybind11;

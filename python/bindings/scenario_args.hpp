@@ -6,7 +6,7 @@
 #include <string>
 
 #include "arrays.hpp"
-#include "mobman/base/base_trajectory.hpp"
+#include "mobman/references/base_trajectory.hpp"
 #include "mobman/sim/log.hpp"
 #include "mobman/sim/loop.hpp"
 

@@ -110,7 +110,7 @@ class SkidSteer(_core.SkidSteer):
         "rk4" or "semi_implicit_euler". Returns a dict of numpy arrays, one row per control period:
         t, pose (world [X, Y, theta]), body_velocity ([v_x, v_y, omega]), current, wheel_speed,
         reference_pose, reference_eta, velocity_command, tracking_error ([e_x, e_y, e_theta], body frame),
-        voltage, side_torque, torque_demand, current_limit (see sim/base_tracking.hpp), plus
+        voltage, side_torque, torque_demand, current_limit (see experiments/base_tracking.hpp), plus
         lateral_slip (..., 4) [m/s], x_icr [m] (NaN while |omega| < 1e-3 rad/s), constraint_residual
         (v_y + x_icr_model omega, 3.87) [m/s], wheel_torque (per wheel of each side) [N m] and
         status ("ok" or "non_finite").

@@ -14,7 +14,7 @@
 #include "mobman/kinematics/jacobian.hpp"
 #include "mobman/kinematics/jacobian_derivative.hpp"
 #include "mobman/model/model_scaling.hpp"
-#include "mobman/sim/arm_tracking.hpp"
+#include "mobman/experiments/arm_tracking.hpp"
 #include "test_support.hpp"
 
 namespace mobman {
@@ -182,7 +182,7 @@ TEST(JointReference, Literal359IsOutOfReach) {
   sim::FeasibilityReport r2;
   const sim::JointReference ref(test::lwa3(), sim::CartesianPath::seed_3_59(), grid(1.0), r2);
   EXPECT_THROW(sim::run_arm_tracking(plant_model(), plant_model(), ref,
-                                     settings(grid(1.0), sim::ArmControllerKind::ComputedTorque)),
+                                     settings(grid(1.0), sim::ArmControllerKind::kComputedTorque)),
                ModelError);
 }
 
@@ -202,12 +202,12 @@ double run_error(const ArmModel& plant, const ArmModel& belief, sim::ArmControll
 
 const Runs& runs() {
   using K = sim::ArmControllerKind;
-  static const Runs r{run_error(rigid_model(), rigid_model(), K::ComputedTorque),
-                      run_error(plant_model(), plant_model(), K::ComputedTorque),
-                      run_error(plant_model(), plant_model(), K::ComputedTorque, 1e-4),
-                      run_error(rigid_model(), rigid_model(), K::ComputedTorque, 1e-3, false),
-                      run_error(plant_model(), scaled_model(plant_model(), {0.9, 1.0, 1.0}), K::ComputedTorque),
-                      run_error(plant_model(), plant_model(), K::PdGravity)};
+  static const Runs r{run_error(rigid_model(), rigid_model(), K::kComputedTorque),
+                      run_error(plant_model(), plant_model(), K::kComputedTorque),
+                      run_error(plant_model(), plant_model(), K::kComputedTorque, 1e-4),
+                      run_error(rigid_model(), rigid_model(), K::kComputedTorque, 1e-3, false),
+                      run_error(plant_model(), scaled_model(plant_model(), {0.9, 1.0, 1.0}), K::kComputedTorque),
+                      run_error(plant_model(), plant_model(), K::kPdGravity)};
   return r;
 }
 
@@ -240,7 +240,7 @@ TEST(ArmTracking, LoopDoesNotAllocate) {
   sim::ArmNoise noise;
   noise.position_std.setConstant(1e-5);
   const sim::ArmPlant plant(plant_model(), {}, noise);
-  const auto s = settings(o, sim::ArmControllerKind::ComputedTorque);
+  const auto s = settings(o, sim::ArmControllerKind::kComputedTorque);
   ComputedTorque ct(plant_model(), s.gains);
   PdGravity pd(plant_model(), s.gains, ref.sample(0).q);
   sim::Log log(o.steps);

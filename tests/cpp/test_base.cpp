@@ -7,7 +7,7 @@
 
 #include "alloc_counter.hpp"
 #include "mobman/io/number_table.hpp"
-#include "mobman/sim/base_tracking.hpp"
+#include "mobman/experiments/base_tracking.hpp"
 
 namespace mobman {
 namespace {
@@ -394,12 +394,12 @@ const VelocityControllerGains kVel{20.0, 100.0, 300.0, true};
 TEST(BaseTracking, SeedSineIsTrackedWithAConvergingError) {
   // Seed Fig 3.24: a sine along x at 0.1 m/s (amplitude 1 m, wavelength 2 pi m: see base_tracking.toml).
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);
-  for (auto kind : {sim::BasePlantKind::FreeBody, sim::BasePlantKind::Constrained})
-    for (auto integ : {sim::Integrator::RK4, sim::Integrator::SemiImplicitEuler}) {
+  for (auto kind : {sim::BasePlantKind::kFreeBody, sim::BasePlantKind::kConstrained})
+    for (auto integ : {sim::Integrator::kRk4, sim::Integrator::kSemiImplicitEuler}) {
       sim::BaseTrackingSettings s = sine_settings(kind);
       s.loop.integrator = integ;
       const sim::BaseTrackingResult r = sim::run_base_tracking(rmp400(), rmp400(), kGains, kVel, ref, s);
-      ASSERT_EQ(r.loop.status, sim::LoopStatus::Ok);
+      ASSERT_EQ(r.loop.status, sim::LoopStatus::kOk);
       ASSERT_EQ(r.loop.steps_done, s.loop.steps);
       const std::vector<double>& e = r.log.channel("tracking_error").data;
       auto max_pos = [&](int k0, int k1) {
@@ -419,7 +419,7 @@ TEST(BaseTracking, SeedSineIsTrackedWithAConvergingError) {
 TEST(BaseTracking, TheLoopDoesNotAllocate) {
   const BaseParams& p = rmp400();
   const BaseTrajectory ref = BaseTrajectory::figure_eight({0, 0}, 2.0, 60.0);
-  const sim::BaseTrackingSettings s = sine_settings(sim::BasePlantKind::FreeBody);
+  const sim::BaseTrackingSettings s = sine_settings(sim::BasePlantKind::kFreeBody);
   sim::LoopSettings loop = s.loop;
   loop.steps = 5000;
   BaseTrackingController ctl(p, kGains, kVel, loop.dt);
@@ -427,7 +427,7 @@ TEST(BaseTracking, TheLoopDoesNotAllocate) {
   sim::Log log(loop.steps);
   sim::BaseRecorder rec(log, ctl, p);
   FreeBodyPlant::State x = FreeBodyPlant::state({0.1, -0.1, 0.2});
-  for (auto integ : {sim::Integrator::RK4, sim::Integrator::SemiImplicitEuler}) {
+  for (auto integ : {sim::Integrator::kRk4, sim::Integrator::kSemiImplicitEuler}) {
     loop.integrator = integ;
     const std::size_t before = test::allocation_count();
     const sim::LoopResult res = sim::run_loop(plant, ctl, ref, x, loop, rec);
@@ -444,7 +444,7 @@ TEST(BaseTracking, TheLoopDoesNotAllocate) {
 
 TEST(BaseTracking, BadSettingsRefused) {
   const BaseTrajectory ref = BaseTrajectory::line({0, 0}, 0, 0.5);
-  sim::BaseTrackingSettings s = sine_settings(sim::BasePlantKind::FreeBody);
+  sim::BaseTrackingSettings s = sine_settings(sim::BasePlantKind::kFreeBody);
   auto msg = [&](sim::BaseTrackingSettings st, KinematicTrackingGains kg, VelocityControllerGains vg) {
     try {
       sim::run_base_tracking(rmp400(), rmp400(), kg, vg, ref, st);

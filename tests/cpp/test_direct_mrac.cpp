@@ -1,4 +1,4 @@
-// The direct form of MRAC for the plant 1/(m s^2) (control/direct_mrac.hpp):
+// The direct form of MRAC for the plant 1/(m s^2) (control/adaptive/direct_mrac.hpp):
 // with the true parameters and adaptation off the closed loop is W_m; with
 // wrong initial parameters the tracking error goes to zero and, under a
 // persistently exciting reference, the parameters go to theta*; the
@@ -10,10 +10,10 @@
 #include <random>
 
 #include "alloc_counter.hpp"
-#include "mobman/control/direct_mrac.hpp"
+#include "mobman/control/adaptive/direct_mrac.hpp"
 #include "mobman/model/model_error.hpp"
 #include "mobman/sim/integrators.hpp"
-#include "mobman/sim/planar_direct_mrac_tracking.hpp"
+#include "mobman/experiments/planar_direct_mrac.hpp"
 
 namespace mobman {
 namespace {

@@ -6,7 +6,7 @@
 #include <complex>
 #include <random>
 
-#include "mobman/control/mrac.hpp"
+#include "mobman/control/adaptive/indirect_mrac.hpp"
 #include "mobman/sim/integrators.hpp"
 
 namespace mobman {

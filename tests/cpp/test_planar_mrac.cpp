@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "alloc_counter.hpp"
-#include "mobman/sim/continuous_control.hpp"
-#include "mobman/sim/planar_mrac_tracking.hpp"
+#include "mobman/sim/closed_loop.hpp"
+#include "mobman/experiments/planar_mrac.hpp"
 
 namespace mobman {
 namespace {
@@ -151,7 +151,7 @@ TEST(PlanarMrac, TheLoopDoesNotAllocate) {
   const std::size_t before = test::allocation_count();
   const sim::LoopResult r = sim::run_loop(cl, none, ref, x, loop(2.0), rec);
   EXPECT_EQ(test::allocation_count() - before, 0u);
-  EXPECT_EQ(r.status, sim::LoopStatus::Ok);
+  EXPECT_EQ(r.status, sim::LoopStatus::kOk);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

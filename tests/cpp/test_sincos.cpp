@@ -1,4 +1,4 @@
-// sincos_all (model/sincos.hpp) against long-double libm: absolute error of
+// sincos_all (math/sincos.hpp) against long-double libm: absolute error of
 // at most ~1 ulp of 1 everywhere, libm fallback for huge angles.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "mobman/model/sincos.hpp"
+#include "mobman/math/sincos.hpp"
 
 namespace mobman {
 namespace {

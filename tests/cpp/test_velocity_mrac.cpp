@@ -9,7 +9,7 @@
 
 #include "alloc_counter.hpp"
 #include "mobman/io/number_table.hpp"
-#include "mobman/sim/base_mrac_tracking.hpp"
+#include "mobman/experiments/base_mrac.hpp"
 
 namespace mobman {
 namespace {
@@ -111,7 +111,7 @@ std::pair<double, double> step_error(const BaseParams& p, const Eigen::Vector2d&
     const Eigen::Vector2d exact = eta_c + (eta0 - eta_c).cwiseProduct((-a * t).array().exp().matrix());
     analytic = std::max(analytic, (eta - exact).cwiseAbs().maxCoeff());
   };
-  EXPECT_EQ(sim::run_loop(plant, ctl, NoReference{}, x, loop(2.0), rec).status, sim::LoopStatus::Ok);
+  EXPECT_EQ(sim::run_loop(plant, ctl, NoReference{}, x, loop(2.0), rec).status, sim::LoopStatus::kOk);
   return {model, analytic};
 }
 
@@ -278,7 +278,7 @@ TEST(VelocityMrac, UnbiasedOnPersistentlyExcitingDataOnTheConstrainedPlant) {
     s.loop.dt = i == 0 ? 1e-3 : 5e-4;
     s.loop.steps = static_cast<int>(std::lround(20.0 / s.loop.dt));
     s.initial_pose << 0.0, -0.2, 0.0;
-    s.plant = sim::BasePlantKind::Constrained;
+    s.plant = sim::BasePlantKind::kConstrained;
     const sim::Log log = sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(true), slalom(), s);
     err[i] = std::abs(final_J_error(log));
     const auto& est = log.channel("estimates").data;
@@ -297,7 +297,7 @@ TEST(VelocityMrac, OnTheConstrainedModelBothEstimatesConverge) {
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);
   sim::BaseMracSettings s = settings(60.0);
   s.initial_pose << 0.0, -0.2, 0.0;
-  s.plant = sim::BasePlantKind::Constrained;
+  s.plant = sim::BasePlantKind::kConstrained;
   VelocityMracOptions o = options(175.0, 5.469);
   o.estimator.gamma(1) = 2e4;
   const sim::Log log = sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, o, ref, s);
@@ -320,7 +320,7 @@ TEST(VelocityMrac, LoopDoesNotAllocate) {
   const std::size_t before = test::allocation_count();
   const sim::LoopResult r = sim::run_loop(plant, ctl, ref, x, loop(2.0), rec);
   EXPECT_EQ(test::allocation_count() - before, 0u);
-  EXPECT_EQ(r.status, sim::LoopStatus::Ok);
+  EXPECT_EQ(r.status, sim::LoopStatus::kOk);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -1,5 +1,5 @@
 """mobman run mrac --mode seed-direct: the direct form of the seed's MRAC against the indirect form
-(control/direct_mrac.hpp, docs/mrac.md "Direct form")."""
+(control/adaptive/direct_mrac.hpp, docs/mrac.md "Direct form")."""
 import tomllib
 from importlib import resources
 

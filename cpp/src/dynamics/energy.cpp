@@ -4,7 +4,7 @@
 #include <cassert>
 
 #include "link_frames.hpp"
-#include "mobman/dynamics/spatial.hpp"
+#include "mobman/spatial/inertia.hpp"
 #include "mobman/kinematics/center_of_mass.hpp"
 
 namespace mobman {
@@ -19,7 +19,7 @@ double kinetic_energy_kernel(const ArmModel& model, const double* q, const Vecto
   // (3.23) per link: 1/2 v^T I v with the link's spatial velocity and inertia.
   const int n = chain::dof<K::N>(model);
   const chain::Trig<K::N> t(model, q);
-  Motion v{base.angular_velocity, base.linear_velocity};
+  Motion v{base.linear_velocity, base.angular_velocity};
   double T = 0.0;
   for (int i = 0; i < n; ++i) {
     v = to_child(rotate_z(model.joint(i).placement, t.c[i], t.s[i]), v);

@@ -6,7 +6,8 @@
 
 #include "link_frames.hpp"
 #include "mobman/dynamics/mass_matrix.hpp"
-#include "mobman/dynamics/spatial.hpp"
+#include "mobman/math/cholesky.hpp"
+#include "mobman/spatial/inertia.hpp"
 
 namespace mobman {
 
@@ -14,13 +15,13 @@ using namespace spatial;
 
 namespace {
 
-// Articulated-body inertia [[A, B], [B^T, C]] in (angular, linear) layout:
-// force = (A w + B v, B^T w + C v) for a motion (w, v).
+// Articulated-body inertia, as blocks of the angular/linear parts: the force
+// {f, n} = {B^T w + C v, A w + B v} for a motion {v, w}.
 struct ArticulatedInertia {
   Matrix3d A, B, C;
   explicit ArticulatedInertia(const BodyInertia& I) noexcept : A(I.I), B(skew(I.h)), C(I.m * Matrix3d::Identity()) {}
   ArticulatedInertia() noexcept : A(Matrix3d::Zero()), B(Matrix3d::Zero()), C(Matrix3d::Zero()) {}
-  Force operator*(const Motion& m) const noexcept { return Force{A * m.w + B * m.v, B.transpose() * m.w + C * m.v}; }
+  Force operator*(const Motion& m) const noexcept { return Force{B.transpose() * m.w + C * m.v, A * m.w + B * m.v}; }
   ArticulatedInertia& operator+=(const ArticulatedInertia& o) noexcept {
     A += o.A;
     B += o.B;
@@ -91,13 +92,13 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
   std::array<Force, kCap> pA;   // articulated bias force
   std::array<Force, kCap> U;    // IA_i S_i
   std::array<double, kCap> D_inv, u;  // 1 / S^T IA_i S, tau_i - S^T pA_i
-  Motion v{env.base.angular_velocity, env.base.linear_velocity};
+  Motion v{env.base.linear_velocity, env.base.angular_velocity};
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
     X[k] = rotate_z(model.joint(i).placement, t.c[i], t.s[i]);
     v = to_child(X[k], v);
     v.w.z() += qd(i);
-    c[k] = Motion{cross_z(v.w) * qd(i), cross_z(v.v) * qd(i)};
+    c[k] = Motion{cross_z(v.v) * qd(i), cross_z(v.w) * qd(i)};
     const BodyInertia& I = model.link_inertia(i);
     IA[k] = ArticulatedInertia(I);
     pA[k] = cross(v, I * v);
@@ -105,7 +106,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<size_t>(i);
     const ArticulatedInertia& Ia = IA[k];
-    U[k] = Force{Ia.A.col(2), Ia.B.row(2).transpose()};
+    U[k] = Force{Ia.B.row(2).transpose(), Ia.A.col(2)};
     D_inv[k] = 1.0 / U[k].n.z();
     u[k] = tau(i) - pA[k].n.z();
     if (i > 0) {
@@ -120,7 +121,7 @@ void aba(const ArmModel& model, const double* q, const VectorRef& qd, const Vect
     }
   }
   qdd.resize(n);
-  Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
+  Motion a{env.base.linear_acceleration - env.gravity, env.base.angular_acceleration};
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
     a = to_child(X[k], a);
@@ -137,70 +138,6 @@ void forward_dynamics_aba(const ArmModel& model, const VectorRef& q, const Vecto
                           VectorJ& qdd, const Environment& env) noexcept {
   assert(q.size() == model.dof() && qd.size() == model.dof() && tau.size() == model.dof());
   chain::dispatch_dof(model, [&](auto K) { aba<decltype(K)>(model, q.data(), qd, tau, qdd, env); });
-}
-
-namespace {
-
-// The Cholesky factorisation and substitution for n = N at compile time (N >
-// 0: the loops unroll) or n = A's size (N = 0). Written so that the
-// dependency chains are short (measured: the dot-product forms spent most of
-// their time waiting on one accumulator): the factorisation is right-looking
-// (column j done, it updates the trailing lower triangle, independent
-// updates), the substitutions update all later entries once one is known,
-// and divisions are reciprocals taken once per column.
-template <int N>
-bool cholesky_factor_n(MatrixJ& A) noexcept {
-  const int n = N > 0 ? N : static_cast<int>(A.rows());
-  for (int j = 0; j < n; ++j) {
-    const double d = A(j, j);
-    if (!(d > 0.0)) return false;
-    const double l = std::sqrt(d), r = 1.0 / l;
-    A(j, j) = l;
-    for (int i = j + 1; i < n; ++i) A(i, j) *= r;
-    for (int k = j + 1; k < n; ++k)
-      for (int i = k; i < n; ++i) A(i, k) -= A(i, j) * A(k, j);
-  }
-  return true;
-}
-
-template <int N>
-void cholesky_substitute_n(const MatrixJ& A, VectorJ& b) noexcept {
-  const int n = N > 0 ? N : static_cast<int>(A.rows());
-  double r[kMaxDof];
-  for (int i = 0; i < n; ++i) r[i] = 1.0 / A(i, i);
-  for (int k = 0; k < n; ++k) {  // L y = b
-    b(k) *= r[k];
-    for (int i = k + 1; i < n; ++i) b(i) -= A(i, k) * b(k);
-  }
-  for (int k = n - 1; k >= 0; --k) {  // L^T x = y
-    b(k) *= r[k];
-    for (int i = 0; i < k; ++i) b(i) -= A(k, i) * b(k);
-  }
-}
-
-template <int N>
-void cholesky_substitute_rows_n(const MatrixJ& A, RightHandSides& X) noexcept {
-  const int n = N > 0 ? N : static_cast<int>(A.rows());
-  for (int k = 0; k < n; ++k) {  // L Y = X
-    X.row(k) *= 1.0 / A(k, k);
-    for (int i = k + 1; i < n; ++i) X.row(i) -= A(i, k) * X.row(k);
-  }
-  for (int k = n - 1; k >= 0; --k) {  // L^T Z = Y
-    X.row(k) *= 1.0 / A(k, k);
-    for (int i = 0; i < k; ++i) X.row(i) -= A(k, i) * X.row(k);
-  }
-}
-
-}  // namespace
-
-bool cholesky_factor(MatrixJ& A) noexcept { return A.rows() == 7 ? cholesky_factor_n<7>(A) : cholesky_factor_n<0>(A); }
-
-void cholesky_substitute(const MatrixJ& A, VectorJ& b) noexcept {
-  A.rows() == 7 ? cholesky_substitute_n<7>(A, b) : cholesky_substitute_n<0>(A, b);
-}
-
-void cholesky_substitute_rows(const MatrixJ& A, RightHandSides& X) noexcept {
-  A.rows() == 7 ? cholesky_substitute_rows_n<7>(A, X) : cholesky_substitute_rows_n<0>(A, X);
 }
 
 void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,

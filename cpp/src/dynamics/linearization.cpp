@@ -1,6 +1,7 @@
 #include "mobman/dynamics/linearization.hpp"
 
 #include "mobman/dynamics/forward_dynamics.hpp"
+#include "mobman/math/cholesky.hpp"
 
 namespace mobman {
 

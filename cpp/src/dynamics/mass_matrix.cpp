@@ -4,7 +4,7 @@
 #include <cassert>
 
 #include "link_frames.hpp"
-#include "mobman/dynamics/spatial.hpp"
+#include "mobman/spatial/inertia.hpp"
 
 namespace mobman {
 

@@ -4,7 +4,7 @@
 #include <cassert>
 
 #include "link_frames.hpp"
-#include "mobman/dynamics/spatial.hpp"
+#include "mobman/spatial/inertia.hpp"
 
 namespace mobman {
 
@@ -65,8 +65,8 @@ void regressor_kernel(const ArmModel& model, const double* q, const VectorRef& q
   const chain::Trig<K::N> t(model, q);
   std::array<Motion, kCap> S;  // joint axes 0..j in link j's frame
   Y.setZero(n, kParametersPerJoint * n);
-  Motion v{env.base.angular_velocity, env.base.linear_velocity};
-  Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
+  Motion v{env.base.linear_velocity, env.base.angular_velocity};
+  Motion a{env.base.linear_acceleration - env.gravity, env.base.angular_acceleration};
   for (int j = 0; j < n; ++j) {
     const Pose X = rotate_z(model.joint(j).placement, t.c[j], t.s[j]);
     v = to_child(X, v);
@@ -82,7 +82,7 @@ void regressor_kernel(const ArmModel& model, const double* q, const VectorRef& q
       Y.block<1, kInertialParameters>(i, col) = R.row(S[static_cast<size_t>(i)]);
     }
     // Joint j itself: s = (e_z, 0), the z row of R_j (its column 0 is zero).
-    S[static_cast<size_t>(j)] = Motion{Vector3d::UnitZ(), Vector3d::Zero()};
+    S[static_cast<size_t>(j)] = Motion{Vector3d::Zero(), Vector3d::UnitZ()};
     Y.block<1, 9>(j, col + 1) = R.NL.row(2);
   }
   for (int k = 0; k < n; ++k)

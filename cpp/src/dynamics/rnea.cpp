@@ -4,7 +4,7 @@
 #include <cassert>
 
 #include "link_frames.hpp"
-#include "mobman/dynamics/spatial.hpp"
+#include "mobman/spatial/inertia.hpp"
 
 namespace mobman {
 
@@ -23,8 +23,8 @@ void rnea_kernel(const ArmModel& model, const double* q, const VectorRef& qd, co
   std::array<Pose, kCap> X;  // link i in link i-1 (link -1: the base)
   std::array<Force, kCap> f;                      // force transmitted by joint i, link-i frame
   // Gravity enters as an upward acceleration of the base (Featherstone 5.3).
-  Motion v{env.base.angular_velocity, env.base.linear_velocity};
-  Motion a{env.base.angular_acceleration, env.base.linear_acceleration - env.gravity};
+  Motion v{env.base.linear_velocity, env.base.angular_velocity};
+  Motion a{env.base.linear_acceleration - env.gravity, env.base.angular_acceleration};
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<size_t>(i);
     X[k] = rotate_z(model.joint(i).placement, t.c[i], t.s[i]);

@@ -22,7 +22,7 @@
 #include <type_traits>
 
 #include "mobman/kinematics/forward_kinematics.hpp"
-#include "mobman/model/sincos.hpp"
+#include "mobman/math/sincos.hpp"
 
 // The steps are small and called in unrolled loops: inline them always (GCC
 // otherwise calls times_rz_rx, and the frame goes through memory each step).

@@ -7,12 +7,12 @@
 #include <tuple>
 
 #include "mobman/kinematics/forward_kinematics.hpp"
+#include "mobman/math/angles.hpp"
+#include "mobman/math/brent.hpp"
 
 namespace mobman {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 // |sin| of the middle angle of a spherical group below which its outer angles
 // form a one-parameter family (the decomposition then fixes the first to 0).
 constexpr double kSingularSin = 1e-12;
@@ -24,11 +24,6 @@ constexpr double kOnAxis = 1e-12;
 // (theta_4 itself is only known to ~1e-8 there: L carries a rounding error
 // of ~1e-16 m and d theta_4 / d L is infinite at the stretched pose.)
 constexpr double kStretchedSin = 1e-7;
-
-inline double wrap(double a) noexcept {  // into (-pi, pi] (exact to rounding for |a| << 1e15)
-  a -= kTwoPi * std::nearbyint(a * (1.0 / kTwoPi));
-  return a <= -kPi ? a + kTwoPi : (a > kPi ? a - kTwoPi : a);
-}
 
 struct Line {
   Eigen::Vector3d p, d;  // point, unit direction (base frame, q = 0)
@@ -111,53 +106,10 @@ void roots(double al, double be, double ga, double* r, int& n) noexcept {
   const double rho = -ga / amp;
   if (std::abs(rho) > 1.0 + 1e-9) return;
   const double phi = std::atan2(al, be), d = std::acos(std::clamp(rho, -1.0, 1.0));
-  r[n++] = wrap(phi + d);
-  if (d > 0.0) r[n++] = wrap(phi - d);
+  r[n++] = wrap_angle(phi + d);
+  if (d > 0.0) r[n++] = wrap_angle(phi - d);
 }
 
-template <class F>
-double brent_minimise(F&& f, double a, double b, double& x_out) noexcept {
-  constexpr double cg = 0.3819660112501051, tol = 1e-10;
-  double x = a + cg * (b - a), w = x, v = x, fx = f(x), fw = fx, fv = fx, d = 0.0, e = 0.0;
-  for (int it = 0; it < 100; ++it) {
-    const double m = 0.5 * (a + b), tol1 = tol, tol2 = 2.0 * tol1;
-    if (std::abs(x - m) <= tol2 - 0.5 * (b - a)) break;
-    bool golden = true;
-    if (std::abs(e) > tol1) {
-      const double r = (x - w) * (fx - fv);
-      double q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
-      q = 2.0 * (q - r);
-      if (q > 0.0) p = -p; else q = -q;
-      const double etemp = e;
-      e = d;
-      if (std::abs(p) < std::abs(0.5 * q * etemp) && p > q * (a - x) && p < q * (b - x)) {
-        d = p / q;
-        const double u = x + d;
-        if (u - a < tol2 || b - u < tol2) d = x < m ? tol1 : -tol1;
-        golden = false;
-      }
-    }
-    if (golden) {
-      e = x < m ? b - x : a - x;
-      d = cg * e;
-    }
-    const double u = x + (std::abs(d) >= tol1 ? d : (d > 0.0 ? tol1 : -tol1));
-    const double fu = f(u);
-    if (fu <= fx) {
-      (u < x ? b : a) = x;
-      v = w; fv = fw; w = x; fw = fx; x = u; fx = fu;
-    } else {
-      (u < x ? a : b) = u;
-      if (fu <= fw || w == x) {
-        v = w; fv = fw; w = u; fw = fu;
-      } else if (fu <= fv || v == x || v == w) {
-        v = u; fv = fu;
-      }
-    }
-  }
-  x_out = x;
-  return fx;
-}
 
 }  // namespace
 
@@ -207,7 +159,7 @@ SrsIk::SrsIk(const ArmModel& m) {
     throw ModelError("SRS inverse kinematics: the " + std::string(d_se_ <= tol ? "shoulder" : "wrist") +
                      " centre lies on joint 4's axis (d_se = " + format_value(d_se_) + " m, d_ew = " + format_value(d_ew_) +
                      " m): joint 4 is not an elbow");
-  q4s_ = wrap(std::atan2(s_j4_.y(), s_j4_.x()) + kPi - std::atan2(w_l4_.y(), w_l4_.x()));
+  q4s_ = wrap_angle(std::atan2(s_j4_.y(), s_j4_.x()) + kPi - std::atan2(w_l4_.y(), w_l4_.x()));
   w_tip_ = F[7].inverse() * W;
   z1_ = F[0].R.col(2);
   x1_ = F[0].R.col(0);
@@ -284,20 +236,20 @@ Eigen::Matrix3d SrsIk::triangle(double q4, int sigma) const noexcept {
 }
 
 double SrsIk::q4_of(const Geometry& g, int elbow) const noexcept {
-  return wrap(q4s_ + (elbow == 0 ? g.theta4 : -g.theta4));
+  return wrap_angle(q4s_ + (elbow == 0 ? g.theta4 : -g.theta4));
 }
 
 // ------------------------------------------------------------------- limits
 
 bool SrsIk::representative(int i, double v, double ref, double& out) const noexcept {
   const double lo = lo_[static_cast<size_t>(i)], hi = hi_[static_cast<size_t>(i)];
-  double c = ref + wrap(v - ref);
+  double c = ref + wrap_angle(v - ref);
   if (c < lo - kLimitTol)
     c += kTwoPi * std::ceil((lo - kLimitTol - c) / kTwoPi);
   else if (c > hi + kLimitTol)
     c -= kTwoPi * std::ceil((c - hi - kLimitTol) / kTwoPi);
   if (c < lo - kLimitTol || c > hi + kLimitTol) {
-    out = wrap(v);
+    out = wrap_angle(v);
     return false;
   }
   out = std::clamp(c, lo, hi);
@@ -355,7 +307,7 @@ void SrsIk::ik(const Pose& T, double psi, SrsIkResult& out) const noexcept {
 }
 
 int SrsIk::branch(const Vector7d& q) const noexcept {
-  const int e = wrap(q(3) - q4s_) >= 0.0 ? 0 : 1;
+  const int e = wrap_angle(q(3) - q4s_) >= 0.0 ? 0 : 1;
   const int s = std::sin(q(1) + shoulder_.lambda) >= 0.0 ? 0 : 1;
   const int w = std::sin(q(5) + wrist_.lambda) >= 0.0 ? 0 : 1;
   return 4 * e + 2 * s + w;
@@ -377,9 +329,9 @@ double SrsIk::arm_angle(const Vector7d& q) const noexcept {
   const Eigen::Vector3d u = L > 1e-12 ? Eigen::Vector3d(d / L) : z1_;
   Eigen::Vector3d x, y;
   reference(u, x, y, flags);
-  const int sigma = wrap(q(3) - q4s_) >= 0.0 ? 1 : -1;
+  const int sigma = wrap_angle(q(3) - q4s_) >= 0.0 ? 1 : -1;
   const Eigen::Vector3d n = J4.R * triangle(q(3), sigma).row(1).transpose();
-  return wrap(std::atan2(n.dot(y), n.dot(x)));
+  return wrap_angle(std::atan2(n.dot(y), n.dot(x)));
 }
 
 // ------------------------------------------------ arm angle as the variable
@@ -542,7 +494,7 @@ void SrsIk::split_family(int i, double lambda, const Vector7d& ref, const Vector
   const int j = i + 2;
   const double sgn = std::cos(x(i + 1) + lambda) > 0.0 ? 1.0 : -1.0;
   const double ws = w(i) + w(j);
-  const double delta = wrap(x(i) + sgn * x(j) - (ref(i) + sgn * ref(j)));
+  const double delta = wrap_angle(x(i) + sgn * x(j) - (ref(i) + sgn * ref(j)));
   const double ti = ws > 0.0 ? delta * w(j) / ws : 0.5 * delta;
   const double tj = sgn * (ws > 0.0 ? delta * w(i) / ws : 0.5 * delta);
   double ni, nj;

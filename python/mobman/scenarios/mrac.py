@@ -22,7 +22,7 @@ Modes:
                 without excitation of omega.
   consistent-payload  consistent mode with the payload of seed-payload.
   seed-direct   the direct form of the seed's MRAC (controller parameters
-                adapted from the tracking error, control/direct_mrac.hpp) on
+                adapted from the tracking error, control/adaptive/direct_mrac.hpp) on
                 the seed mode's plant, trajectory and step, against the
                 indirect form of mode seed (docs/mrac.md, "Direct form").
   consistent-slalom   the consistent mode on a path that excites the yaw

@@ -15,10 +15,10 @@ namespace mobman {
 // omega x v_o, where a_o is the classical acceleration of the base origin.
 // For a base that does not rotate (omega = 0) both are the classical ones.
 struct BaseMotion {
-  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();      // [rad/s]
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();       // [m/s]
-  Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();  // [rad/s^2]
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();      // [rad/s]
   Eigen::Vector3d linear_acceleration = Eigen::Vector3d::Zero();   // [m/s^2]
+  Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();  // [rad/s^2]
 };
 
 inline const Eigen::Vector3d kStandardGravity(0.0, 0.0, -9.81);  // [m/s^2], base frame

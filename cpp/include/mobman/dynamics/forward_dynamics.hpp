@@ -19,15 +19,4 @@ void forward_dynamics_cholesky(const ArmModel& model, const VectorRef& q, const 
 void forward_dynamics(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& tau,
                       VectorJ& qdd, const Environment& env = Environment{}) noexcept;
 
-// Dense Cholesky of a small symmetric positive definite matrix, in place:
-// cholesky_factor overwrites the lower triangle of A (read) with L, A = L L^T,
-// and returns false if A is not positive definite; cholesky_substitute then
-// overwrites b with A^-1 b, and cholesky_substitute_rows overwrites the n
-// rows of X (up to 3 n columns) with A^-1 X: the substitutions' row updates run
-// over all right-hand sides at once (X row-major, so a row is contiguous).
-using RightHandSides = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor, kMaxDof, 3 * kMaxDof>;
-bool cholesky_factor(MatrixJ& A) noexcept;
-void cholesky_substitute(const MatrixJ& L, VectorJ& b) noexcept;
-void cholesky_substitute_rows(const MatrixJ& L, RightHandSides& X) noexcept;
-
 }  // namespace mobman

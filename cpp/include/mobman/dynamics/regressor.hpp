@@ -18,7 +18,7 @@ inline constexpr int kFrictionParameters = 3;   // per joint
 inline constexpr int kParametersPerJoint = kInertialParameters + kFrictionParameters;
 
 using RegressorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kParametersPerJoint * kMaxDof>;
-using ParameterVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kParametersPerJoint * kMaxDof, 1>;
+static_assert(kParametersPerJoint * kMaxDof == kMaxParameters, "fwd.hpp: kMaxParameters");
 
 void regressor(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, RegressorMatrix& Y,
                const Environment& env = Environment{}, FrictionModel friction = FrictionModel::kExact) noexcept;

@@ -10,8 +10,6 @@
 
 namespace mobman {
 
-using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
-
 void rnea(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
           const Environment& env = Environment{}) noexcept;
 

@@ -68,8 +68,6 @@
 
 namespace mobman {
 
-using Vector7d = Eigen::Matrix<double, 7, 1>;
-
 inline constexpr int kSrsBranches = 8;
 // Capacity of the per-branch interval list (at most 32 breakpoints per branch:
 // 6 joints x 2 limits x 2 roots, plus 2 x 2 singular tangencies x 2).

@@ -18,48 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "mobman/fwd.hpp"
 #include "mobman/model/model_error.hpp"
-#include "mobman/model/pose.hpp"
+#include "mobman/spatial/inertia.hpp"
+#include "mobman/spatial/pose.hpp"
 
 namespace mobman {
-
-// Largest number of joints a chain may have; all per-joint vectors are
-// stack-allocated with this capacity so that kernels never touch the heap.
-inline constexpr int kMaxDof = 12;
-
-using VectorJ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
-using MatrixJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
-using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;
-
-struct Inertial {
-  double mass = 0.0;                                      // [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();          // centre of mass in the link frame [m]
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      // about the CoM, link-frame axes [kg m^2]
-};
-
-// The same body about its link-frame origin, the form in which the dynamics
-// recursions use it: mass, first moment h = m c and the rotational inertia
-// I = I_c + m [c]x^T [c]x (parallel-axis theorem), link-frame axes. ArmModel
-// keeps one per link (link_inertia) so that no kernel recomputes it per call.
-struct BodyInertia {
-  double m = 0.0;                                 // [kg]
-  Eigen::Vector3d h = Eigen::Vector3d::Zero();    // [kg m]
-  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();    // [kg m^2]
-  BodyInertia& operator+=(const BodyInertia& o) noexcept {
-    m += o.m;
-    h += o.h;
-    I += o.I;
-    return *this;
-  }
-};
-
-inline BodyInertia body_inertia(const Inertial& in) noexcept {
-  BodyInertia B;
-  B.m = in.mass;
-  B.h = in.mass * in.com;
-  B.I = in.inertia + in.mass * (in.com.squaredNorm() * Eigen::Matrix3d::Identity() - in.com * in.com.transpose());
-  return B;
-}
 
 struct JointLimits {
   double lower = -std::numeric_limits<double>::infinity();   // [rad]

@@ -1,6 +1,6 @@
 #pragma once
 // Perturbed copies of an ArmModel: the controller's model in a model-mismatch
-// experiment (sim/arm_tracking.hpp), or the plant with another friction
+// experiment (experiments/arm_tracking.hpp), or the plant with another friction
 // smoothing. Configuration time only (allocates, throws ModelError).
 #include "mobman/model/arm_model.hpp"
 

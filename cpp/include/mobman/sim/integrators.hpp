@@ -5,7 +5,7 @@
 
 namespace mobman::sim {
 
-enum class Integrator { RK4, SemiImplicitEuler };
+enum class Integrator { kRk4, kSemiImplicitEuler };
 
 // Classical 4th-order Runge-Kutta step of length h.
 template <class F, class State>
@@ -35,7 +35,7 @@ State semi_implicit_euler_step(F&& f, const State& x, double t, double h) noexce
 
 template <int positions, class F, class State>
 State integrate_step(Integrator method, F&& f, const State& x, double t, double h) noexcept {
-  return method == Integrator::RK4 ? rk4_step(f, x, t, h) : semi_implicit_euler_step<positions>(f, x, t, h);
+  return method == Integrator::kRk4 ? rk4_step(f, x, t, h) : semi_implicit_euler_step<positions>(f, x, t, h);
 }
 
 }  // namespace mobman::sim

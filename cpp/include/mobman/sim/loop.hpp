@@ -32,11 +32,11 @@
 //   Optional, on the Plant:
 //     State constrain(const State& x) const noexcept;
 //     applied after every integration step: keeps states that live in a set
-//     (projected adaptive estimates, see sim/continuous_control.hpp) inside it.
+//     (projected adaptive estimates, see sim/closed_loop.hpp) inside it.
 //
 // A continuous-time controller (filters and estimates integrated with the
 // plant, as the seed's MRAC is) runs through the same loop: see
-// sim/continuous_control.hpp, which makes the pair one Plant.
+// sim/closed_loop.hpp, which makes the pair one Plant.
 //
 // Timing: at t_k = t0 + k dt (k = 0 .. steps-1) the loop measures, samples the
 // reference, calls the controller, records, then integrates the plant over
@@ -62,7 +62,7 @@ struct LoopSettings {
   double dt = 1e-3;   // control period [s]
   int steps = 0;      // number of control periods
   int substeps = 1;   // integration steps per control period
-  Integrator integrator = Integrator::RK4;
+  Integrator integrator = Integrator::kRk4;
   double t0 = 0.0;
 };
 
@@ -70,10 +70,10 @@ struct LoopSettings {
 // simulation.steps, simulation.substeps or simulation.t0).
 void validate(const LoopSettings& s);
 
-enum class LoopStatus { Ok, NonFinite };
+enum class LoopStatus { kOk, kNonFinite };
 
 struct LoopResult {
-  LoopStatus status = LoopStatus::Ok;
+  LoopStatus status = LoopStatus::kOk;
   int steps_done = 0;  // samples recorded; < steps when the state became non-finite
 };
 
@@ -96,7 +96,7 @@ LoopResult run_loop(const Plant& plant, Controller& controller, const Reference&
       if constexpr (detail::has_constrain<Plant>::value) x = plant.constrain(x);
     }
     if (!x.allFinite()) {
-      res.status = LoopStatus::NonFinite;
+      res.status = LoopStatus::kNonFinite;
       return res;
     }
   }

@@ -1,0 +1,85 @@
+#pragma once
+// Dynamic velocity controller of the skid-steer base on the reduced model
+// (3.121): computed torque with PI feedback on the velocity error,
+//   tau = Bbar^-1 [ Mbar (eta_d_dot + K_p e + K_i int e) + Cbar eta + Rbar(eta) ],
+//   e = eta_c - eta,
+// where Mbar, Cbar, Rbar, Bbar are the controller's model (its own
+// BaseParams, which may differ from the plant's). With an exact model the
+// velocity error obeys e_dot + K_p e + K_i int e = eta_c_dot - eta_d_dot,
+// a stable second-order filter. The side torques go through the drive stage
+// (control/base/drive_stage.hpp: current reference, I^2 t limit, current
+// loop). The integrator is frozen while the current is limited (anti-windup).
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "mobman/plants/base_measurement.hpp"
+#include "mobman/base/reduced_dynamics.hpp"
+#include "mobman/control/base/drive_stage.hpp"
+
+namespace mobman {
+
+struct VelocityControllerGains {
+  double bandwidth = 0;          // K_p = bandwidth [1/s] (both rows)
+  double integral = 0;           // K_i [1/s^2], >= 0
+  double current_bandwidth = 0;  // w_c of the drive's current loop [rad/s]
+  bool model_feedforward = true; // include Cbar eta + Rbar (else pure PI through Mbar)
+  void validate(double dt) const {
+    auto bad = [](const char* k, const std::string& what, double v) {
+      throw ModelError(std::string("controller.") + k + ": " + what + ", got " + std::to_string(v));
+    };
+    if (!(bandwidth > 0 && std::isfinite(bandwidth))) bad("velocity_bandwidth", "must be > 0", bandwidth);
+    if (!(integral >= 0 && std::isfinite(integral))) bad("velocity_integral", "must be >= 0", integral);
+    if (!(current_bandwidth > 0 && std::isfinite(current_bandwidth)))
+      bad("current_bandwidth", "must be > 0", current_bandwidth);
+    // Discrete loops at period dt: keep each bandwidth below the sampling rate.
+    if (!(bandwidth * dt < 0.5)) bad("velocity_bandwidth", "must be < 0.5/dt = " + std::to_string(0.5 / dt), bandwidth);
+    if (!(current_bandwidth * dt < 1.0))
+      bad("current_bandwidth", "must be < 1/dt = " + std::to_string(1.0 / dt), current_bandwidth);
+  }
+};
+
+class VelocityController {
+ public:
+  VelocityController() = default;
+  VelocityController(const BaseParams& model, const VelocityControllerGains& g, double dt)
+      : p_(model), g_(g), dt_(dt), drive_(model, g.current_bandwidth) {
+    p_.validate();
+    if (!(dt > 0 && std::isfinite(dt))) throw ModelError("controller.dt: must be > 0, got " + std::to_string(dt));
+    g_.validate(dt);
+  }
+
+  void reset() noexcept {
+    integral_.setZero();
+    drive_.reset();
+  }
+
+  // Side voltages [V] for the velocity command eta_c and its feed-forward
+  // acceleration eta_ff, given the measurement. Real-time safe.
+  Eigen::Vector2d step(const BaseMeasurement& m, const Eigen::Vector2d& eta_c, const Eigen::Vector2d& eta_ff) noexcept {
+    const Eigen::Vector2d eta(m.body_velocity(0), m.body_velocity(2));
+    const Eigen::Vector2d e = eta_c - eta;
+    const ReducedDynamics d = reduced_dynamics(p_, eta, p_.x_icr);
+    Eigen::Vector2d rhs = d.M * (eta_ff + g_.bandwidth * e + g_.integral * (integral_ + dt_ * e));
+    if (g_.model_feedforward) rhs += d.C * eta + d.R;
+    tau_ = d.B.inverse() * rhs;  // Bbar is 2x2 and invertible (det = 2c/r^2)
+    const Eigen::Vector2d u = drive_.step(tau_, m.current, m.wheel_speed, dt_);
+    if (!drive_.saturated()) integral_ += dt_ * e;  // anti-windup
+    return u;
+  }
+
+  const Eigen::Vector2d& torque_demand() const noexcept { return tau_; }       // before limiting [N m]
+  const Eigen::Vector2d& current_reference() const noexcept { return drive_.current_reference(); }  // [A]
+  Eigen::Vector2d current_limit() const noexcept { return drive_.current_limit(); }
+
+ private:
+  BaseParams p_;
+  VelocityControllerGains g_;
+  double dt_ = 0;
+  DriveStage drive_;
+  Eigen::Vector2d integral_ = Eigen::Vector2d::Zero(), tau_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace mobman

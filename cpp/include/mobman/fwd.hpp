@@ -1,0 +1,30 @@
+#pragma once
+// The library's shared types, declared here only: capacities, vector and
+// matrix aliases, and the argument type of the dynamics kernels. Every
+// per-joint vector is stack-allocated with a fixed capacity so that kernels
+// never touch the heap.
+#include <Eigen/Core>
+
+namespace mobman {
+
+// Largest number of joints a chain may have.
+inline constexpr int kMaxDof = 12;
+// Largest parameter vector: the arm regressor's columns of the longest chain
+// (13 per joint: 10 inertial and 3 friction parameters, dynamics/regressor.hpp
+// checks it), which the adaptive estimators work on too.
+inline constexpr int kMaxParameters = 13 * kMaxDof;
+
+using VectorJ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;               // one value per joint
+using MatrixJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;  // rows (linear, angular)
+using ParameterVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParameters, 1>;
+// Read-only argument of the kernels: any double vector (numpy rows, Eigen vectors).
+using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
+
+// Fixed sizes of the 7-joint arm (the LWA3) and of 6-D spatial vectors,
+// whose layout is always (linear, angular) (spatial/motion.hpp).
+using Vector7d = Eigen::Matrix<double, 7, 1>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+}  // namespace mobman

@@ -1,0 +1,205 @@
+#include "mobman/references/joint_reference.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "mobman/dynamics/friction.hpp"
+#include "mobman/kinematics/jacobian.hpp"
+#include "mobman/kinematics/jacobian_derivative.hpp"
+
+namespace mobman::sim {
+namespace {
+
+using Matrix7d = Eigen::Matrix<double, 7, 7>;
+
+double wrap(double a) noexcept { return std::remainder(a, 2 * M_PI); }
+
+// The 2 pi shift of a towards ref.
+double towards(double a, double ref) noexcept { return ref + wrap(a - ref); }
+
+// dpsi/dq and qd^T H_psi qd by central differences of the closed-form arm angle.
+void arm_angle_derivatives(const SrsIk& ik, const Vector7d& q, const Vector7d& qd, Vector7d& grad,
+                           double& curvature) noexcept {
+  constexpr double h1 = 1e-6, h2 = 1e-4;
+  const double psi = ik.arm_angle(q);
+  for (int i = 0; i < 7; ++i) {
+    Vector7d a = q, b = q;
+    a(i) += h1;
+    b(i) -= h1;
+    grad(i) = wrap(ik.arm_angle(a) - ik.arm_angle(b)) / (2 * h1);
+  }
+  const double s = qd.norm();
+  if (s == 0) {
+    curvature = 0;
+    return;
+  }
+  const Vector7d d = qd / s;
+  const double fp = wrap(ik.arm_angle(q + h2 * d) - psi), fm = wrap(ik.arm_angle(q - h2 * d) - psi);
+  curvature = s * s * (fp + fm) / (h2 * h2);
+}
+
+class Checker {
+ public:
+  Checker(const ArmModel& m, FeasibilityReport& r) : m_(m), r_(r) {}
+
+  void add(const char* kind, int joint, double t, double value, double limit) {
+    for (const LimitViolation& v : r_.violations)
+      if (v.kind == kind && v.joint == joint) return;
+    r_.violations.push_back({kind, joint, t, value, limit});
+    r_.feasible = false;
+  }
+
+  void check(double t, const Vector7d& q, const Vector7d& qd, const Vector7d& qdd, const Vector7d& tau) {
+    for (int i = 0; i < 7; ++i) {
+      const JointLimits& L = m_.joint(i).limits;
+      if (q(i) < L.lower - 1e-12) add("position", i, t, q(i), L.lower);
+      if (q(i) > L.upper + 1e-12) add("position", i, t, q(i), L.upper);
+      r_.max_velocity_ratio(i) = std::max(r_.max_velocity_ratio(i), std::abs(qd(i)) / L.velocity);
+      r_.max_acceleration_ratio(i) = std::max(r_.max_acceleration_ratio(i), std::abs(qdd(i)) / L.acceleration);
+      r_.max_torque_ratio(i) = std::max(r_.max_torque_ratio(i), std::abs(tau(i)) / L.torque_peak);
+      if (std::abs(qd(i)) > L.velocity) add("velocity", i, t, qd(i), L.velocity);
+      if (std::abs(qdd(i)) > L.acceleration) add("acceleration", i, t, qdd(i), L.acceleration);
+      if (std::abs(tau(i)) > L.torque_peak) add("torque", i, t, tau(i), L.torque_peak);
+    }
+  }
+
+ private:
+  const ArmModel& m_;
+  FeasibilityReport& r_;
+};
+
+void validate(const JointReferenceOptions& o) {
+  if (!(std::isfinite(o.dt) && o.dt > 0)) throw ModelError("simulation.dt: must be > 0, got " + std::to_string(o.dt));
+  if (o.steps < 1) throw ModelError("simulation.steps: must be >= 1, got " + std::to_string(o.steps));
+  if (!std::isfinite(o.t0)) throw ModelError("simulation.t0: must be finite");
+  if (!o.initial_guess.allFinite()) throw ModelError("trajectory.initial_guess: must be finite");
+  if (!o.weights.allFinite() || (o.weights.array() < 0).any())
+    throw ModelError("trajectory.ik_weights: must be finite and >= 0");
+}
+
+}  // namespace
+
+std::string LimitViolation::message() const {
+  std::ostringstream s;
+  s << kind;
+  if (joint >= 0) s << " of joint " << joint + 1;
+  s << " at t = " << time << " s: ";
+  if (kind == "reach") s << "the flange pose is " << value << " m out of the arm's reach";
+  else if (kind == "ik") s << "no IK solution inside the joint limits at the held arm angle";
+  else if (kind == "singular") s << "augmented Jacobian singular (reciprocal condition " << value << ")";
+  else if (kind == "position") s << value << " rad beyond the limit " << limit << " rad";
+  else s << "|" << value << "| > " << limit << (kind == "velocity" ? " rad/s" : kind == "acceleration" ? " rad/s^2" : " N m");
+  return s.str();
+}
+
+std::string FeasibilityReport::summary() const {
+  if (feasible) return "feasible";
+  std::string out = "infeasible:";
+  if (max_out_of_reach > 0) out += " up to " + std::to_string(max_out_of_reach) + " m out of reach;";
+  for (const LimitViolation& v : violations) out += "\n  " + v.message();
+  return out;
+}
+
+JointReference::JointReference(const ArmModel& model, const CartesianPath& path, const JointReferenceOptions& o,
+                               FeasibilityReport& report)
+    : t0_(o.t0), dt_(o.dt) {
+  require_seven_joints(model, "JointReference");
+  path.validate();
+  validate(o);
+  report = FeasibilityReport{};
+  const SrsIk ik(model);
+  Checker check(model, report);
+  q_.reserve(static_cast<size_t>(o.steps));
+  qd_.reserve(static_cast<size_t>(o.steps));
+  qdd_.reserve(static_cast<size_t>(o.steps));
+  p_.reserve(static_cast<size_t>(o.steps));
+  SrsIkResult sol;
+  Jacobian J;
+  VectorJ tau, F;
+  Vector7d prev;
+  for (int k = 0; k < o.steps; ++k) {
+    const double t = o.t0 + k * o.dt;
+    const Pose T{path.orientation, path.position(t)};
+    if (!report.complete) {  // past a failure: only measure how far out of reach the path goes
+      ik.ik(T, report.psi, sol);
+      report.max_out_of_reach = std::max(report.max_out_of_reach, sol.out_of_reach);
+      continue;
+    }
+    Vector7d q;
+    if (k == 0) {
+      double oor = 0;
+      const IkStatus st = ik.ik_nearest(T, o.initial_guess, o.weights, q, &oor);
+      if (st != IkStatus::kOk) {
+        report.complete = false;
+        report.max_out_of_reach = std::max(report.max_out_of_reach, oor);
+        if (st == IkStatus::kNoSolutionInLimits) check.add("ik", -1, t, 0.0, 0.0);
+        else check.add("reach", -1, t, oor, 0.0);
+        continue;
+      }
+      report.psi = ik.arm_angle(q);
+      report.branch = ik.branch(q);
+    } else {
+      ik.ik(T, report.psi, sol);
+      if (sol.status != IkStatus::kOk) {
+        report.complete = false;
+        report.max_out_of_reach = std::max(report.max_out_of_reach, sol.out_of_reach);
+        check.add("reach", -1, t, sol.out_of_reach, 0.0);
+        continue;
+      }
+      q = sol.q[static_cast<size_t>(report.branch)];
+      for (int i = 0; i < 7; ++i) q(i) = towards(q(i), prev(i));
+    }
+    prev = q;
+    jacobian(model, q, J);
+    Vector7d grad;
+    double curv = 0;
+    Matrix7d A;
+    A.topRows<6>() = J;
+    arm_angle_derivatives(ik, q, Vector7d::Zero(), grad, curv);
+    A.row(6) = grad.transpose();
+    const Eigen::PartialPivLU<Matrix7d> lu(A);
+    const Eigen::Matrix<double, 7, 1> sv = Eigen::JacobiSVD<Matrix7d>(A).singularValues();
+    const double rcond = sv(6) / sv(0);  // reciprocal 2-norm condition number
+    if (!(rcond > 1e-9)) check.add("singular", -1, t, rcond, 1e-9);
+    Vector7d b;
+    b << path.velocity_at(t), Eigen::Vector3d::Zero(), 0.0;
+    const Vector7d qd = lu.solve(b);
+    arm_angle_derivatives(ik, q, qd, grad, curv);
+    Vector7d c;
+    c << path.acceleration(t), Eigen::Vector3d::Zero(), 0.0;
+    c.head<6>() -= jacobian_derivative_times_velocity(model, q, qd);
+    c(6) -= curv;
+    const Vector7d qdd = lu.solve(c);
+    rnea(model, q, qd, qdd, tau);
+    friction(model, qd, F, FrictionModel::kSmooth);
+    check.check(t, q, qd, qdd, Vector7d(tau + F));
+    q_.push_back(q);
+    qd_.push_back(qd);
+    qdd_.push_back(qdd);
+    p_.push_back(T.p);
+  }
+}
+
+ArmReferenceSample JointReference::sample(double t) const noexcept {
+  ArmReferenceSample s;
+  if (q_.empty()) return s;
+  const long k = std::clamp(std::lround((t - t0_) / dt_), 0L, static_cast<long>(q_.size()) - 1);
+  const size_t i = static_cast<size_t>(k);
+  s.q = q_[i];
+  s.qd = qd_[i];
+  s.qdd = qdd_[i];
+  s.position = p_[i];
+  return s;
+}
+
+FeasibilityReport check_feasibility(const ArmModel& model, const CartesianPath& path,
+                                    const JointReferenceOptions& options) {
+  FeasibilityReport r;
+  const JointReference ref(model, path, options, r);
+  return r;
+}
+
+}  // namespace mobman::sim
