@@ -20,41 +20,42 @@ const ArmModel& arm() {
 }
 
 // data/arm_tracking.toml's default path.
-sim::CartesianPath path() {
-  sim::CartesianPath p;
+CartesianPath path() {
+  CartesianPath p;
   p.centre = {0.42, -0.1, 0.15};
   p.velocity = {0.0, 0.008, 0.0};
   p.amplitude = {0.1, 0.0, 0.1};
   p.phase = {0.0, 0.0, M_PI / 2};
   p.angular_frequency = 0.25;
-  p.orientation = sim::rotation_from_rpy({0.0, M_PI, 0.0});
+  p.orientation = rotation_from_rpy({0.0, M_PI, 0.0});
   return p;
 }
 
-sim::JointReferenceOptions grid(int steps) {
-  sim::JointReferenceOptions o;
+JointReferenceOptions grid(int steps) {
+  JointReferenceOptions o;
   o.steps = steps;
   o.initial_guess << 0.0, 0.5, 0.0, 1.2, 0.0, 1.2, 0.0;
   return o;
 }
 
-const sim::JointReference& reference() {
-  static sim::FeasibilityReport rep;
-  static const sim::JointReference ref(arm(), path(), grid(60000), rep);
+const JointReference& reference() {
+  static FeasibilityReport rep;
+  static const JointReference ref(arm(), path(), grid(60000), rep);
   return ref;
 }
 
 template <class Controller>
 void closed_loop(benchmark::State& state, Controller ctl, sim::Integrator integrator) {
-  const sim::JointReference& ref = reference();
+  const JointReference& ref = reference();
   sim::LoopSettings loop;
+  loop.dt = 1e-3;  // the reference's grid (JointReferenceOptions::dt)
   loop.steps = 60000;
   loop.integrator = integrator;
-  const sim::ArmPlant plant(arm());
+  const ArmPlant plant(arm());
   sim::Log log(loop.steps);
-  sim::ArmRecorder rec(log, plant);
+  sim::Recorder<ArmPlant, Controller, JointReference> rec(log, plant, ctl, ref);
   for (auto _ : state) {
-    sim::ArmPlant::State x = sim::ArmPlant::state(ref.sample(0).q, ref.sample(0).qd);
+    ArmPlant::State x = ArmPlant::state(ref.sample(0).q, ref.sample(0).qd);
     const sim::LoopResult r = sim::run_loop(plant, ctl, ref, x, loop, rec);
     benchmark::DoNotOptimize(r);
     benchmark::DoNotOptimize(x);
@@ -77,8 +78,8 @@ void BM_Arm60s_PdGravity_RK4(benchmark::State& s) {
 
 void BM_ArmReference60s(benchmark::State& state) {
   for (auto _ : state) {
-    sim::FeasibilityReport rep;
-    const sim::JointReference ref(arm(), path(), grid(60000), rep);
+    FeasibilityReport rep;
+    const JointReference ref(arm(), path(), grid(60000), rep);
     benchmark::DoNotOptimize(ref.q().data());
   }
 }

@@ -30,8 +30,8 @@ void closed_loop(benchmark::State& state, sim::Integrator integrator) {
   loop.integrator = integrator;
   const Plant plant(p);
   sim::Log log(loop.steps);
-  BaseTrackingController ctl(p, kg, vg, loop.dt);
-  sim::BaseRecorder rec(log, ctl, p);
+  PiBaseTracking ctl(p, kg, vg, loop.dt);
+  sim::Recorder<Plant, PiBaseTracking, BaseTrajectory> rec(log, plant, ctl, ref);
   for (auto _ : state) {
     ctl.reset();
     typename Plant::State x = Plant::state({0.0, -0.2, 0.0});
@@ -53,7 +53,8 @@ void BM_Base100s_Constrained_RK4(benchmark::State& s) { closed_loop<ConstrainedP
 void BM_BaseControllerStep(benchmark::State& state) {
   const BaseParams& p = rmp400();
   const BaseTrajectory ref = BaseTrajectory::figure_eight({0, 0}, 2.0, 60.0);
-  BaseTrackingController ctl(p, {2.0, 50.0, 10.0}, {20.0, 100.0, 300.0, true}, 1e-3);
+  PiBaseTracking ctl(p, KinematicTrackingGains{2.0, 50.0, 10.0}, VelocityControllerGains{20.0, 100.0, 300.0, true},
+                     1e-3);
   const FreeBodyPlant plant(p);
   const BaseMeasurement m = plant.measure(FreeBodyPlant::state({0.1, 0.1, 0.3}, {0.3, 0.0, 0.1}));
   const BaseReferenceSample r = ref.sample(3.0);

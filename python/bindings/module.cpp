@@ -1,22 +1,30 @@
-// mobman._core: the C++ kernels seen from Python. The friendly API is in
-// python/mobman (mobman.Arm subclasses _core.Arm).
-#include "binders.hpp"
+// mobman._core: the C++ library seen from Python, one submodule per role
+// (plants, control, references, sim, experiments); the model and its kernels
+// are the classes Arm and SkidSteer at the top. The friendly API is the
+// package python/mobman (mobman.Arm subclasses _core.Arm).
+#include "expose.hpp"
 
 namespace py = pybind11;
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "mobman C++ core: models, kinematics and dynamics kernels";
+  using namespace mobman::py_bind;
+  m.doc() = "mobman C++ core: models, kinematics and dynamics kernels, plants, controllers, references, the loop";
   py::register_exception<mobman::ModelError>(m, "ModelError", PyExc_ValueError);
   m.attr("MAX_DOF") = mobman::kMaxDof;
-  mobman::py_bind::PyArm arm(m, "Arm", "Serial chain of revolute joints (constant model).");
-  mobman::py_bind::bind_model(m, arm);
-  mobman::py_bind::bind_kinematics(arm);
-  mobman::py_bind::bind_base(m);
-  mobman::py_bind::bind_ik(arm);
-  mobman::py_bind::bind_control(m);
-  mobman::py_bind::bind_mrac(m);
-  mobman::py_bind::bind_base_mrac(m);
-  mobman::py_bind::bind_direct_mrac(m);
-  mobman::py_bind::bind_arm_tracking(m);
-  mobman::py_bind::bind_dynamics(arm);
+  PyArm arm(m, "Arm", "Serial chain of revolute joints (constant model).");
+  expose_model(m, arm);
+  expose_kinematics(arm);
+  expose_ik(arm);
+  expose_dynamics(arm);
+  expose_base(m);
+  py::module_ control = m.def_submodule("control", "Controllers and their options (cpp/include/mobman/control).");
+  expose_control(control);
+  py::module_ plants = m.def_submodule("plants", "Plants and their options (cpp/include/mobman/plants).");
+  expose_plants(plants);
+  py::module_ references = m.def_submodule("references", "References (cpp/include/mobman/references).");
+  expose_references(references);
+  py::module_ sim = m.def_submodule("sim", "The loop: settings, run() and its result (cpp/include/mobman/sim).");
+  expose_sim(sim);
+  py::module_ experiments = m.def_submodule("experiments", "The experiments of the scenarios (cpp/include/mobman/experiments).");
+  expose_experiments(experiments);
 }

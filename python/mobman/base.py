@@ -9,22 +9,13 @@ the centre of mass, x forward, y left; wheels 1 rear-left, 2 front-left,
 from __future__ import annotations
 
 import os
-import tomllib
-from importlib import resources
 
 import numpy as np
 
-from mobman import _core
+from mobman import _core, config
 from mobman.toml_file import read_toml
 
-DATA = resources.files("mobman") / "data"
 _SECTIONS = {"geometry", "friction", "drive"}
-
-#: Default gains of the motion controller (seed Fig 3.23): Kanayama's law
-#: (k_x [1/s], k_y [1/m^2], k_theta [1/m]) and the velocity/current loops.
-DEFAULT_GAINS = dict(k_x=2.0, k_y=50.0, k_theta=10.0, velocity_bandwidth=20.0, velocity_integral=100.0,
-                     current_bandwidth=300.0, model_feedforward=True)
-
 
 def flatten_params(cfg: dict, where: str = "rmp400") -> dict:
     """The key = value pairs of a vehicle file's [geometry], [friction], [drive] tables."""
@@ -53,8 +44,7 @@ class SkidSteer(_core.SkidSteer):
     @classmethod
     def rmp400(cls) -> "SkidSteer":
         """The Segway RMP400 of the seed (data/rmp400.toml: Tables 2.9-2.10 and stated assumptions)."""
-        with (DATA / "rmp400.toml").open("rb") as f:
-            return cls.from_config(tomllib.load(f), "rmp400.toml")
+        return cls.from_config(config.defaults("rmp400.toml"), "rmp400.toml")
 
     @classmethod
     def from_toml(cls, path: str | os.PathLike) -> "SkidSteer":
@@ -95,37 +85,46 @@ class SkidSteer(_core.SkidSteer):
         (..., 3) = [v_x, v_y, omega]; output (..., 4)."""
         return self._lateral_slip(body_velocity)
 
-    def reference(self, reference: dict, t) -> dict:
-        """Samples of a reference trajectory (dict as in data/base_tracking.toml's [reference]) at times t:
-        q, q_dot, q_ddot (CoM pose, world frame), eta = [v_d, omega_d], eta_dot."""
-        return self._reference(dict(reference), t)
+    def reference(self, reference, t) -> dict:
+        """Samples of a reference trajectory (a table as data/base_tracking.toml's [references.*], or a
+        mobman.references.BaseTrajectory) at times t: q, q_dot, q_ddot (CoM pose, world frame),
+        eta = [v_d, omega_d], eta_dot."""
+        return self.trajectory(reference).sample(t)
 
-    def simulate(self, reference: dict, duration: float, dt: float = 1e-3, *, gains: dict | None = None,
-                 model: "SkidSteer | None" = None, plant: str = "free_body", integrator: str = "rk4",
-                 substeps: int = 1, initial_pose=(0.0, 0.0, 0.0), initial_velocity=(0.0, 0.0, 0.0)) -> dict:
+    def trajectory(self, reference) -> "_core.references.BaseTrajectory":
+        """A reference table as a BaseTrajectory for this base (its guide point at x_icr)."""
+        if isinstance(reference, _core.references.BaseTrajectory):
+            return reference
+        return _core.references.BaseTrajectory.from_dict(dict(reference), self.params["x_icr"])
+
+    def simulate(self, reference, duration: float, dt: float | None = None, *, gains: dict | None = None,
+                 model: "SkidSteer | None" = None, plant: str | None = None, integrator: str | None = None,
+                 substeps: int | None = None, initial_pose=None, initial_velocity=None) -> dict:
         """Closed-loop trajectory tracking (seed Fig 3.23) for `duration` s at period `dt`.
 
         This base is the true vehicle; `model` (default: the same) is the controller's model of it.
         `plant` is "free_body" (friction plant, 3.94-3.117) or "constrained" (3.121); `integrator`
-        "rk4" or "semi_implicit_euler". Returns a dict of numpy arrays, one row per control period:
-        t, pose (world [X, Y, theta]), body_velocity ([v_x, v_y, omega]), current, wheel_speed,
-        reference_pose, reference_eta, velocity_command, tracking_error ([e_x, e_y, e_theta], body frame),
-        voltage, side_torque, torque_demand, current_limit (see experiments/base_tracking.hpp), plus
-        lateral_slip (..., 4) [m/s], x_icr [m] (NaN while |omega| < 1e-3 rad/s), constraint_residual
-        (v_y + x_icr_model omega, 3.87) [m/s], wheel_torque (per wheel of each side) [N m] and
-        status ("ok" or "non_finite").
+        "rk4" or "semi_implicit_euler"; `gains` overrides some of the controller's gains. Everything
+        not given is data/base_tracking.toml's. Returns a dict of numpy arrays, one row per control
+        period: t and the channels of the plant, the reference and the controller (pose (world
+        [X, Y, theta]), body_velocity ([v_x, v_y, omega]), current, wheel_speed, voltage,
+        side_torque, reference_pose, reference_eta, velocity_command, tracking_error ([e_x, e_y,
+        e_theta], body frame), torque_demand, current_reference, current_limit, ...), plus
+        lateral_slip (..., 4) [m/s], x_icr [m] (NaN while |omega| < 1e-3 rad/s),
+        constraint_residual (v_y + x_icr_model omega, 3.87) [m/s], wheel_torque (per wheel of each
+        side) [N m] and status ("ok" or "non_finite").
         """
-        g = dict(DEFAULT_GAINS)
-        if gains:
-            unknown = sorted(set(gains) - set(g))
-            if unknown:
-                raise ValueError(f"controller: unknown gain(s) {unknown}; allowed: {sorted(g)}")
-            g.update(gains)
+        table = config.defaults("base_tracking.toml")
+        options = {key: table[key] for key in _core.experiments.BaseTrackingOptions.keys()}
+        given = dict(duration=duration, dt=dt, plant=plant, integrator=integrator, substeps=substeps,
+                     initial_pose=initial_pose, initial_velocity=initial_velocity)
+        options.update({k: v for k, v in given.items() if v is not None})
+        options["controller"] = dict(options["controller"], **(gains or {}))
         m = self if model is None else model
-        if not isinstance(substeps, int) or isinstance(substeps, bool) or substeps < 1:
-            raise ValueError(f"simulation.substeps: must be an integer >= 1, got {substeps!r}")
-        log = self._simulate(m, dict(reference), g, float(duration), float(dt), substeps, integrator, plant,
-                             initial_pose, initial_velocity)
+        run = _core.experiments.run_base_tracking(
+            self, m, m.trajectory(reference), _core.experiments.BaseTrackingOptions.from_dict(options))
+        log = run.log
+        log["status"] = run.status
         v = log["body_velocity"]
         log["lateral_slip"] = self.lateral_slip(v)
         with np.errstate(divide="ignore", invalid="ignore"):

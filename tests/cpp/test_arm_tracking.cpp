@@ -22,35 +22,38 @@ namespace {
 
 // The scaled (3.59) of data/arm_tracking.toml: p = c + (r sin wt, v t, r cos wt),
 // flange pointing down.
-sim::CartesianPath feasible_path() {
-  sim::CartesianPath p;
+CartesianPath feasible_path() {
+  CartesianPath p;
   p.centre = {0.42, -0.1, 0.15};
   const double r = 0.1, w = 0.25;
   p.velocity = {0.0, 0.008, 0.0};
   p.amplitude = {r, 0.0, r};
   p.phase = {0.0, 0.0, M_PI / 2};
   p.angular_frequency = w;
-  p.orientation = sim::rotation_from_rpy({0.0, M_PI, 0.0});
+  p.orientation = rotation_from_rpy({0.0, M_PI, 0.0});
   return p;
 }
 
-sim::JointReferenceOptions grid(double duration, double dt = 1e-3) {
-  sim::JointReferenceOptions o;
+JointReferenceOptions grid(double duration, double dt = 1e-3) {
+  JointReferenceOptions o;
   o.dt = dt;
   o.steps = static_cast<int>(std::lround(duration / dt));
   o.initial_guess << 0.0, 0.5, 0.0, 1.2, 0.0, 1.2, 0.0;
   return o;
 }
 
-sim::ArmTrackingSettings settings(const sim::JointReferenceOptions& o, sim::ArmControllerKind kind) {
-  sim::ArmTrackingSettings s;
-  s.loop.dt = o.dt;
-  s.loop.steps = o.steps;
-  s.controller = kind;
-  s.gains = JointGains::from_frequency(Vector7d::Constant(10.0), Vector7d::Constant(1.0));
-  s.initial_error = Vector7d::Constant(0.01);
+// The loop on the reference's grid.
+sim::LoopSettings loop_on(const JointReferenceOptions& o) {
+  sim::LoopSettings s;
+  s.t0 = o.t0;
+  s.dt = o.dt;
+  s.steps = o.steps;
   return s;
 }
+
+JointGains gains() { return JointGains::from_frequency(Vector7d::Constant(10.0), Vector7d::Constant(1.0)); }
+
+const Vector7d kInitialError = Vector7d::Constant(0.01);  // q(t0) = q_d(t0) - kInitialError, qd(t0) = qd_d(t0)
 
 const ArmModel& plant_model() {  // the LWA3 with the scenario's friction smoothing (numerically stable at 1 kHz)
   static const ArmModel m = with_friction_smoothing(test::lwa3(), 0.05);
@@ -116,11 +119,11 @@ TEST(ComputedTorque, EqualsCorrected361) {
 // it accelerates by qdd; demands beyond the peak torques are clamped.
 TEST(ArmPlant, InvertsTheDynamicsWithFrictionDisturbanceAndSaturation) {
   std::mt19937 rng(11);
-  sim::ArmDisturbance d;
+  ArmDisturbance d;
   d.bias.setConstant(0.3);
   d.amplitude.setConstant(0.2);
   d.frequency = 0.5;
-  const sim::ArmPlant plant(plant_model(), d);
+  const ArmPlant plant(plant_model(), d);
   for (int trial = 0; trial < 10; ++trial) {
     const Vector7d q = test::random_q(plant_model(), rng), qd = 0.3 * Vector7d(test::random_q(plant_model(), rng));
     const Vector7d qdd = Vector7d(test::random_q(plant_model(), rng));
@@ -130,7 +133,7 @@ TEST(ArmPlant, InvertsTheDynamicsWithFrictionDisturbanceAndSaturation) {
     const double t = 0.37 * trial;
     const Vector7d u = Vector7d(tau + F) - plant.disturbance(t);
     ASSERT_TRUE((u.cwiseAbs().array() < plant.peak_torques().array()).all());
-    const sim::ArmPlant::State dx = plant.derivative(sim::ArmPlant::state(q, qd), u, t);
+    const ArmPlant::State dx = plant.derivative(ArmPlant::state(q, qd), u, t);
     EXPECT_LT((dx.head<7>() - qd).norm(), 1e-15);
     EXPECT_LT((dx.tail<7>() - qdd).norm(), 1e-8);
   }
@@ -143,13 +146,13 @@ TEST(ArmPlant, InvertsTheDynamicsWithFrictionDisturbanceAndSaturation) {
 }
 
 TEST(JointReference, ConsistentWithPathJacobianAndArmAngle) {
-  sim::FeasibilityReport rep;
-  const sim::JointReferenceOptions o = grid(12.0);
-  const sim::JointReference ref(test::lwa3(), feasible_path(), o, rep);
+  FeasibilityReport rep;
+  const JointReferenceOptions o = grid(12.0);
+  const JointReference ref(test::lwa3(), feasible_path(), o, rep);
   ASSERT_TRUE(rep.complete) << rep.summary();
   EXPECT_TRUE(rep.feasible) << rep.summary();
   const SrsIk ik(test::lwa3());
-  const sim::CartesianPath path = feasible_path();
+  const CartesianPath path = feasible_path();
   for (int k = 1; k + 1 < ref.steps(); k += 997) {
     const double t = k * o.dt;
     const auto s = ref.sample(t);
@@ -170,7 +173,7 @@ TEST(JointReference, ConsistentWithPathJacobianAndArmAngle) {
 }
 
 TEST(JointReference, Literal359IsOutOfReach) {
-  const sim::FeasibilityReport rep = sim::check_feasibility(test::lwa3(), sim::CartesianPath::seed_3_59(), grid(10.0));
+  const FeasibilityReport rep = check_feasibility(test::lwa3(), CartesianPath::seed_3_59(), grid(10.0));
   EXPECT_FALSE(rep.feasible);
   EXPECT_FALSE(rep.complete);
   ASSERT_FALSE(rep.violations.empty());
@@ -179,29 +182,59 @@ TEST(JointReference, Literal359IsOutOfReach) {
   // (1, 0, 3) is 2.1 m from the shoulder at (0, 0, 0.3) minus what the arm reaches: well over 1 m out.
   EXPECT_GT(rep.max_out_of_reach, 1.0);
   EXPECT_NE(rep.summary().find("out of the arm's reach"), std::string::npos);
-  sim::FeasibilityReport r2;
-  const sim::JointReference ref(test::lwa3(), sim::CartesianPath::seed_3_59(), grid(1.0), r2);
-  EXPECT_THROW(sim::run_arm_tracking(plant_model(), plant_model(), ref,
-                                     settings(grid(1.0), sim::ArmControllerKind::kComputedTorque)),
-               ModelError);
+  // The experiment on the literal path reports it and does not simulate.
+  ArmTrackingOptions o;
+  o.simulation.duration = 1.0;
+  o.simulation.dt = 1e-3;
+  o.initial_error = kInitialError;
+  const CartesianPath seed = CartesianPath::seed_3_59();
+  o.trajectory.path.centre = seed.centre;
+  o.trajectory.path.velocity = seed.velocity;
+  o.trajectory.path.amplitude = seed.amplitude;
+  o.trajectory.path.phase = seed.phase;
+  o.trajectory.path.angular_frequency = seed.angular_frequency;
+  o.trajectory.path.orientation_rpy.setZero();  // seed_3_59()'s identity orientation
+  o.trajectory.initial_guess = grid(1.0).initial_guess;
+  o.trajectory.ik_weights.setOnes();
+  o.controller.kind = ArmControllerKind::kComputedTorque;
+  o.controller.natural_frequency.setConstant(10.0);
+  o.controller.damping.setConstant(1.0);
+  o.plant.friction_smoothing_velocity = 0.05;  // the true arm is plant_model()
+  o.plant.friction_scale = 1.0;
+  const ArmTrackingResult res = run_arm_tracking(test::lwa3(), o);
+  EXPECT_FALSE(res.report.complete);
+  EXPECT_FALSE(res.report.feasible);
+  EXPECT_FALSE(res.run.has_value()) << "an infeasible path must not be simulated";
 }
 
 struct Runs {
   double rigid, friction_1khz, friction_10khz, no_hold_compensation, mismatch, pd;
 };
 
-double run_error(const ArmModel& plant, const ArmModel& belief, sim::ArmControllerKind kind, double dt = 1e-3,
+// The tracking experiment on the plant's own models: ArmPlant on `plant` (no
+// disturbance, no noise), the controller on `belief` with friction
+// compensation, the joint reference on the loop's grid.
+double run_error(const ArmModel& plant, const ArmModel& belief, ArmControllerKind kind, double dt = 1e-3,
                  bool hold = true) {
-  const sim::JointReferenceOptions o = grid(6.0, dt);
-  sim::FeasibilityReport rep;
-  const sim::JointReference ref(plant, feasible_path(), o, rep);
-  auto s = settings(o, kind);
-  s.hold_compensation = hold;
-  return max_ee_error(sim::run_arm_tracking(plant, belief, ref, s).log, 2.0);
+  const JointReferenceOptions o = grid(6.0, dt);
+  FeasibilityReport rep;
+  const JointReference ref(plant, feasible_path(), o, rep);
+  EXPECT_TRUE(rep.complete) << rep.summary();
+  EXPECT_GE(ref.steps(), o.steps);
+  const sim::LoopSettings loop = loop_on(o);
+  const ArmPlant arm(plant);
+  const ArmReferenceSample r0 = ref.sample(loop.t0);
+  const ArmPlant::State x0 = ArmPlant::state(r0.q - kInitialError, r0.qd);
+  if (kind == ArmControllerKind::kComputedTorque) {
+    ComputedTorque ctl(belief, gains(), true, hold ? loop.dt : 0.0);
+    return max_ee_error(sim::run(arm, ctl, ref, x0, loop).log, 2.0);
+  }
+  PdGravity ctl(belief, gains(), r0.q, true);
+  return max_ee_error(sim::run(arm, ctl, ref, x0, loop).log, 2.0);
 }
 
 const Runs& runs() {
-  using K = sim::ArmControllerKind;
+  using K = ArmControllerKind;
   static const Runs r{run_error(rigid_model(), rigid_model(), K::kComputedTorque),
                       run_error(plant_model(), plant_model(), K::kComputedTorque),
                       run_error(plant_model(), plant_model(), K::kComputedTorque, 1e-4),
@@ -234,21 +267,22 @@ TEST(ArmTracking, MassMismatchBoundedAndWorse) {
 TEST(ArmTracking, PdGravityWorse) { EXPECT_GT(runs().pd, 10 * runs().friction_1khz); }
 
 TEST(ArmTracking, LoopDoesNotAllocate) {
-  const sim::JointReferenceOptions o = grid(0.5);
-  sim::FeasibilityReport rep;
-  const sim::JointReference ref(plant_model(), feasible_path(), o, rep);
-  sim::ArmNoise noise;
+  const JointReferenceOptions o = grid(0.5);
+  FeasibilityReport rep;
+  const JointReference ref(plant_model(), feasible_path(), o, rep);
+  ArmNoise noise;
   noise.position_std.setConstant(1e-5);
-  const sim::ArmPlant plant(plant_model(), {}, noise);
-  const auto s = settings(o, sim::ArmControllerKind::kComputedTorque);
-  ComputedTorque ct(plant_model(), s.gains);
-  PdGravity pd(plant_model(), s.gains, ref.sample(0).q);
-  sim::Log log(o.steps);
-  sim::ArmRecorder rec(log, plant);
-  sim::ArmPlant::State x = sim::ArmPlant::state(ref.sample(0).q, ref.sample(0).qd);
+  const ArmPlant plant(plant_model(), {}, noise);
+  const sim::LoopSettings loop = loop_on(o);
+  ComputedTorque ct(plant_model(), gains());
+  PdGravity pd(plant_model(), gains(), ref.sample(0).q);
+  sim::Log log_ct(o.steps), log_pd(o.steps);
+  sim::Recorder<ArmPlant, ComputedTorque, JointReference> rec_ct(log_ct, plant, ct, ref);
+  sim::Recorder<ArmPlant, PdGravity, JointReference> rec_pd(log_pd, plant, pd, ref);
+  ArmPlant::State x = ArmPlant::state(ref.sample(0).q, ref.sample(0).qd);
   const std::size_t before = test::allocation_count();
-  const sim::LoopResult r1 = sim::run_loop(plant, ct, ref, x, s.loop, rec);
-  const sim::LoopResult r2 = sim::run_loop(plant, pd, ref, x, s.loop, rec);
+  const sim::LoopResult r1 = sim::run_loop(plant, ct, ref, x, loop, rec_ct);
+  const sim::LoopResult r2 = sim::run_loop(plant, pd, ref, x, loop, rec_pd);
   EXPECT_EQ(test::allocation_count(), before);
   EXPECT_EQ(r1.steps_done, o.steps);
   EXPECT_EQ(r2.steps_done, o.steps);
@@ -263,9 +297,9 @@ TEST(ArmTracking, BadSettingsRefusedNamingTheField) {
   }
   EXPECT_THROW(scaled_model(test::lwa3(), {0.0, 1.0, 1.0}), ModelError);
   EXPECT_THROW(with_friction_smoothing(test::lwa3(), -1.0), ModelError);
-  sim::CartesianPath bad = feasible_path();
+  CartesianPath bad = feasible_path();
   bad.orientation(0, 0) = 2.0;
-  EXPECT_THROW(sim::check_feasibility(test::lwa3(), bad, grid(1.0)), ModelError);
+  EXPECT_THROW(check_feasibility(test::lwa3(), bad, grid(1.0)), ModelError);
 }
 
 }  // namespace

@@ -380,27 +380,31 @@ TEST(KinematicTracking, LyapunovFunctionDecreasesForTheKinematicModel) {
   }
 }
 
-sim::BaseTrackingSettings sine_settings(sim::BasePlantKind plant) {
-  sim::BaseTrackingSettings s;
-  s.loop.dt = 1e-3;
-  s.loop.steps = 100000;  // 100 s
-  s.plant = plant;
-  s.initial_pose << 0.0, -0.2, 0.0;  // 20 cm off and 45 degrees off the sine's start
-  return s;
-}
 const KinematicTrackingGains kGains{2.0, 50.0, 10.0};
 const VelocityControllerGains kVel{20.0, 100.0, 300.0, true};
+
+BaseTrackingOptions sine_settings(BasePlantKind plant) {
+  BaseTrackingOptions s;
+  s.simulation.dt = 1e-3;
+  s.simulation.duration = 100.0;  // 100 000 steps
+  s.plant = plant;
+  s.initial_pose << 0.0, -0.2, 0.0;  // 20 cm off and 45 degrees off the sine's start
+  s.initial_velocity.setZero();
+  s.controller.kinematic = kGains;
+  s.controller.velocity = kVel;
+  return s;
+}
 
 TEST(BaseTracking, SeedSineIsTrackedWithAConvergingError) {
   // Seed Fig 3.24: a sine along x at 0.1 m/s (amplitude 1 m, wavelength 2 pi m: see base_tracking.toml).
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);
-  for (auto kind : {sim::BasePlantKind::kFreeBody, sim::BasePlantKind::kConstrained})
+  for (auto kind : {BasePlantKind::kFreeBody, BasePlantKind::kConstrained})
     for (auto integ : {sim::Integrator::kRk4, sim::Integrator::kSemiImplicitEuler}) {
-      sim::BaseTrackingSettings s = sine_settings(kind);
-      s.loop.integrator = integ;
-      const sim::BaseTrackingResult r = sim::run_base_tracking(rmp400(), rmp400(), kGains, kVel, ref, s);
-      ASSERT_EQ(r.loop.status, sim::LoopStatus::kOk);
-      ASSERT_EQ(r.loop.steps_done, s.loop.steps);
+      BaseTrackingOptions s = sine_settings(kind);
+      s.simulation.integrator = integ;
+      const sim::RunResult r = run_base_tracking(rmp400(), rmp400(), ref, s);
+      ASSERT_EQ(r.status, sim::LoopStatus::kOk);
+      ASSERT_EQ(r.steps_done, 100000);
       const std::vector<double>& e = r.log.channel("tracking_error").data;
       auto max_pos = [&](int k0, int k1) {
         double m = 0;
@@ -419,13 +423,13 @@ TEST(BaseTracking, SeedSineIsTrackedWithAConvergingError) {
 TEST(BaseTracking, TheLoopDoesNotAllocate) {
   const BaseParams& p = rmp400();
   const BaseTrajectory ref = BaseTrajectory::figure_eight({0, 0}, 2.0, 60.0);
-  const sim::BaseTrackingSettings s = sine_settings(sim::BasePlantKind::kFreeBody);
-  sim::LoopSettings loop = s.loop;
+  const BaseTrackingOptions s = sine_settings(BasePlantKind::kFreeBody);
+  sim::LoopSettings loop = s.simulation.loop();
   loop.steps = 5000;
-  BaseTrackingController ctl(p, kGains, kVel, loop.dt);
+  PiBaseTracking ctl(p, kGains, kVel, loop.dt);
   const FreeBodyPlant plant(p);
   sim::Log log(loop.steps);
-  sim::BaseRecorder rec(log, ctl, p);
+  sim::Recorder<FreeBodyPlant, PiBaseTracking, BaseTrajectory> rec(log, plant, ctl, ref);
   FreeBodyPlant::State x = FreeBodyPlant::state({0.1, -0.1, 0.2});
   for (auto integ : {sim::Integrator::kRk4, sim::Integrator::kSemiImplicitEuler}) {
     loop.integrator = integ;
@@ -444,21 +448,24 @@ TEST(BaseTracking, TheLoopDoesNotAllocate) {
 
 TEST(BaseTracking, BadSettingsRefused) {
   const BaseTrajectory ref = BaseTrajectory::line({0, 0}, 0, 0.5);
-  sim::BaseTrackingSettings s = sine_settings(sim::BasePlantKind::kFreeBody);
-  auto msg = [&](sim::BaseTrackingSettings st, KinematicTrackingGains kg, VelocityControllerGains vg) {
+  BaseTrackingOptions s = sine_settings(BasePlantKind::kFreeBody);
+  auto msg = [&](BaseTrackingOptions st, KinematicTrackingGains kg, VelocityControllerGains vg) {
+    st.controller.kinematic = kg;
+    st.controller.velocity = vg;
     try {
-      sim::run_base_tracking(rmp400(), rmp400(), kg, vg, ref, st);
+      run_base_tracking(rmp400(), rmp400(), ref, st);
     } catch (const ModelError& e) {
       return std::string(e.what());
     }
     return std::string();
   };
-  sim::BaseTrackingSettings bad = s;
-  bad.loop.dt = -1;
-  EXPECT_NE(msg(bad, kGains, kVel).find("simulation.dt"), std::string::npos);
+  // The simulation's keys sit at the top of the configuration (base_tracking.toml): "dt", "substeps".
+  BaseTrackingOptions bad = s;
+  bad.simulation.dt = -1;
+  EXPECT_EQ(msg(bad, kGains, kVel).rfind("dt: must be > 0", 0), 0u) << msg(bad, kGains, kVel);
   bad = s;
-  bad.loop.substeps = 0;
-  EXPECT_NE(msg(bad, kGains, kVel).find("simulation.substeps"), std::string::npos);
+  bad.simulation.substeps = 0;
+  EXPECT_EQ(msg(bad, kGains, kVel).rfind("substeps: must be", 0), 0u) << msg(bad, kGains, kVel);
   KinematicTrackingGains kg = kGains;
   kg.k_y = -1;
   EXPECT_NE(msg(s, kg, kVel).find("controller.k_y"), std::string::npos);
@@ -468,7 +475,7 @@ TEST(BaseTracking, BadSettingsRefused) {
   const BaseTrajectory short_ref =
       BaseTrajectory::waypoints({0, 5}, {{0, 0}, {1, 0}}, {0.2, 0}, {0.2, 0}, 0.01);
   try {
-    sim::run_base_tracking(rmp400(), rmp400(), kGains, kVel, short_ref, s);
+    run_base_tracking(rmp400(), rmp400(), short_ref, s);
     ADD_FAILURE() << "a simulation longer than its reference must be refused";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("simulation.duration"), std::string::npos);

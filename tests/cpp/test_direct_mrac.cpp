@@ -13,19 +13,37 @@
 #include "mobman/control/adaptive/direct_mrac.hpp"
 #include "mobman/model/model_error.hpp"
 #include "mobman/sim/integrators.hpp"
-#include "mobman/experiments/planar_direct_mrac.hpp"
+#include "mobman/experiments/planar_mrac.hpp"
 
 namespace mobman {
 namespace {
 
+// (4.1), lambda = 1, p0 = 1, priors [100, 250], 175, box margin 0.25, no
+// sigma-modification, no dead zone (the options have no defaults: every field is set).
+DirectMracOptions seed_direct_options() {
+  DirectMracOptions o;
+  o.model.wn = 10.0;
+  o.model.zeta = 0.707;
+  o.lambda = 1.0;
+  o.spr_pole = 1.0;
+  o.parametrization = DirectParametrization::kFull;
+  o.mass_initial = 175.0;
+  o.mass_lower = 100.0;
+  o.mass_upper = 250.0;
+  o.box_margin = 0.25;
+  o.sigma = 0.0;
+  o.dead_zone = 0.0;
+  return o;
+}
+
 DirectMracOptions full_options(double gamma = 0.02) {
-  DirectMracOptions o;  // (4.1), lambda = 1, p0 = 1, priors [100, 250], 175
+  DirectMracOptions o = seed_direct_options();
   o.gamma = ParameterVector::Constant(4, gamma);
   return o;
 }
 
 DirectMracOptions structured_options(double gamma = 1.0) {
-  DirectMracOptions o;
+  DirectMracOptions o = seed_direct_options();
   o.parametrization = DirectParametrization::kStructured;
   o.gamma = ParameterVector::Constant(1, gamma);
   return o;
@@ -63,7 +81,7 @@ double rich(double t) { return std::sin(2.0 * t) + std::sin(7.0 * t); }
 
 TEST(DirectMrac, IdealParametersAreTheMatchingGains) {
   const DirectMrac mrac(full_options());
-  const MrcGains g = MrcGains::matching(mrac.options().model, 1.0, 150.0);
+  const MrcGains g = MrcGains::matching(mrac.model(), 1.0, 150.0);
   EXPECT_EQ(mrac.ideal(150.0), DirectMrac::Parameters(g.theta1, g.theta2, g.theta3, g.c0));
   EXPECT_NEAR(mrac.implied_mass(mrac.ideal(123.4)), 123.4, 1e-10);
   EXPECT_EQ(DirectMrac::parameters(mrac.initial_state()), mrac.ideal(175.0));
@@ -79,19 +97,20 @@ TEST(DirectMrac, WithTheIdealParametersAndAdaptationOffTheClosedLoopIsTheReferen
         o.mass_initial = 150.0;
         DirectMrac mrac(o);
         mrac.set_frozen(true);
+        const ReferenceModel wm = o.model.model();
         Axis axis(mrac, 150.0);
         const double h = 1e-3;
         double worst = 0.0, worst_wrong = 0.0;
         for (int k = 0; k < 5000; ++k) {
           axis.step([](double) { return 1.0; }, k * h, h);
-          worst = std::max(worst, std::abs(axis.x(0) - o.model.step_response((k + 1) * h)));
+          worst = std::max(worst, std::abs(axis.x(0) - wm.step_response((k + 1) * h)));
         }
         EXPECT_LT(worst, 1e-6) << lambda << " " << p0;
         // The check can fail: the same loop with the plant 20 % heavier departs.
         Axis wrong(mrac, 180.0);
         for (int k = 0; k < 5000; ++k) {
           wrong.step([](double) { return 1.0; }, k * h, h);
-          worst_wrong = std::max(worst_wrong, std::abs(wrong.x(0) - o.model.step_response((k + 1) * h)));
+          worst_wrong = std::max(worst_wrong, std::abs(wrong.x(0) - wm.step_response((k + 1) * h)));
         }
         EXPECT_GT(worst_wrong, 1e-3);
       }
@@ -246,20 +265,26 @@ TEST(PlanarDirectMrac, WithTheIdealParametersTheStepIsTheReferenceModel) {
   o.inertia.mass_initial = 5.469;
   o.inertia.mass_lower = 3.125;
   o.inertia.mass_upper = 7.813;
-  const DecoupledPlanarPlant plant({150.0, 4.25}, {150.0, 4.25});
+  const PlanarPlantOptions plant{150.0, 4.25, std::nullopt};
   const PlanarDirectMrac c(o);
-  sim::LoopSettings loop;
-  loop.steps = 5000;
-  const sim::Log log = sim::planar_direct_step_response(plant, o, c.axis(0).ideal(150.0), 1.0, loop);
+  const ReferenceModel wm = o.mass.model.model();
+  StepOptions step;  // 1 m for 5000 periods of 1 ms
+  step.size = 1.0;
+  step.duration = 5.0;
+  const sim::RunResult res = planar_direct_step_response(plant, o, c.axis(0).ideal(150.0), step, 1e-3);
+  ASSERT_TRUE(res.ok());
+  ASSERT_EQ(res.steps_done, 5000);
+  const sim::Log& log = res.log;
   const auto& t = log.channel("t").data;
   const auto& pose = log.channel("pose").data;
   double worst = 0.0;
-  for (size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::abs(pose[3 * k] - o.mass.model.step_response(t[k])));
+  for (size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::abs(pose[3 * k] - wm.step_response(t[k])));
   EXPECT_LT(worst, 1e-6);
-  const sim::Log off = sim::planar_direct_step_response(plant, o, c.axis(0).ideal(200.0), 1.0, loop);
+  const sim::RunResult off = planar_direct_step_response(plant, o, c.axis(0).ideal(200.0), step, 1e-3);
+  ASSERT_TRUE(off.ok());
   double worst_off = 0.0;
   for (size_t k = 0; k < t.size(); ++k)
-    worst_off = std::max(worst_off, std::abs(off.channel("pose").data[3 * k] - o.mass.model.step_response(t[k])));
+    worst_off = std::max(worst_off, std::abs(off.log.channel("pose").data[3 * k] - wm.step_response(t[k])));
   EXPECT_GT(worst_off, 1e-3);
 }
 

@@ -171,6 +171,9 @@ GradientEstimatorOptions box_options(int n) {
   o.initial = ParameterVector::Constant(n, 1.0);
   o.lower = ParameterVector::Constant(n, 0.5);
   o.upper = ParameterVector::Constant(n, 4.0);
+  o.alpha = 1.0;
+  o.sigma = 0.0;
+  o.dead_zone = 0.0;
   return o;
 }
 
@@ -211,6 +214,9 @@ TEST(GradientEstimator, SeedProjectionStopsAtTheBound) {
   o.initial = ParameterVector::Constant(1, 175.0);
   o.lower = ParameterVector::Constant(1, 100.0);
   o.upper = ParameterVector::Constant(1, 250.0);
+  o.alpha = 1.0;
+  o.sigma = 0.0;
+  o.dead_zone = 0.0;
   GradientEstimator est(o);
   const ParameterVector phi = ParameterVector::Constant(1, 1.0);
   for (int k = 0; k < 100000; ++k) est.update(400.0, phi, 1e-2);  // data says m = 400
@@ -256,9 +262,9 @@ TEST(GradientEstimator, RefusesBadOptions) {
     }
     return std::string();
   };
-  EXPECT_NE(bad([](auto& o) { o.gamma(1) = 0.0; }).find("gamma[1]"), std::string::npos);
+  EXPECT_NE(bad([](auto& o) { o.gamma(1) = 0.0; }).find("estimator.gamma: entry 1"), std::string::npos);
   EXPECT_NE(bad([](auto& o) { o.initial(0) = 10.0; }).find("initial"), std::string::npos);
-  EXPECT_NE(bad([](auto& o) { o.lower(0) = 5.0; }).find("lower[0]"), std::string::npos);
+  EXPECT_NE(bad([](auto& o) { o.lower(0) = 5.0; }).find("estimator.lower: entry 0"), std::string::npos);
   EXPECT_NE(bad([](auto& o) { o.sigma = -1.0; }).find("sigma"), std::string::npos);
   EXPECT_NE(bad([](auto& o) { o.initial = ParameterVector::Zero(3); }).find("initial"), std::string::npos);
   EXPECT_EQ(bad([](auto&) {}), "");

@@ -36,6 +36,8 @@ VelocityMracOptions options(double m0, double J0) {
   o.estimator.gamma = ParameterVector::Constant(2, 1.0);
   o.estimator.gamma << 20.0, 50.0;  // data/mrac.toml
   o.estimator.alpha = 1.0;
+  o.estimator.sigma = 0.0;
+  o.estimator.dead_zone = 0.0;
   o.estimator.initial = ParameterVector::Constant(2, 0.0);
   o.estimator.initial << m0, J0;
   o.estimator.lower = ParameterVector::Constant(2, 0.0);
@@ -158,19 +160,35 @@ TEST(VelocityMrac, BadOptionsRefused) {
   EXPECT_THROW(VelocityMrac(vehicle(), o, 1e-3), ModelError);
 }
 
-sim::BaseMracSettings settings(double duration) {
-  sim::BaseMracSettings s;
-  s.loop = loop(duration);
+// The experiment at dt = 1 ms on the free-body plant from rest at the origin,
+// Kanayama's gains of data/mrac.toml, no payload.
+BaseMracOptions settings(double duration, const VelocityMracOptions& controller) {
+  BaseMracOptions s;
+  s.duration = duration;
+  s.dt = 1e-3;
+  s.plant = BasePlantKind::kFreeBody;
+  s.initial_pose.setZero();
+  s.initial_velocity.setZero();
+  s.kinematic = {2.0, 50.0, 10.0};
+  s.controller = controller;
   return s;
+}
+
+// The log of a run that must not diverge.
+sim::Log run_ok(const BaseParams& plant, const BaseParams& model, const BaseTrajectory& ref, const BaseMracOptions& s) {
+  sim::RunResult res = run_base_mrac(plant, model, ref, s);
+  EXPECT_TRUE(res.ok()) << "the state became non-finite at step " << res.steps_done;
+  EXPECT_EQ(res.steps_done, static_cast<int>(std::lround(s.duration / s.dt)));
+  return std::move(res.log);
 }
 
 TEST(VelocityMrac, ConvergesOnTheFreeBodyPlantAndStaysInItsSet) {
   const BaseParams p = vehicle();
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);
   const VelocityMracOptions o = options(175.0, 5.469);
-  sim::BaseMracSettings s = settings(40.0);
+  BaseMracOptions s = settings(40.0, o);
   s.initial_pose << 0.0, -0.2, 0.0;  // as data/mrac.toml's [consistent]
-  const sim::Log log = sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, o, ref, s);
+  const sim::Log log = run_ok(p, p, ref, s);
   const auto& est = log.channel("estimates").data;
   const size_t n = est.size() / 2;
   for (size_t k = 0; k < n; ++k) {
@@ -235,11 +253,14 @@ VelocityMracOptions slalom_options(bool measured) {
   return o;
 }
 
-double final_J_error(const sim::Log& log) {
+// J_hat / J - 1 at the end, J = I + m x_ICR^2 of the plant at t (x_ICR of the model).
+double final_J_error(const sim::Log& log, double x_icr) {
   const auto& est = log.channel("estimates").data;
-  const auto& truth = log.channel("truth").data;
+  const auto& mass = log.channel("mass").data;
+  const auto& inertia = log.channel("yaw_inertia").data;
   const size_t n = est.size() / 2;
-  return est[2 * (n - 1) + 1] / truth[3 * (n - 1) + 2] - 1.0;
+  const double J = inertia[n - 1] + mass[n - 1] * x_icr * x_icr;
+  return est[2 * (n - 1) + 1] / J - 1.0;
 }
 
 TEST(VelocityMrac, SlalomIdentifiesJOnTheFreeBodyPlant) {
@@ -249,21 +270,18 @@ TEST(VelocityMrac, SlalomIdentifiesJOnTheFreeBodyPlant) {
   // omega the skid's moment error (comparable to J omega_dot) drives J_hat
   // to its bound.
   const BaseParams p = vehicle();
-  sim::BaseMracSettings s = settings(20.0);
+  BaseMracOptions s = settings(20.0, slalom_options(true));
   s.initial_pose << 0.0, -0.2, 0.0;
-  EXPECT_LT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(true), slalom(), s))),
-            0.02);
-  EXPECT_GT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(false), slalom(), s))),
-            0.10);
+  EXPECT_LT(std::abs(final_J_error(run_ok(p, p, slalom(), s), p.x_icr)), 0.02);
+  s.controller = slalom_options(false);
+  EXPECT_GT(std::abs(final_J_error(run_ok(p, p, slalom(), s), p.x_icr)), 0.10);
   // The payload (150 -> 190 kg at 10 s, the inertia with it): J_hat re-converges within 15 s.
-  s = settings(25.0);
+  s = settings(25.0, slalom_options(true));
   s.initial_pose << 0.0, -0.2, 0.0;
-  s.payload = true;
-  s.load = {10.0, 190.0, 5.383};
-  EXPECT_LT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(true), slalom(), s))),
-            0.02);
-  EXPECT_GT(std::abs(final_J_error(sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(false), slalom(), s))),
-            0.05);
+  s.payload = Payload{10.0, 190.0, 5.383};
+  EXPECT_LT(std::abs(final_J_error(run_ok(p, p, slalom(), s), p.x_icr)), 0.02);
+  s.controller = slalom_options(false);
+  EXPECT_GT(std::abs(final_J_error(run_ok(p, p, slalom(), s), p.x_icr)), 0.05);
 }
 
 TEST(VelocityMrac, UnbiasedOnPersistentlyExcitingDataOnTheConstrainedPlant) {
@@ -274,13 +292,12 @@ TEST(VelocityMrac, UnbiasedOnPersistentlyExcitingDataOnTheConstrainedPlant) {
   const BaseParams p = vehicle();
   double err[2];
   for (int i = 0; i < 2; ++i) {
-    sim::BaseMracSettings s;
-    s.loop.dt = i == 0 ? 1e-3 : 5e-4;
-    s.loop.steps = static_cast<int>(std::lround(20.0 / s.loop.dt));
+    BaseMracOptions s = settings(20.0, slalom_options(true));
+    s.dt = i == 0 ? 1e-3 : 5e-4;  // round(20 s / dt) periods
     s.initial_pose << 0.0, -0.2, 0.0;
-    s.plant = sim::BasePlantKind::kConstrained;
-    const sim::Log log = sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, slalom_options(true), slalom(), s);
-    err[i] = std::abs(final_J_error(log));
+    s.plant = BasePlantKind::kConstrained;
+    const sim::Log log = run_ok(p, p, slalom(), s);
+    err[i] = std::abs(final_J_error(log, p.x_icr));
     const auto& est = log.channel("estimates").data;
     EXPECT_NEAR(est[est.size() - 2], 150.0, 0.15);
   }
@@ -295,12 +312,12 @@ TEST(VelocityMrac, OnTheConstrainedModelBothEstimatesConverge) {
   // ~ 0.01 rad/s^2), so a larger gain is needed (docs/mrac.md).
   const BaseParams p = vehicle();
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);
-  sim::BaseMracSettings s = settings(60.0);
-  s.initial_pose << 0.0, -0.2, 0.0;
-  s.plant = sim::BasePlantKind::kConstrained;
   VelocityMracOptions o = options(175.0, 5.469);
   o.estimator.gamma(1) = 2e4;
-  const sim::Log log = sim::run_base_mrac(p, p, {2.0, 50.0, 10.0}, o, ref, s);
+  BaseMracOptions s = settings(60.0, o);
+  s.initial_pose << 0.0, -0.2, 0.0;
+  s.plant = BasePlantKind::kConstrained;
+  const sim::Log log = run_ok(p, p, ref, s);
   const auto& est = log.channel("estimates").data;
   const size_t n = est.size() / 2;
   EXPECT_NEAR(est[2 * (n - 1)], 150.0, 0.15);
@@ -311,12 +328,12 @@ TEST(VelocityMrac, OnTheConstrainedModelBothEstimatesConverge) {
 TEST(VelocityMrac, LoopDoesNotAllocate) {
   const BaseParams p = vehicle();
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);
-  sim::BaseMracController ctl(p, {2.0, 50.0, 10.0}, options(175.0, 5.469), 1e-3);
-  const FreeBodyPlant plant(p, p, 1.0);
+  MracBaseTracking ctl(p, {2.0, 50.0, 10.0}, options(175.0, 5.469), 1e-3);
+  const FreeBodyPlant plant(p, Payload{1.0, p.mass, p.yaw_inertia});
   FreeBodyPlant::State x = FreeBodyPlant::State::Zero();
   double sink = 0;
   auto rec = [&](int, double, const FreeBodyPlant::State&, const BaseMeasurement& y, const BaseReferenceSample&,
-                 const Eigen::Vector2d& u) noexcept { sink += y.pose(0) + u(0) + ctl.mrac().estimates()(0); };
+                 const Eigen::Vector2d& u) noexcept { sink += y.pose(0) + u(0) + ctl.velocity().estimates()(0); };
   const std::size_t before = test::allocation_count();
   const sim::LoopResult r = sim::run_loop(plant, ctl, ref, x, loop(2.0), rec);
   EXPECT_EQ(test::allocation_count() - before, 0u);

@@ -1,70 +1,57 @@
 #include "mobman/experiments/arm_tracking.hpp"
 
-#include "mobman/kinematics/forward_kinematics.hpp"
+namespace mobman {
 
-namespace mobman::sim {
-
-ArmRecorder::ArmRecorder(Log& log, const ArmPlant& plant)
-    : log_(log),
-      plant_(plant),
-      t_(log.add("t", 1)),
-      q_(log.add("q", 7)),
-      qd_(log.add("qd", 7)),
-      qr_(log.add("q_d", 7)),
-      qdr_(log.add("qd_d", 7)),
-      qddr_(log.add("qdd_d", 7)),
-      tau_(log.add("tau", 7)),
-      demand_(log.add("tau_demand", 7)),
-      ee_(log.add("ee_position", 3)),
-      eed_(log.add("ee_desired", 3)) {}
-
-void ArmRecorder::operator()(int k, double t, const ArmPlant::State& x, const ArmMeasurement& /*y*/,
-                             const ArmReferenceSample& r, const Vector7d& u) noexcept {
-  log_.put(t_, k, t);
-  log_.put(q_, k, x.head<7>());
-  log_.put(qd_, k, x.tail<7>());
-  log_.put(qr_, k, r.q);
-  log_.put(qdr_, k, r.qd);
-  log_.put(qddr_, k, r.qdd);
-  log_.put(tau_, k, plant_.applied(u));
-  log_.put(demand_, k, u);
-  log_.put(ee_, k, forward_kinematics(plant_.model(), x.head<7>()).p);
-  log_.put(eed_, k, r.position);
+ArmModel true_arm(const ArmModel& arm, const ArmTrackingOptions& o) {
+  return scaled_model(with_friction_smoothing(arm, o.plant.friction_smoothing_velocity),
+                      {1.0, 1.0, o.plant.friction_scale}, "plant");
 }
+
+ArmModel believed_arm(const ArmModel& truth, const ArmTrackingOptions& o) { return scaled_model(truth, o.model); }
 
 namespace {
 
 template <class Controller>
-ArmTrackingResult run_with(const ArmPlant& plant, Controller& ctl, const JointReference& ref,
-                           const ArmTrackingSettings& s) {
-  const ArmReferenceSample r0 = ref.sample(s.loop.t0);
-  ArmPlant::State x = ArmPlant::state(r0.q - s.initial_error, r0.qd);
-  ArmTrackingResult res{Log(s.loop.steps), {}};
-  ArmRecorder rec(res.log, plant);
-  res.loop = run_loop(plant, ctl, ref, x, s.loop, rec);
-  return res;
+sim::RunResult run_with(const ArmPlant& plant, Controller& controller, const JointReference& ref,
+                        const ArmTrackingOptions& o, const sim::LoopSettings& loop) {
+  const ArmReferenceSample r0 = ref.sample(loop.t0);
+  return sim::run(plant, controller, ref, ArmPlant::state(r0.q - o.initial_error, r0.qd), loop);
 }
 
 }  // namespace
 
-ArmTrackingResult run_arm_tracking(const ArmModel& plant_model, const ArmModel& controller_model,
-                                   const JointReference& reference, const ArmTrackingSettings& s) {
-  validate(s.loop);
-  if (!s.initial_error.allFinite()) throw ModelError("simulation.initial_error: must be finite");
-  if (reference.steps() < s.loop.steps)
-    throw ModelError("trajectory: the joint reference has " + std::to_string(reference.steps()) +
-                     " samples, the simulation needs " + std::to_string(s.loop.steps) +
-                     " (the path is infeasible: see the feasibility report)");
-  for (int i = 0; i < 7; ++i)
-    if (!(s.gains.kp(i) > 0 && s.gains.kd(i) > 0))
-      throw ModelError("controller: gains must be > 0 (use JointGains::from_frequency)");
-  const ArmPlant plant(plant_model, s.disturbance, s.noise);
-  if (s.controller == ArmControllerKind::kComputedTorque) {
-    ComputedTorque ctl(controller_model, s.gains, s.friction_compensation, s.hold_compensation ? s.loop.dt : 0.0);
-    return run_with(plant, ctl, reference, s);
+ArmTrackingResult run_arm_tracking(const ArmModel& arm, const ArmTrackingOptions& o) {
+  validate(o);
+  const ArmModel truth = true_arm(arm, o), belief = believed_arm(truth, o);
+  const sim::LoopSettings loop = o.simulation.loop();
+  const CartesianPath path = o.trajectory.path.path();
+  path.validate("trajectory");
+  ArmTrackingResult res;
+  const JointReference ref(truth, path, o.trajectory.on_grid(loop.t0, loop.dt, loop.steps), res.report);
+  if (!res.report.complete) return res;
+  const ArmPlant plant(truth, o.plant.disturbance, o.noise);
+  const JointGains gains = o.controller.gains();
+  if (o.controller.kind == ArmControllerKind::kComputedTorque) {
+    ComputedTorque ctl(belief, gains, o.controller.friction_compensation,
+                       o.controller.hold_compensation ? loop.dt : 0.0);
+    res.run = run_with(plant, ctl, ref, o, loop);
+  } else {
+    PdGravity ctl(belief, gains, ref.sample(loop.t0).q, o.controller.friction_compensation);
+    res.run = run_with(plant, ctl, ref, o, loop);
   }
-  PdGravity ctl(controller_model, s.gains, reference.sample(s.loop.t0).q, s.friction_compensation);
-  return run_with(plant, ctl, reference, s);
+  return res;
 }
 
-}  // namespace mobman::sim
+FeasibilityReport arm_path_feasibility(const ArmModel& arm, const ArmPathOptions& p, double duration, double dt) {
+  validate(p, "trajectory");
+  sim::SimulationOptions s;
+  s.duration = duration;
+  s.dt = dt;
+  validate(s, "simulation");
+  const sim::LoopSettings loop = s.loop();
+  const CartesianPath path = p.path.path();
+  path.validate("trajectory");
+  return check_feasibility(arm, path, p.on_grid(loop.t0, loop.dt, loop.steps));
+}
+
+}  // namespace mobman

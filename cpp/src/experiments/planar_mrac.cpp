@@ -1,24 +1,95 @@
 #include "mobman/experiments/planar_mrac.hpp"
 
-#include "mobman/experiments/planar_adaptive_run.hpp"
+#include <limits>
 
-namespace mobman::sim {
+#include "mobman/references/base_steps.hpp"
 
-Log run_planar_mrac(const DecoupledPlanarPlant& plant, const PlanarMracOptions& options,
-                    const BaseTrajectory& reference, const PlanarMracSettings& settings) {
-  const DecoupledPlanarPlant::State x0 =
-      planar_adaptive::initial_plant_state(settings.initial_pose, settings.initial_velocity);
-  const PlanarMrac mrac(options);
-  return planar_adaptive::run(plant, mrac, reference, x0, settings.loop, true);
+namespace mobman {
+namespace {
+
+// The direct controller with the x law's parameters held at theta_x: frozen,
+// and not projected (the step response of the given theta).
+class FrozenDirectMrac : public PlanarDirectMrac {
+ public:
+  FrozenDirectMrac(const PlanarDirectMracOptions& o, const Eigen::Vector4d& theta_x) : PlanarDirectMrac(o) {
+    if (!theta_x.allFinite()) throw ModelError("theta_x: must be finite");
+    set_frozen(true);
+    theta_x_ = theta_x;
+  }
+  State initial_state() const noexcept {
+    State x = PlanarDirectMrac::initial_state();
+    x.segment<4>(kAxisStates - 4) = theta_x_;
+    return x;
+  }
+  State constrain(const State& xc) const noexcept { return xc; }
+
+ private:
+  Eigen::Vector4d theta_x_;
+};
+
+// An estimator frozen at `value` (no projection set).
+GradientEstimatorOptions frozen_at(double value) {
+  GradientEstimatorOptions o;
+  o.gamma = ParameterVector::Constant(1, 1.0);
+  o.initial = ParameterVector::Constant(1, value);
+  o.lower = ParameterVector::Constant(1, -std::numeric_limits<double>::infinity());
+  o.upper = ParameterVector::Constant(1, std::numeric_limits<double>::infinity());
+  o.alpha = 1.0;
+  o.sigma = 0.0;
+  o.dead_zone = 0.0;
+  return o;
 }
 
-Log planar_step_response(const DecoupledPlanarPlant& plant, const PlanarMracOptions& options, double step,
-                         const LoopSettings& loop) {
-  planar_adaptive::require_step(step);
-  PlanarMrac mrac(options);
+sim::LoopSettings step_loop(const StepOptions& step, double dt) {
+  validate(step, "step");
+  sim::SimulationOptions s;
+  s.duration = step.duration;
+  s.dt = dt;
+  validate(s, "simulation");
+  return s.loop();
+}
+
+}  // namespace
+
+DecoupledPlanarPlant::State PlanarRunOptions::initial_state() const {
+  DecoupledPlanarPlant::State x0;
+  x0 << initial_pose, initial_velocity;
+  return x0;
+}
+
+sim::RunResult run_planar_mrac(const PlanarPlantOptions& plant, const PlanarMracOptions& controller,
+                               const BaseTrajectory& reference, const PlanarRunOptions& run) {
+  validate(run, "simulation");
+  const PlanarMrac mrac(controller);
+  return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, reference, run.initial_state(), mrac.initial_state(),
+                             run.simulation.loop());
+}
+
+sim::RunResult run_planar_direct_mrac(const PlanarPlantOptions& plant, const PlanarDirectMracOptions& controller,
+                                      const BaseTrajectory& reference, const PlanarRunOptions& run) {
+  validate(run, "simulation");
+  const PlanarDirectMrac mrac(controller);
+  return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, reference, run.initial_state(), mrac.initial_state(),
+                             run.simulation.loop());
+}
+
+sim::RunResult planar_step_response(const PlanarPlantOptions& plant, const PlanarMracOptions& controller,
+                                    double m_hat, double I_hat, const StepOptions& step, double dt) {
+  if (!(m_hat > 0.0) || !(I_hat > 0.0)) throw ModelError("m_hat, I_hat: must be > 0");
+  PlanarMracOptions frozen = controller;
+  frozen.mass = frozen_at(m_hat);
+  frozen.inertia = frozen_at(I_hat);
+  PlanarMrac mrac(frozen);
   mrac.set_frozen(true);
-  return planar_adaptive::run(plant, mrac, planar_adaptive::StepReference{step},
-                              DecoupledPlanarPlant::State::Zero(), loop, false);
+  return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, PoseStep{step.size},
+                             DecoupledPlanarPlant::State::Zero(), mrac.initial_state(), step_loop(step, dt));
 }
 
-}  // namespace mobman::sim
+sim::RunResult planar_direct_step_response(const PlanarPlantOptions& plant, const PlanarDirectMracOptions& controller,
+                                           const Eigen::Vector4d& theta_x, const StepOptions& step, double dt) {
+  const FrozenDirectMrac mrac(controller, theta_x);
+  return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, PoseStep{step.size},
+                             DecoupledPlanarPlant::State::Zero(), mrac.initial_state(), step_loop(step, dt));
+}
+
+}  // namespace mobman

@@ -18,10 +18,7 @@ ArmModel rebuild(const ArmModel& model, std::vector<Joint> joints) {
 }  // namespace
 
 ArmModel scaled_model(const ArmModel& model, const ModelScaling& s, const char* where) {
-  const std::string w(where);
-  require_positive(s.mass, w + ".mass_scale", false);
-  require_positive(s.inertia, w + ".inertia_scale", false);
-  require_positive(s.friction, w + ".friction_scale", true);
+  validate(s, where);
   std::vector<Joint> joints = model.joints();
   for (Joint& j : joints) {
     j.link.mass *= s.mass;

@@ -1,20 +1,17 @@
 #include "mobman/plants/arm_plant.hpp"
 
+#include "mobman/kinematics/forward_kinematics.hpp"
+
 #include <cmath>
 #include <string>
 
-namespace mobman::sim {
+namespace mobman {
 
 ArmPlant::ArmPlant(ArmModel model, const ArmDisturbance& disturbance, const ArmNoise& noise)
-    : model_(std::move(model)), dist_(disturbance), noise_(noise), rng_(noise.seed) {
+    : model_(std::move(model)), dist_(disturbance), noise_(noise), rng_(static_cast<unsigned>(noise.seed)) {
   require_seven_joints(model_, "ArmPlant");
-  if (!dist_.bias.allFinite() || !dist_.amplitude.allFinite())
-    throw ModelError("plant.disturbance_bias / disturbance_amplitude: must be finite");
-  if (!(std::isfinite(dist_.frequency) && dist_.frequency >= 0))
-    throw ModelError("plant.disturbance_frequency: must be finite and >= 0 Hz, got " + std::to_string(dist_.frequency));
-  for (const Vector7d* s : {&noise_.position_std, &noise_.velocity_std})
-    if (!s->allFinite() || (s->array() < 0).any())
-      throw ModelError("noise.position_std / velocity_std: must be finite and >= 0");
+  validate(dist_, "plant");
+  validate(noise_, "noise");
   noisy_ = (noise_.position_std.array() > 0).any() || (noise_.velocity_std.array() > 0).any();
   peak_ = model_.torque_limits();
 }
@@ -44,4 +41,20 @@ ArmMeasurement ArmPlant::measure(const State& x) const noexcept {
   return y;
 }
 
-}  // namespace mobman::sim
+void ArmPlant::channels(sim::Log& log) const {
+  log.add("q", 7);
+  log.add("qd", 7);
+  log.add("tau", 7);
+  log.add("tau_demand", 7);
+  log.add("ee_position", 3);
+}
+
+void ArmPlant::record(sim::LogRow& row, const State& x, const Input& u, double /*t*/) const noexcept {
+  row.put(x.head<7>());
+  row.put(x.tail<7>());
+  row.put(applied(u));
+  row.put(u);
+  row.put(forward_kinematics(model_, x.head<7>()).p);
+}
+
+}  // namespace mobman

@@ -1,19 +1,29 @@
 #include "mobman/plants/decoupled_planar_plant.hpp"
 
-#include <cmath>
-#include <string>
-
-#include "mobman/model/model_error.hpp"
+#include <limits>
 
 namespace mobman {
 
-DecoupledPlanarPlant::DecoupledPlanarPlant(PlanarInertia before, PlanarInertia after, double t_change)
-    : before_(before), after_(after), t_change_(t_change) {
-  for (const auto& [name, v] : {std::pair<const char*, double>{"mass", before.mass}, {"yaw_inertia", before.yaw_inertia},
-                                {"payload.mass", after.mass}, {"payload.yaw_inertia", after.yaw_inertia}})
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw ModelError(std::string(name) + ": must be finite and > 0, got " + std::to_string(v));
-  if (std::isnan(t_change)) throw ModelError("payload.time: must not be NaN");
+DecoupledPlanarPlant::DecoupledPlanarPlant(const PlanarPlantOptions& options)
+    : options_(options),
+      t_change_(options.payload ? options.payload->time : std::numeric_limits<double>::infinity()) {
+  validate(options_, "plant");
+}
+
+void DecoupledPlanarPlant::channels(sim::Log& log) const {
+  log.add("pose", 3);
+  log.add("velocity", 3);
+  log.add("input", 3);
+  log.add("mass", 1);
+  log.add("yaw_inertia", 1);
+}
+
+void DecoupledPlanarPlant::record(sim::LogRow& row, const State& x, const Input& u, double t) const noexcept {
+  row.put(x.head<3>());
+  row.put(x.tail<3>());
+  row.put(u);
+  row.put(mass_at(t));
+  row.put(yaw_inertia_at(t));
 }
 
 }  // namespace mobman

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-namespace mobman::sim {
+namespace mobman {
 
 CartesianPath CartesianPath::seed_3_59(const Eigen::Matrix3d& orientation) {
   CartesianPath p;
@@ -44,10 +44,21 @@ Eigen::Vector3d CartesianPath::acceleration(double t) const noexcept {
   return (-angular_frequency * angular_frequency * amplitude.array() * s).matrix();
 }
 
+CartesianPath CartesianPathOptions::path() const {
+  CartesianPath p;
+  p.centre = centre;
+  p.velocity = velocity;
+  p.amplitude = amplitude;
+  p.phase = phase;
+  p.angular_frequency = angular_frequency;
+  p.orientation = rotation_from_rpy(orientation_rpy);
+  return p;
+}
+
 Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) noexcept {
   return (Eigen::AngleAxisd(rpy(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy(1), Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(rpy(0), Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 
-}  // namespace mobman::sim
+}  // namespace mobman

@@ -9,16 +9,15 @@
 #include "mobman/dynamics/friction.hpp"
 #include "mobman/kinematics/jacobian.hpp"
 #include "mobman/kinematics/jacobian_derivative.hpp"
+#include "mobman/math/angles.hpp"
 
-namespace mobman::sim {
+namespace mobman {
 namespace {
 
 using Matrix7d = Eigen::Matrix<double, 7, 7>;
 
-double wrap(double a) noexcept { return std::remainder(a, 2 * M_PI); }
-
 // The 2 pi shift of a towards ref.
-double towards(double a, double ref) noexcept { return ref + wrap(a - ref); }
+double towards(double a, double ref) noexcept { return ref + wrap_angle(a - ref); }
 
 // dpsi/dq and qd^T H_psi qd by central differences of the closed-form arm angle.
 void arm_angle_derivatives(const SrsIk& ik, const Vector7d& q, const Vector7d& qd, Vector7d& grad,
@@ -29,7 +28,7 @@ void arm_angle_derivatives(const SrsIk& ik, const Vector7d& q, const Vector7d& q
     Vector7d a = q, b = q;
     a(i) += h1;
     b(i) -= h1;
-    grad(i) = wrap(ik.arm_angle(a) - ik.arm_angle(b)) / (2 * h1);
+    grad(i) = wrap_angle(ik.arm_angle(a) - ik.arm_angle(b)) / (2 * h1);
   }
   const double s = qd.norm();
   if (s == 0) {
@@ -37,7 +36,7 @@ void arm_angle_derivatives(const SrsIk& ik, const Vector7d& q, const Vector7d& q
     return;
   }
   const Vector7d d = qd / s;
-  const double fp = wrap(ik.arm_angle(q + h2 * d) - psi), fm = wrap(ik.arm_angle(q - h2 * d) - psi);
+  const double fp = wrap_angle(ik.arm_angle(q + h2 * d) - psi), fm = wrap_angle(ik.arm_angle(q - h2 * d) - psi);
   curvature = s * s * (fp + fm) / (h2 * h2);
 }
 
@@ -181,6 +180,20 @@ JointReference::JointReference(const ArmModel& model, const CartesianPath& path,
     qdd_.push_back(qdd);
     p_.push_back(T.p);
   }
+  report_ = report;
+}
+
+JointReference::JointReference(const ArmModel& model, const CartesianPath& path, const JointReferenceOptions& options)
+    : JointReference(model, path, options, report_) {}
+
+JointReferenceOptions ArmPathOptions::on_grid(double t0, double dt, int steps) const {
+  JointReferenceOptions o;
+  o.t0 = t0;
+  o.dt = dt;
+  o.steps = steps;
+  o.initial_guess = initial_guess;
+  o.weights = ik_weights;
+  return o;
 }
 
 ArmReferenceSample JointReference::sample(double t) const noexcept {
@@ -195,6 +208,20 @@ ArmReferenceSample JointReference::sample(double t) const noexcept {
   return s;
 }
 
+void JointReference::channels(sim::Log& log) const {
+  log.add("q_d", 7);
+  log.add("qd_d", 7);
+  log.add("qdd_d", 7);
+  log.add("ee_desired", 3);
+}
+
+void JointReference::record(sim::LogRow& row, const Sample& r) const noexcept {
+  row.put(r.q);
+  row.put(r.qd);
+  row.put(r.qdd);
+  row.put(r.position);
+}
+
 FeasibilityReport check_feasibility(const ArmModel& model, const CartesianPath& path,
                                     const JointReferenceOptions& options) {
   FeasibilityReport r;
@@ -202,4 +229,4 @@ FeasibilityReport check_feasibility(const ArmModel& model, const CartesianPath& 
   return r;
 }
 
-}  // namespace mobman::sim
+}  // namespace mobman

@@ -1,5 +1,7 @@
 #include "mobman/sim/loop.hpp"
 
+#include "mobman/sim/run.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -7,11 +9,21 @@
 
 namespace mobman::sim {
 
-void validate(const LoopSettings& s) {
-  if (!(s.dt > 0 && std::isfinite(s.dt))) throw ModelError("simulation.dt: must be > 0, got " + std::to_string(s.dt));
-  if (s.steps < 1) throw ModelError("simulation.steps: must be >= 1, got " + std::to_string(s.steps));
-  if (s.substeps < 1) throw ModelError("simulation.substeps: must be >= 1, got " + std::to_string(s.substeps));
-  if (!std::isfinite(s.t0)) throw ModelError("simulation.t0: must be finite");
+void SimulationOptions::check(const std::string& where) const {
+  if (!(duration >= dt))
+    throw ModelError(options::join(where, "duration") + ": must be >= dt = " + format_value(dt) + " s, got " +
+                     format_value(duration));
+}
+
+const char* status_name(LoopStatus s) noexcept { return s == LoopStatus::kOk ? "ok" : "non_finite"; }
+
+LoopSettings SimulationOptions::loop() const {
+  LoopSettings s;
+  s.dt = dt;
+  s.steps = static_cast<int>(std::llround(duration / dt));
+  s.substeps = substeps;
+  s.integrator = integrator;
+  return s;
 }
 
 }  // namespace mobman::sim

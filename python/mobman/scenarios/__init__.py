@@ -1,8 +1,10 @@
 """Scenario registry: `mobman run NAME` and `mobman demo`.
 
 A scenario module defines NAME, DEFAULTS (the name of its TOML file in
-mobman/data, or None) and run(config, out, mode) -> Result. Adding a scenario
-is adding a module and listing it in _MODULES.
+mobman/data) and run(config, out, mode) -> Result; the named variants of its
+data file ([modes.*], mobman/config.py) are its modes, and `mobman demo` runs
+each (or the scenario once when it has none). Adding a scenario is adding a
+module and its data file and listing the module in _MODULES.
 """
 from __future__ import annotations
 
@@ -11,11 +13,10 @@ import json
 import math
 import os
 import time
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mobman.toml_file import read_toml
+from mobman.config import load, modes
 
 _MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking"]
 
@@ -41,47 +42,11 @@ def names() -> list[str]:
     return [m.replace("_", "-") for m in _MODULES]
 
 
-def load_config(defaults: dict, user_file: str | os.PathLike | None) -> dict:
-    """Defaults overridden by a user TOML file; unknown keys and wrong types are refused."""
-    config = json.loads(json.dumps(defaults))
-    if user_file is None:
-        return config
-    _merge(config, read_toml(user_file), "")
-    return config
-
-
-def _merge(base: dict, user: dict, prefix: str) -> None:
-    for key, value in user.items():
-        where = f"{prefix}{key}"
-        if key not in base:
-            raise ValueError(f"config: unknown key '{where}'; allowed: {sorted(base)}")
-        if isinstance(base[key], dict):
-            if not isinstance(value, dict):
-                raise ValueError(f"config: '{where}' must be a table")
-            _merge(base[key], value, where + ".")
-        else:
-            if not _same_kind(base[key], value):
-                raise ValueError(f"config: '{where}' must be {type(base[key]).__name__}, got {value!r}")
-            base[key] = value
-
-
-def _same_kind(default, value) -> bool:
-    if isinstance(default, bool) or isinstance(value, bool):
-        return isinstance(default, bool) and isinstance(value, bool)
-    if isinstance(default, (int, float)):
-        return isinstance(value, (int, float))
-    return isinstance(value, type(default))
-
-
 def run(name: str, config: str | os.PathLike | None = None, out: str | os.PathLike = "mobman-out",
         mode: str | None = None) -> Result:
     """Run one scenario; writes OUT/NAME/metrics.json and its figures."""
     module = _module(name)
-    defaults = {}
-    if module.DEFAULTS:
-        with (Path(__file__).parent.parent / "data" / module.DEFAULTS).open("rb") as f:
-            defaults = tomllib.load(f)
-    cfg = load_config(defaults, config)
+    cfg = load(module.DEFAULTS, config, mode)
     out_dir = Path(out) / (name if mode is None else f"{name}-{mode}")
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
@@ -113,12 +78,17 @@ def run_all(out: str | os.PathLike = "mobman-out") -> list[Result]:
     """Every scenario (and every mode of those that have modes); also OUT/metrics.json."""
     results = []
     for name in names():
-        module = _module(name)
-        for mode in getattr(module, "DEMO_MODES", [None]):
+        for mode in modes(_module(name).DEFAULTS) or [None]:
             results.append(run(name, out=out, mode=mode))
     combined = {r.name: r.metrics for r in results}
     _write_metrics(Path(out, "metrics.json"), combined)
     return results
+
+
+def require_ok(run, name: str, hint: str) -> None:
+    """The one convention for a run that diverged (status 'non_finite'): a ValueError saying when, and what to change."""
+    if run.status != "ok":
+        raise ValueError(f"{name}: the simulation diverged (non-finite state) by t = {run.t_end:.3f} s; {hint}")
 
 
 def summary_table(results: list[Result]) -> str:

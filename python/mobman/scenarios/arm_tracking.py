@@ -11,7 +11,8 @@ Modes:
                    frequency and damping (gains scaled by diag M(q_0)): no
                    inertial feed-forward, visibly worse;
   mismatch         computed torque on a model whose link masses are
-                   [modes.mismatch] mass_scale of the true ones (10 % off).
+                   [modes.mismatch.model] mass_scale of the true ones (10 % off).
+The modes are named variants of data/arm_tracking.toml ([modes.*]).
 Every run also checks the seed's literal path (3.59), which is out of reach
 (erratum 9), and reports why (metrics literal_3_59_*); it is never simulated.
 """
@@ -24,12 +25,13 @@ import numpy as np
 
 from mobman import _core, plots
 from mobman.arm import Arm
-from mobman.scenarios import Result
+from mobman.scenarios import Result, require_ok
 
 NAME = "arm-tracking"
 DEFAULTS = "arm_tracking.toml"
-MODES = ["computed-torque", "pd-gravity", "mismatch"]
-DEMO_MODES = MODES
+DEFAULT_MODE = "computed-torque"
+_SCENARIO_KEYS = ("settle_time", "literal_3_59")  # read here, not by the experiment
+Options = _core.experiments.ArmTrackingOptions
 
 # (3.59): x = 1 + sin t, y = t, z = 2 + cos t [m]
 _LITERAL_3_59 = {"centre": [1.0, 0.0, 2.0], "velocity": [0.0, 1.0, 0.0], "amplitude": [1.0, 0.0, 1.0],
@@ -40,7 +42,8 @@ def literal_3_59_report(arm: Arm, config: dict) -> dict:
     """Feasibility of the seed's literal (3.59), in metres, from t = 0."""
     lit = config["literal_3_59"]
     traj = dict(config["trajectory"], **_LITERAL_3_59, orientation_rpy=lit["orientation_rpy"])
-    return _core.arm_trajectory_feasibility(arm, traj, float(lit["duration"]), float(config["dt"]))
+    return _core.experiments.arm_path_feasibility(arm, _core.references.ArmPathOptions.from_dict(traj, "trajectory"),
+                                                  float(lit["duration"]), float(config["dt"]))
 
 
 def path_speed(trajectory: dict, duration: float, dt: float) -> float:
@@ -52,18 +55,18 @@ def path_speed(trajectory: dict, duration: float, dt: float) -> float:
     return float(np.linalg.norm(v, axis=1).max())
 
 
-def _simulation(config: dict) -> dict:
-    return {k: config[k] for k in ("duration", "dt", "substeps", "integrator", "initial_error")}
+def options_of(config: dict):
+    """The experiment's typed options from the configuration (without the scenario's own keys)."""
+    return Options.from_dict({k: v for k, v in config.items() if k not in _SCENARIO_KEYS})
 
 
-def _configure(config: dict, mode: str) -> tuple[dict, dict]:
-    controller = dict(config["controller"])
-    model = dict(config["model"])
-    if mode == "pd-gravity":
-        controller["kind"] = "pd_gravity"
-    elif mode == "mismatch":
-        model.update(config["modes"]["mismatch"])
-    return controller, model
+def _simulate(arm: Arm, options) -> tuple[dict, dict | None, str]:
+    """(report, log or None, status) of one run."""
+    report, run = _core.experiments.run_arm_tracking(arm, options)
+    if run is None:
+        return report, None, "not_simulated"
+    require_ok(run, NAME, "reduce dt or raise substeps or plant.friction_smoothing_velocity")
+    return report, run.log, run.status
 
 
 def metrics_of(log: dict, arm: Arm, settle_time: float) -> dict:
@@ -92,17 +95,14 @@ def metrics_of(log: dict, arm: Arm, settle_time: float) -> dict:
 
 
 def run(config: dict, out: Path, mode: str | None) -> Result:
-    mode = mode or "computed-torque"
-    if mode not in MODES:
-        raise ValueError(f"arm-tracking: --mode must be one of {MODES}, got {mode!r}")
+    mode = mode or DEFAULT_MODE
     arm = Arm.lwa3()
-    controller, model = _configure(config, mode)
+    options = options_of(config)
     literal = literal_3_59_report(arm, config)
     start = time.perf_counter()
-    res = _core.simulate_arm_tracking(arm, config["trajectory"], controller, model, config["plant"],
-                                      config["noise"], _simulation(config))
+    report, log, status = _simulate(arm, options)
     sim_wall = time.perf_counter() - start
-    report = res["report"]
+    controller, model = config["controller"], config["model"]
     metrics = {
         "mode": mode,
         "controller": controller["kind"],
@@ -118,30 +118,28 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         "literal_3_59_flange_speed_m_s": path_speed(dict(config["trajectory"], **_LITERAL_3_59),
                                                     float(config["literal_3_59"]["duration"]), float(config["dt"])),
         "flange_speed_max_m_s": path_speed(config["trajectory"], float(config["duration"]), float(config["dt"])),
-        "status": res["status"],
+        "status": status,
         "simulation_wall_time_s": sim_wall,
     }
-    if res["log"] is None:
+    if log is None:
         metrics["sim_time_s"] = 0.0
         headline = f"{mode}: not simulated, {report['summary'].splitlines()[0]}"
         return Result(f"{NAME}-{mode}", metrics, [], headline)
-    log = res["log"]
-    if res["status"] != "ok":
-        raise ValueError(f"arm-tracking: the simulation diverged (non-finite state) at t = {log['t'][-1]:.3f} s; "
-                         "reduce dt or raise substeps or plant.friction_smoothing_velocity")
     metrics.update(metrics_of(log, arm, float(config["settle_time"])))
-    title = {"computed-torque": "computed torque, exact model", "pd-gravity": "PD + gravity compensation",
-             "mismatch": f"computed torque, model masses x {model['mass_scale']:g}"}[mode]
+    exact_model = model["mass_scale"] == model["inertia_scale"] == model["friction_scale"] == 1.0
+    title = ("computed torque, exact model" if controller["kind"] == "computed_torque" and exact_model
+             else "PD + gravity compensation" if controller["kind"] == "pd_gravity"
+             else f"computed torque, model masses x {model['mass_scale']:g}")
     figures = [
         plots.arm_ee_path(log, out / "arm_ee_path.png", title),
         plots.arm_joint_angles(log, out / "arm_joint_angles.png", title),
         plots.arm_joint_errors(log, out / "arm_joint_errors.png", title),
         plots.arm_torques(log, arm.torque_limits, out / "arm_torques.png", title),
     ]
-    if mode != "computed-torque":  # beside the exact computed-torque run, for comparison
-        exact, _ = _configure(config, "computed-torque")
-        base = _core.simulate_arm_tracking(arm, config["trajectory"], exact, dict(config["model"]), config["plant"],
-                                           config["noise"], _simulation(config))["log"]
+    if not (controller["kind"] == "computed_torque" and exact_model):  # beside the exact computed-torque run
+        exact = options.replace(controller=dict(options.controller.to_dict(), kind="computed_torque"),
+                                model=dict(mass_scale=1.0, inertia_scale=1.0, friction_scale=1.0))
+        base = _simulate(arm, exact)[1]
         be = np.linalg.norm(base["ee_position"] - base["ee_desired"], axis=1)
         metrics["max_ee_position_error_exact_computed_torque_m"] = float(be[base["t"] >= config["settle_time"]].max())
         figures.append(plots.arm_error_comparison({"computed torque, exact model": base, title: log},

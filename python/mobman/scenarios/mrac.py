@@ -1,37 +1,35 @@
 """Model reference adaptive control with unknown mass and inertia (seed
 chapters 4-5, Figs 5.1-5.5), corrected as in docs/seed-errata.md.
 
-Modes:
-  seed          the thesis's design on the model it assumes: x, y, theta as
-                decoupled double integrators (4.11)-(4.13), r = x_d;
-  seed-exact    the same with the reference pre-filter r = W_m^-1 x_d, so that
-                the tracking error itself, not only the model-following error,
-                goes to zero;
-  seed-payload  seed mode with a payload put on board at t = 30 s
-                (150 -> 190 kg, inertia with it), the mass estimated from both
-                axes at once ("joint"): the estimates re-converge. The seed's
-                averaged estimate is run beside it: after the start-up the x
-                axis is not excited (x_d'' = 0), so its m1_hat cannot follow
-                and the average stalls half-way.
-  consistent    issue 7: the same estimator and model reference adaptive
-                control on the reduced eta = [v, omega] dynamics (3.121) of the
-                real skid-steer base (free-body friction plant, electrical
-                drive with its current limits), inside the kinematic tracking
-                loop; estimates m and J = I + m x_ICR^2 (docs/mrac.md). A
-                straight-line run beside it measures what the estimates do
-                without excitation of omega.
-  consistent-payload  consistent mode with the payload of seed-payload.
-  seed-direct   the direct form of the seed's MRAC (controller parameters
-                adapted from the tracking error, control/adaptive/direct_mrac.hpp) on
-                the seed mode's plant, trajectory and step, against the
-                indirect form of mode seed (docs/mrac.md, "Direct form").
-  consistent-slalom   the consistent mode on a path that excites the yaw
-                inertia persistently (a sine with +-45 deg heading swings at
-                0.2 m/s, within the drive limits also with the payload): J_hat
-                converges. Beside it the same run with the constrained
-                model's friction (v_y = -x_ICR omega instead of the measured
-                v_y) and on the constrained plant (docs/mrac.md).
-  consistent-slalom-payload  consistent-slalom with the payload.
+The configuration (data/mrac.toml) chooses the variant with its [variant] keys:
+  design = "seed"   the thesis's design on the model it assumes: x, y, theta as
+                    decoupled double integrators (4.11)-(4.13), r = x_d
+                    (controller.prefilter = true: r = W_m^-1 x_d, so that the
+                    tracking error itself, not only the model-following error,
+                    goes to zero);
+  design = "consistent"  the same estimator and model reference adaptive
+                    control on the reduced eta = [v, omega] dynamics (3.121) of
+                    the real skid-steer base (free-body friction plant,
+                    electrical drive with its current limits), inside the
+                    kinematic tracking loop; estimates m and J = I + m x_ICR^2
+                    (docs/mrac.md). A straight-line run beside it measures what
+                    the estimates do without excitation of omega. slalom = true:
+                    a path that excites the yaw inertia persistently (a sine
+                    with +-45 deg heading swings at 0.2 m/s): J_hat converges;
+                    beside it the same run with the constrained model's
+                    friction (v_y = -x_ICR omega) and on the constrained plant;
+  design = "direct" the direct form of the seed's MRAC (controller parameters
+                    adapted from the tracking error, control/adaptive/
+                    direct_mrac.hpp) on the seed design's plant, trajectory and
+                    step, against the indirect form (docs/mrac.md, "Direct form");
+  payload = true    a payload put on board at [payload].time (150 -> 190 kg,
+                    inertia with it); the estimates re-converge. With the seed
+                    design the seed's averaged estimate is run beside the joint
+                    one: after the start-up the x axis is not excited (x_d'' =
+                    0), so its m1_hat cannot follow and the average stalls.
+The modes are these variants by name ([modes.*]: seed, seed-exact,
+seed-payload, consistent, consistent-payload, consistent-slalom,
+consistent-slalom-payload, seed-direct).
 """
 from __future__ import annotations
 
@@ -41,21 +39,39 @@ from pathlib import Path
 import numpy as np
 
 from mobman import _core, plots
-from mobman.scenarios import Result
+from mobman.scenarios import Result, require_ok
 
 NAME = "mrac"
 DEFAULTS = "mrac.toml"
-MODES = ["seed", "seed-exact", "seed-payload", "consistent", "consistent-payload", "consistent-slalom",
-         "consistent-slalom-payload", "seed-direct"]
-DEMO_MODES = MODES
+DEFAULT_MODE = "seed"
+_control, _experiments, _references = _core.control, _core.experiments, _core.references
+_HINT = "reduce the estimator gains or the time step"
 
 
-def _plant(config: dict, payload: bool) -> dict:
-    plant = dict(config["plant"])
-    if payload:
-        p = config["payload"]
-        plant.update(payload_time=p["time"], payload_mass=p["mass"], payload_yaw_inertia=p["yaw_inertia"])
-    return plant
+def _logged(run, x_icr: float | None = None) -> dict:
+    """The log of a run that did not diverge, with truth = [m, I] (and J = I + m x_ICR^2 for the real base)."""
+    require_ok(run, NAME, _HINT)
+    log = run.log
+    m, I = log["mass"], log["yaw_inertia"]
+    log["truth"] = np.column_stack([m, I] if x_icr is None else [m, I, I + m * x_icr * x_icr])
+    return log
+
+
+def _plant(config: dict, payload: bool):
+    """The seed design's plant, with the payload of [payload] if `payload`."""
+    table = dict(config["plant"], payload=config["payload"]) if payload else config["plant"]
+    return _core.plants.PlanarPlantOptions.from_dict(table, "plant")
+
+
+def _planar_controller(config: dict, controller: dict):
+    estimator = _control.GradientEstimatorOptions.from_dict
+    return _control.PlanarMracOptions.from_dict(
+        dict(controller, mass=estimator(config["mass_estimator"], "mass_estimator"),
+             inertia=estimator(config["inertia_estimator"], "inertia_estimator")), "controller")
+
+
+def _planar_run(config: dict):
+    return _experiments.PlanarRunOptions.from_dict(config["simulation"], "simulation")
 
 
 def convergence_time(t: np.ndarray, estimate: np.ndarray, truth: np.ndarray, tol: float = 0.01) -> float:
@@ -82,26 +98,23 @@ def step_metrics(t: np.ndarray, y: np.ndarray, size: float, band: float = 0.02) 
 
 
 def run(config: dict, out: Path, mode: str | None) -> Result:
-    mode = mode or "seed"
-    if mode not in MODES:
-        raise ValueError(f"mrac: --mode must be one of {MODES}, got {mode!r}")
-    if mode.startswith("consistent"):
+    mode = mode or DEFAULT_MODE
+    design = config["variant"]["design"]
+    if design == "consistent":
         return _run_consistent(config, out, mode)
-    if mode == "seed-direct":
+    if design == "direct":
         return _run_seed_direct(config, out)
-    payload = mode == "seed-payload"
+    if design != "seed":
+        raise ValueError(f"variant.design: expected 'seed', 'consistent' or 'direct', got {design!r}")
+    payload = config["variant"]["payload"]
     controller = dict(config["controller"])
-    if mode == "seed-exact":
-        controller["prefilter"] = True
-    if payload:
-        controller["mass_estimation"] = "joint"
     plant = _plant(config, payload)
     sim = config["simulation"]
+    reference = _references.BaseTrajectory.from_dict(config["reference"], 0.0)
 
     def simulate(ctrl: dict) -> dict:
-        return _core.simulate_planar_mrac(plant, ctrl, config["mass_estimator"], config["inertia_estimator"],
-                                          config["reference"], sim["duration"], sim["dt"], sim["substeps"],
-                                          sim["initial_pose"], sim["initial_velocity"])
+        return _logged(_experiments.run_planar_mrac(plant, _planar_controller(config, ctrl), reference,
+                                                    _planar_run(config)))
 
     log = simulate(controller)
     t, est, truth = log["t"], log["estimates"], log["truth"]
@@ -109,9 +122,10 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     err = log["pose"] - log["reference_pose"]
     step = config["step"]
     # Fig 5.5 on the vehicle as it is at the end (with the payload, if any).
-    final_plant = {"mass": float(truth[-1, 0]), "yaw_inertia": float(truth[-1, 1])}
-    step_log = _core.planar_step_response(final_plant, controller, float(m_hat[-1]), float(I_hat[-1]),
-                                          step["size"], step["duration"], sim["dt"])
+    final_plant = _core.plants.PlanarPlantOptions(mass=float(truth[-1, 0]), yaw_inertia=float(truth[-1, 1]))
+    step_log = _logged(_experiments.planar_step_response(
+        final_plant, _planar_controller(config, controller), float(m_hat[-1]), float(I_hat[-1]),
+        _experiments.StepOptions.from_dict(step, "step"), sim["dt"]))
     metrics = {
         "mode": mode,
         "m_true": float(truth[-1, 0]), "m_hat_final": float(m_hat[-1]),
@@ -133,11 +147,11 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         metrics["payload_time_s"] = t_p
         metrics["t_reconverge_1pct_m_s"] = convergence_time(t[after], m_hat[after], truth[after, 0]) - t_p
         metrics["t_reconverge_1pct_I_s"] = convergence_time(t[after], I_hat[after], truth[after, 1]) - t_p
-        metrics["mass_estimation"] = "joint"
+        metrics["mass_estimation"] = controller["mass_estimation"]
         seed_avg = simulate(dict(controller, mass_estimation="average"))
         metrics["m_hat_final_seed_average"] = float(seed_avg["estimates"][-1, 0])
         metrics["m1_hat_final_seed_average"] = float(seed_avg["mass_estimates"][-1, 0])
-    model = _core.ReferenceModel(controller["wn"], controller["zeta"])
+    model = _control.ReferenceModel(controller["wn"], controller["zeta"])
     bounds = {"m": (config["mass_estimator"]["lower"], config["mass_estimator"]["upper"]),
               "I": (config["inertia_estimator"]["lower"], config["inertia_estimator"]["upper"])}
     figures = [
@@ -162,21 +176,31 @@ def _consistent_vehicle(config: dict):
     return SkidSteer.rmp400().with_params(mass=plant["mass"], yaw_inertia=plant["yaw_inertia"])
 
 
-def _estimator(config: dict, mode: str) -> dict:
-    """The estimator of a consistent mode: the slalom modes have their own adaptation gains."""
+def _estimator(config: dict) -> dict:
+    """The estimator of the consistent design: the slalom path has its own adaptation gains."""
     c = config["consistent"]
-    return dict(c["estimator"], gamma=c["slalom"]["gamma"]) if "slalom" in mode else dict(c["estimator"])
+    return dict(c["estimator"], gamma=c["slalom"]["gamma"]) if config["variant"]["slalom"] else dict(c["estimator"])
+
+
+def _velocity_mrac(config: dict, estimator: dict, **changes):
+    c = config["consistent"]
+    return _control.VelocityMracOptions.from_dict(
+        dict(c["controller"], **changes,
+             estimator=_control.GradientEstimatorOptions.from_dict(estimator, "consistent.estimator")),
+        "consistent.controller")
 
 
 def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict | None, estimator: dict | None = None,
                          plant_kind: str = "free_body", **changes) -> dict:
     c = config["consistent"]
-    controller = dict(c["controller"], **{k: v for k, v in changes.items() if k in c["controller"]})
-    return _core.simulate_base_mrac(vehicle, vehicle, payload, c["kinematic"], controller,
-                                    estimator or c["estimator"], reference,
-                                    changes.get("duration", c["duration"]), c["dt"],
-                                    changes.get("initial_pose", c["initial_pose"]), c["initial_velocity"],
-                                    plant_kind=plant_kind)
+    controller = {k: v for k, v in changes.items() if k in c["controller"]}
+    options = {"duration": changes.get("duration", c["duration"]), "dt": c["dt"], "plant": plant_kind,
+               "initial_pose": changes.get("initial_pose", c["initial_pose"]),
+               "initial_velocity": c["initial_velocity"], "kinematic": c["kinematic"],
+               "controller": _velocity_mrac(config, estimator or c["estimator"], **controller), "payload": payload}
+    run = _experiments.run_base_mrac(vehicle, vehicle, vehicle.trajectory(reference),
+                                     _experiments.BaseMracOptions.from_dict(options, "consistent"))
+    return _logged(run, vehicle.params["x_icr"])
 
 
 def _excitation(log: dict, estimator: dict, t0: float = 10.0) -> dict:
@@ -229,15 +253,12 @@ def _reconvergence(t, est, truth, t_p, tol: float = 0.01) -> float:
 def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     start = time.perf_counter()
     c = config["consistent"]
-    payload = None
-    if mode.endswith("-payload"):
-        p = config["payload"]
-        payload = {"time": p["time"], "mass": p["mass"], "yaw_inertia": p["yaw_inertia"]}
+    payload = dict(config["payload"]) if config["variant"]["payload"] else None
     vehicle = _consistent_vehicle(config)
     x_icr = vehicle.params["x_icr"]
-    slalom = "slalom" in mode
+    slalom = config["variant"]["slalom"]
     reference = c["slalom"]["reference"] if slalom else c["reference"]
-    estimator = _estimator(config, mode)
+    estimator = _estimator(config)
     log = _simulate_consistent(config, vehicle, reference, payload, estimator)
     t, est, truth = log["t"], log["estimates"], log["truth"]
     m_hat, J_hat = est[:, 0], est[:, 1]
@@ -247,8 +268,9 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     # Step response of v on the vehicle as it is at the end, with the final estimates.
     final = vehicle.with_params(mass=float(m_true[-1]), yaw_inertia=float(I_true[-1]))
     step = c["step"]
-    step_log = _core.base_mrac_step_response(final, final, c["controller"], estimator, float(m_hat[-1]),
-                                             float(J_hat[-1]), step["size"], step["duration"], c["dt"])
+    step_log = _logged(_experiments.base_mrac_step_response(
+        final, final, _velocity_mrac(config, estimator), [float(m_hat[-1]), float(J_hat[-1])],
+        _experiments.StepOptions.from_dict(step, "consistent.step"), c["dt"]))
     # The excitation and saturation studies run with mode consistent only (the
     # payload does not change them); their straight line is also plotted. The
     # slalom modes compare with the constrained model's friction instead
@@ -357,20 +379,34 @@ def _form_summary(t, m_hat, I_hat, truth, err, step_log, size) -> dict:
     return out
 
 
+def _direct_controller(config: dict, direct: dict):
+    """The direct form's options: the reference model and pre-filter of [controller], the law of [direct], the
+    priors of [mass_estimator] and [inertia_estimator]."""
+    c = config["controller"]
+    axis = {k: c[k] for k in _control.ReferenceModelOptions.keys() + ["lambda"] if k in c}
+    axis.update({k: direct[k] for k in ("parametrization", "spr_pole", "box_margin", "sigma", "dead_zone")})
+
+    def law(gamma: str, estimator: str) -> dict:
+        e = config[estimator]
+        return dict(axis, gamma=direct[gamma], mass_initial=e["initial"], mass_lower=e["lower"], mass_upper=e["upper"])
+    return _control.PlanarDirectMracOptions.from_dict(
+        {"mass": law("mass_gamma", "mass_estimator"), "inertia": law("inertia_gamma", "inertia_estimator"),
+         "prefilter": c["prefilter"]}, "direct")
+
+
 def _run_seed_direct(config: dict, out: Path) -> Result:
     start = time.perf_counter()
-    plant, controller, sim, step = dict(config["plant"]), dict(config["controller"]), config["simulation"], config["step"]
+    controller, sim, step = dict(config["controller"]), config["simulation"], config["step"]
     mass, inertia = config["mass_estimator"], config["inertia_estimator"]
-    final_plant = {"mass": plant["mass"], "yaw_inertia": plant["yaw_inertia"]}
+    plant = _plant(config, False)
+    reference = _references.BaseTrajectory.from_dict(config["reference"], 0.0)
+    step_options = _experiments.StepOptions.from_dict(step, "step")
     logs, steps, forms = {}, {}, {}
     for form in ("full", "structured"):
-        direct = _direct_settings(config, form)
-        log = _core.simulate_planar_direct_mrac(plant, controller, direct, mass, inertia, config["reference"],
-                                                sim["duration"], sim["dt"], sim["substeps"], sim["initial_pose"],
-                                                sim["initial_velocity"])
-        steps[form] = _core.planar_direct_step_response(final_plant, controller, direct, mass, inertia,
-                                                        log["parameters"][-1, :4], step["size"], step["duration"],
-                                                        sim["dt"])
+        direct = _direct_controller(config, _direct_settings(config, form))
+        log = _logged(_experiments.run_planar_direct_mrac(plant, direct, reference, _planar_run(config)))
+        steps[form] = _logged(_experiments.planar_direct_step_response(plant, direct, log["parameters"][-1, :4],
+                                                                       step_options, sim["dt"]))
         logs[form] = log
         err = log["pose"] - log["reference_pose"]
         # m implied by the x law's parameters (the comparison's axis), I by the theta law's.
@@ -383,11 +419,11 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
         forms["direct_" + form]["max_abs_input"] = {
             k: float(np.abs(log["input"][:, i]).max()) for i, k in enumerate(["u_x", "u_y", "u_theta"])}
     # The indirect form of mode seed, on the same plant, trajectory and step.
-    ind = _core.simulate_planar_mrac(plant, controller, mass, inertia, config["reference"], sim["duration"], sim["dt"],
-                                     sim["substeps"], sim["initial_pose"], sim["initial_velocity"])
+    ind = _logged(_experiments.run_planar_mrac(plant, _planar_controller(config, controller), reference,
+                                               _planar_run(config)))
     ind_m, ind_I = ind["estimates"][:, 0], ind["estimates"][:, 2]
-    steps["indirect"] = _core.planar_step_response(final_plant, controller, float(ind_m[-1]), float(ind_I[-1]),
-                                                   step["size"], step["duration"], sim["dt"])
+    steps["indirect"] = _logged(_experiments.planar_step_response(
+        plant, _planar_controller(config, controller), float(ind_m[-1]), float(ind_I[-1]), step_options, sim["dt"]))
     forms["indirect"] = _form_summary(ind["t"], ind_m, ind_I, ind["truth"], ind["pose"] - ind["reference_pose"],
                                       steps["indirect"], step["size"])
     forms["indirect"]["m1_hat_final_x_axis"] = float(ind["mass_estimates"][-1, 0])
@@ -408,7 +444,7 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
         "sim_time_s": float(sim["duration"]),
     }
     metrics["wall_time_s"] = time.perf_counter() - start
-    model = _core.ReferenceModel(controller["wn"], controller["zeta"])
+    model = _control.ReferenceModel(controller["wn"], controller["zeta"])
     bounds = {"m": (mass["lower"], mass["upper"]), "I": (inertia["lower"], inertia["upper"])}
     figures = [
         plots.mrac_trajectory(log, out / "mrac_trajectory.png"),

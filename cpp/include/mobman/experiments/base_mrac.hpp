@@ -1,77 +1,72 @@
 #pragma once
-// Issue 7's "consistent" MRAC experiment as a configuration of the loop
-// (sim/loop.hpp): the free-body friction plant of the skid-steer base (with
-// an optional payload), driven through the electrical drive by the kinematic
-// tracking law (control/base/kinematic_tracking.hpp), whose velocity command
-// eta_c is the reference of the adaptive velocity controller
-// (control/base/velocity_mrac.hpp); and the step response of v with the
-// estimates frozen. docs/mrac.md.
-#include "mobman/references/base_trajectory.hpp"
-#include "mobman/plants/free_body_plant.hpp"
-#include "mobman/control/base/kinematic_tracking.hpp"
-#include "mobman/control/base/velocity_mrac.hpp"
-#include "mobman/experiments/base_tracking.hpp"  // BasePlantKind
-#include "mobman/sim/log.hpp"
-#include "mobman/sim/loop.hpp"
+// The physically consistent form of the seed's MRAC (docs/mrac.md): the
+// free-body friction plant of the skid-steer base (or the constrained
+// model), driven through the drive stage by the kinematic tracking law whose
+// velocity command is the reference of the adaptive velocity loop
+// (MracBaseTracking, control/base/velocity_mrac.hpp); and the step response
+// of v with the estimates frozen. BaseMracOptions is the configuration
+// (the [consistent] tables of python/mobman/data/mrac.toml).
+#include <optional>
 
-namespace mobman::sim {
+#include "mobman/control/base/base_tracking_controller.hpp"
+#include "mobman/control/base/velocity_command.hpp"
+#include "mobman/references/base_steps.hpp"
+#include "mobman/experiments/base_tracking.hpp"
+#include "mobman/options.hpp"
+#include "mobman/plants/payload.hpp"
+#include "mobman/sim/run.hpp"
 
-// Kinematic tracking law + adaptive velocity controller: a Controller of the loop.
-class BaseMracController {
- public:
-  BaseMracController(const BaseParams& model, const KinematicTrackingGains& kin, const VelocityMracOptions& mrac,
-                     double dt)
-      : kinematic_(kin, model.x_icr), mrac_(model, mrac, dt) {}
+namespace mobman {
 
-  Eigen::Vector2d step(const BaseMeasurement& y, const BaseReferenceSample& r, double /*t*/) noexcept {
-    eta_c_ = kinematic_.command(y.pose, r);
-    error_ = kinematic_.error(y.pose, r.q);
-    return mrac_.step(y, eta_c_, r.eta_dot);
+struct BaseMracOptions {
+  double duration = kUnset;  // [s]
+  double dt = kUnset;        // control period [s]
+  BasePlantKind plant = BasePlantKind::kFreeBody;
+  Eigen::Vector3d initial_pose = Eigen::Vector3d::Constant(kUnset);      // world [X, Y, theta]
+  Eigen::Vector3d initial_velocity = Eigen::Vector3d::Constant(kUnset);  // body [v_x, v_y, omega]
+  KinematicTrackingGains kinematic;
+  VelocityMracOptions controller;
+  std::optional<Payload> payload;  // free-body plant only
+  static auto fields() {
+    using S = BaseMracOptions;
+    using namespace options;
+    return std::make_tuple(option("duration", &S::duration, positive(), "simulated time [s]"),
+                           option("dt", &S::dt, positive(), "control period [s]"),
+                           with_default(option("plant", &S::plant, "the simulated base"), BasePlantKind::kFreeBody),
+                           option("initial_pose", &S::initial_pose, finite(), "world [X, Y, theta] at t = 0 [m, m, rad]"),
+                           option("initial_velocity", &S::initial_velocity, finite(),
+                                  "body [v_x, v_y, omega] at t = 0 [m/s, m/s, rad/s]"),
+                           option("kinematic", &S::kinematic, "Kanayama's law (3.127)"),
+                           option("controller", &S::controller, "the adaptive velocity loop"),
+                           option("payload", &S::payload, "a payload put on board (absent: none)"));
   }
-
-  VelocityMrac& mrac() noexcept { return mrac_; }
-  const VelocityMrac& mrac() const noexcept { return mrac_; }
-  const Eigen::Vector2d& velocity_command() const noexcept { return eta_c_; }
-  const Eigen::Vector3d& guide_error() const noexcept { return error_; }  // [e_x, e_y, e_th], body frame
-
- private:
-  KinematicTracking kinematic_;
-  VelocityMrac mrac_;
-  Eigen::Vector2d eta_c_ = Eigen::Vector2d::Zero();
-  Eigen::Vector3d error_ = Eigen::Vector3d::Zero();
+  void check(const std::string& where) const;
 };
 
-struct Payload {
-  double time = 0;         // [s]
-  double mass = 0;         // m after [kg]
-  double yaw_inertia = 0;  // I after [kg m^2]
+// The step of a frozen velocity loop: `size` [m/s] in the v command from rest, for `duration` [s].
+struct StepOptions {
+  double size = kUnset;
+  double duration = kUnset;
+  static auto fields() {
+    using S = StepOptions;
+    using namespace options;
+    return std::make_tuple(option("size", &S::size, finite(), "the step"),
+                           option("duration", &S::duration, positive(), "how long the response is simulated [s]"));
+  }
+  void check(const std::string& where) const;
 };
 
-struct BaseMracSettings {
-  LoopSettings loop;
-  Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();           // world [X, Y, theta]
-  Eigen::Vector3d initial_body_velocity = Eigen::Vector3d::Zero();  // body [v_x, v_y, omega]
-  BasePlantKind plant = BasePlantKind::kFreeBody;  // or the constrained model (3.121) (no payload)
-  bool payload = false;
-  Payload load;
-};
+// `plant` is the true vehicle (its payload from options), `model` the
+// controller's model (geometry, friction, drive; its mass and inertia are
+// what the loop estimates).
+sim::RunResult run_base_mrac(const BaseParams& plant, const BaseParams& model, const BaseTrajectory& reference,
+                             const BaseMracOptions& options);
 
-// Channels, per sample [units, frame]: t; pose [X, Y, theta] (world);
-// body_velocity [v_x, v_y, omega] (body); reference_pose, reference_eta
-// [v_d, omega_d]; velocity_command eta_c; reference_input r; model_velocity
-// eta_m; estimates [m_hat, J_hat]; truth [m, I, J = I + m x_ICR^2] of the plant
-// at t (x_ICR of the model); guide_error [e_x, e_y, e_th]; current [A];
-// current_reference [A]; current_limit [A]; side_torque [N m]; voltage [V];
-// saturated (1 while a current reference is clamped); adapting (1 while the
-// estimator runs); regressor [Phi_m,v, Phi_J,v, Phi_m,w, Phi_J,w] (the
-// parametric model's columns, VelocityMrac::regressor). Throws ModelError on bad settings or a diverged run.
-Log run_base_mrac(const BaseParams& plant, const BaseParams& model, const KinematicTrackingGains& kinematic,
-                  const VelocityMracOptions& options, const BaseTrajectory& reference, const BaseMracSettings& settings);
+// Step of `step.size` [m/s] in the v command (omega_c = 0) from rest on the
+// free-body plant, the estimates frozen at theta = [m_hat, J_hat] (projected
+// onto the estimator's set).
+sim::RunResult base_mrac_step_response(const BaseParams& plant, const BaseParams& model,
+                                       const VelocityMracOptions& controller, const Eigen::Vector2d& theta,
+                                       const StepOptions& step, double dt);
 
-// Step of `step` [m/s] in the v command (omega_c = 0) from rest, the
-// estimates frozen at `theta` = [m_hat, J_hat], on the free-body plant:
-// channels t, body_velocity, model_velocity, current_reference, saturated.
-Log base_mrac_step_response(const BaseParams& plant, const BaseParams& model, const VelocityMracOptions& options,
-                            const Eigen::Vector2d& theta, double step, const LoopSettings& loop);
-
-}  // namespace mobman::sim
+}  // namespace mobman

@@ -1,61 +1,57 @@
 #pragma once
-// The base's trajectory-tracking experiment as a configuration of the loop
-// (sim/loop.hpp): a base plant (free body with friction, or the constrained
-// model), the motion controller of Fig 3.23 and a BaseTrajectory, recorded
-// into a Log with the channels listed in BaseRecorder.
-#include <string>
-
-#include "mobman/references/base_trajectory.hpp"
+// The base's trajectory tracking (seed §3.3.4-3.3.5, Figs 3.23-3.25): a base
+// plant (free body with friction, or the constrained model), the motion
+// controller of Fig 3.23 with the PI velocity loop (PiBaseTracking) and a
+// base trajectory, run and recorded by sim::run. BaseTrackingOptions is the
+// experiment's configuration (python/mobman/data/base_tracking.toml).
+#include "mobman/control/base/base_tracking_controller.hpp"
+#include "mobman/options.hpp"
 #include "mobman/plants/constrained_plant.hpp"
 #include "mobman/plants/free_body_plant.hpp"
-#include "mobman/control/base/base_tracking_controller.hpp"
-#include "mobman/sim/log.hpp"
-#include "mobman/sim/loop.hpp"
+#include "mobman/references/base_trajectory.hpp"
+#include "mobman/sim/run.hpp"
 
-namespace mobman::sim {
+namespace mobman {
 
 enum class BasePlantKind { kFreeBody, kConstrained };
 
-// Records, per sample [units, frame]:
-//   t [s]; pose [X, Y, theta] (world); body_velocity [v_x, v_y, omega] (body);
-//   current [i_L, i_R] [A]; wheel_speed [w_L, w_R] [rad/s];
-//   reference_pose [X_d, Y_d, theta_d]; reference_eta [v_d, omega_d];
-//   velocity_command eta_c [v_c, omega_c]; tracking_error [e_x, e_y, e_theta] (body, guide point);
-//   voltage [u_L, u_R] [V]; side_torque [tau_L, tau_R] = (3.70) of the current [N m];
-//   torque_demand [N m] (velocity controller, before limits); current_limit [A].
-class BaseRecorder {
- public:
-  BaseRecorder(Log& log, const BaseTrackingController& controller, const BaseParams& plant_params);
-  template <class State>
-  void operator()(int k, double t, const State& /*x*/, const BaseMeasurement& y, const BaseReferenceSample& r,
-                  const Eigen::Vector2d& u) noexcept {
-    record(k, t, y, r, u);
-  }
-
- private:
-  void record(int k, double t, const BaseMeasurement& y, const BaseReferenceSample& r, const Eigen::Vector2d& u) noexcept;
-  Log& log_;
-  const BaseTrackingController& ctl_;
-  BaseParams p_;
-  int t_, pose_, vel_, cur_, wheel_, rpose_, reta_, etac_, err_, volt_, tau_, demand_, limit_;
-};
-
-struct BaseTrackingSettings {
-  LoopSettings loop;
+struct BaseTrackingOptions {
+  sim::SimulationOptions simulation;
   BasePlantKind plant = BasePlantKind::kFreeBody;
-  Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();           // world [X, Y, theta]
-  Eigen::Vector3d initial_body_velocity = Eigen::Vector3d::Zero();  // body [v_x, v_y, omega]
+  Eigen::Vector3d initial_pose = Eigen::Vector3d::Constant(kUnset);      // world [X, Y, theta]
+  Eigen::Vector3d initial_velocity = Eigen::Vector3d::Constant(kUnset);  // body [v_x, v_y, omega]
+  BaseTrackingGains controller;
+  static auto fields() {
+    using S = BaseTrackingOptions;
+    using namespace options;
+    return std::make_tuple(inline_options("simulation", &S::simulation, "duration, dt, substeps, integrator"),
+                           option("plant", &S::plant, "the simulated base"),
+                           option("initial_pose", &S::initial_pose, finite(), "world [X, Y, theta] at t = 0 [m, m, rad]"),
+                           option("initial_velocity", &S::initial_velocity, finite(),
+                                  "body [v_x, v_y, omega] at t = 0 [m/s, m/s, rad/s]"),
+                           option("controller", &S::controller, "the motion controller's gains"));
+  }
 };
 
-struct BaseTrackingResult {
-  Log log;
-  LoopResult loop;
+// The state of `kind` at a pose and body velocity (the constrained plant
+// keeps v_x and omega).
+FreeBodyPlant::State free_body_state(const Eigen::Vector3d& pose, const Eigen::Vector3d& body_velocity);
+ConstrainedPlant::State constrained_state(const Eigen::Vector3d& pose, const Eigen::Vector3d& body_velocity);
+
+// Throws ModelError when the reference ends before the run.
+void require_reference_covers(const BaseTrajectory& reference, const sim::LoopSettings& loop);
+
+// `plant` is the true vehicle, `model` the controller's model of it. Throws
+// ModelError on bad options.
+sim::RunResult run_base_tracking(const BaseParams& plant, const BaseParams& model, const BaseTrajectory& reference,
+                                 const BaseTrackingOptions& options);
+
+}  // namespace mobman
+
+namespace mobman::options {
+template <>
+struct EnumNames<BasePlantKind> {
+  static constexpr std::pair<BasePlantKind, const char*> values[] = {{BasePlantKind::kFreeBody, "free_body"},
+                                                                     {BasePlantKind::kConstrained, "constrained"}};
 };
-
-// Runs the experiment: `plant` is the true vehicle, `model` the controller's
-// model of it (equal for an exact model). Throws ModelError on bad settings.
-BaseTrackingResult run_base_tracking(const BaseParams& plant, const BaseParams& model,
-                                     const KinematicTrackingGains& kinematic, const VelocityControllerGains& velocity,
-                                     const BaseTrajectory& reference, const BaseTrackingSettings& settings);
-
-}  // namespace mobman::sim
+}  // namespace mobman::options

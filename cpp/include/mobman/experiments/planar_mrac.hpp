@@ -1,33 +1,50 @@
 #pragma once
-// The seed's MRAC experiment (chapter 5, Figs 5.1-5.5) as a configuration of
-// the loop: DecoupledPlanarPlant (the model the seed assumes) with the
-// continuous-time PlanarMrac integrated alongside (sim/closed_loop.hpp),
-// tracking a BaseTrajectory; and the step response of x with the estimates
-// frozen (Fig 5.5).
-#include "mobman/references/base_trajectory.hpp"
-#include "mobman/plants/decoupled_planar_plant.hpp"
+// The seed's MRAC experiment (chapter 5, Figs 5.1-5.5): the decoupled planar
+// model the seed assumes (plants/decoupled_planar_plant.hpp) with a
+// continuous-time adaptive controller integrated alongside -- the indirect
+// form (PlanarMrac) or the direct form (PlanarDirectMrac) -- tracking a base
+// trajectory; and the step response of x with the adaptation frozen (Fig
+// 5.5). PlanarMracRunOptions is the configuration (python/mobman/data/mrac.toml).
+#include "mobman/control/adaptive/planar_direct_mrac.hpp"
 #include "mobman/control/adaptive/planar_mrac.hpp"
-#include "mobman/sim/log.hpp"
-#include "mobman/sim/loop.hpp"
+#include "mobman/experiments/base_mrac.hpp"
+#include "mobman/options.hpp"
+#include "mobman/plants/decoupled_planar_plant.hpp"
+#include "mobman/references/base_trajectory.hpp"
+#include "mobman/sim/run.hpp"
 
-namespace mobman::sim {
+namespace mobman {
 
-struct PlanarMracSettings {
-  LoopSettings loop;
-  Eigen::Vector3d initial_pose = Eigen::Vector3d::Zero();      // [X, Y, theta] world
-  Eigen::Vector3d initial_velocity = Eigen::Vector3d::Zero();  // [X', Y', theta'] world
+// [simulation]: the run and the plant's initial state.
+struct PlanarRunOptions {
+  sim::SimulationOptions simulation;
+  Eigen::Vector3d initial_pose = Eigen::Vector3d::Constant(kUnset);      // [X, Y, theta] world
+  Eigen::Vector3d initial_velocity = Eigen::Vector3d::Constant(kUnset);  // [X', Y', theta'] world
+  static auto fields() {
+    using S = PlanarRunOptions;
+    using namespace options;
+    return std::make_tuple(inline_options("simulation", &S::simulation, "duration, dt, substeps, integrator"),
+                           option("initial_pose", &S::initial_pose, finite(), "[X, Y, theta] at t = 0 [m, m, rad]"),
+                           option("initial_velocity", &S::initial_velocity, finite(),
+                                  "[X', Y', theta'] at t = 0 [m/s, m/s, rad/s]"));
+  }
+  DecoupledPlanarPlant::State initial_state() const;
 };
 
-// Channels, per sample: t [s]; pose, velocity (world); reference_pose (q_d);
-// reference_input (r of each axis); input u [N, N, N m]; estimates (the m_hat
-// of the x law, of the y law, I_hat); mass_estimates [m1_hat, m2_hat];
-// truth [m, I] of the plant at t. Throws ModelError on bad settings.
-Log run_planar_mrac(const DecoupledPlanarPlant& plant, const PlanarMracOptions& options,
-                    const BaseTrajectory& reference, const PlanarMracSettings& settings);
+// The indirect form (4.2)-(4.32) tracking `reference`.
+sim::RunResult run_planar_mrac(const PlanarPlantOptions& plant, const PlanarMracOptions& controller,
+                               const BaseTrajectory& reference, const PlanarRunOptions& run);
+// The direct form.
+sim::RunResult run_planar_direct_mrac(const PlanarPlantOptions& plant, const PlanarDirectMracOptions& controller,
+                                      const BaseTrajectory& reference, const PlanarRunOptions& run);
 
-// Response of the closed loop to a step of `step` [m] in x_d (y_d = theta_d = 0)
-// with the estimators frozen at options' initial values: channels t, pose, input.
-Log planar_step_response(const DecoupledPlanarPlant& plant, const PlanarMracOptions& options, double step,
-                         const LoopSettings& loop);
+// Step of `step.size` [m] in x_d from rest, the estimators frozen at
+// (m_hat, I_hat) (the indirect form).
+sim::RunResult planar_step_response(const PlanarPlantOptions& plant, const PlanarMracOptions& controller,
+                                    double m_hat, double I_hat, const StepOptions& step, double dt);
+// The same for the direct form with the x law's parameters frozen at theta_x
+// = [theta1, theta2, theta3, c0].
+sim::RunResult planar_direct_step_response(const PlanarPlantOptions& plant, const PlanarDirectMracOptions& controller,
+                                           const Eigen::Vector4d& theta_x, const StepOptions& step, double dt);
 
-}  // namespace mobman::sim
+}  // namespace mobman

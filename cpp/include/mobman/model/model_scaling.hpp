@@ -3,6 +3,7 @@
 // experiment (experiments/arm_tracking.hpp), or the plant with another friction
 // smoothing. Configuration time only (allocates, throws ModelError).
 #include "mobman/model/arm_model.hpp"
+#include "mobman/options.hpp"
 
 namespace mobman {
 
@@ -10,6 +11,13 @@ struct ModelScaling {
   double mass = 1.0;      // every link mass x mass (the inertia tensors scale with it: same shape)
   double inertia = 1.0;   // every inertia tensor about its CoM x inertia (on top of mass)
   double friction = 1.0;  // viscous, Coulomb and static friction coefficients x friction
+  static auto fields() {
+    using S = ModelScaling;
+    using namespace options;
+    return std::make_tuple(option("mass_scale", &S::mass, positive(), "link masses (and inertias with them) x this"),
+                           option("inertia_scale", &S::inertia, positive(), "inertia tensors about the CoM x this"),
+                           option("friction_scale", &S::friction, non_negative(), "joint friction coefficients x this"));
+  }
 };
 
 // The model with the scalings applied (all must be finite and > 0, friction

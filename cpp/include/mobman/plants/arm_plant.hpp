@@ -1,5 +1,5 @@
 #pragma once
-// The 7-joint arm as a Plant of the simulation loop (sim/loop.hpp):
+// The 7-joint arm as a Plant (control/interface.hpp):
 //   state x = [q; qd] (7 + 7) [rad, rad/s], input u = demanded joint torques [N m],
 //   M(q) qdd + C(q, qd) qd + g(q) = sat(u) - F(qd) + T_d(t)       (seed 3.52)
 // integrated with the TRUE model: F the smooth joint friction (3.57) of the
@@ -9,25 +9,48 @@
 // controller's business (it holds its own, perturbed model).
 // measure() returns q, qd plus optional zero-mean Gaussian noise (std per
 // joint, a seeded generator inside the plant: deterministic runs).
+// Channels: q, qd (the true state) [rad, rad/s]; tau (applied, saturated)
+// and tau_demand (the input) [N m]; ee_position (flange origin, base frame) [m].
 // Hot path: derivative / measure are noexcept and allocation-free.
 #include <random>
 
 #include "mobman/control/arm/joint_gains.hpp"
 #include "mobman/dynamics/forward_dynamics.hpp"
 #include "mobman/dynamics/friction.hpp"
+#include "mobman/options.hpp"
+#include "mobman/sim/log.hpp"
 
-namespace mobman::sim {
+namespace mobman {
 
+// T_d(t) = bias + amplitude sin(2 pi frequency t) per joint (zero: none).
 struct ArmDisturbance {
   Vector7d bias = Vector7d::Zero();       // [N m]
   Vector7d amplitude = Vector7d::Zero();  // [N m]
   double frequency = 0.0;                 // [Hz]
+  static auto fields() {
+    using S = ArmDisturbance;
+    using namespace options;
+    return std::make_tuple(option("disturbance_bias", &S::bias, finite(), "constant joint torque disturbance [N m]"),
+                           option("disturbance_amplitude", &S::amplitude, finite(),
+                                  "amplitude of the sinusoidal disturbance [N m]"),
+                           option("disturbance_frequency", &S::frequency, non_negative(),
+                                  "frequency of the sinusoidal disturbance [Hz]"));
+  }
 };
 
+// Zero-mean Gaussian measurement noise per joint (zero: none), from a seeded
+// generator inside the plant: runs are deterministic.
 struct ArmNoise {
   Vector7d position_std = Vector7d::Zero();  // [rad]
   Vector7d velocity_std = Vector7d::Zero();  // [rad/s]
-  unsigned seed = 1;
+  int seed = 1;
+  static auto fields() {
+    using S = ArmNoise;
+    using namespace options;
+    return std::make_tuple(option("position_std", &S::position_std, non_negative(), "joint position noise [rad]"),
+                           option("velocity_std", &S::velocity_std, non_negative(), "joint rate noise [rad/s]"),
+                           option("seed", &S::seed, between(0, 2147483647), "seed of the noise generator"));
+  }
 };
 
 class ArmPlant {
@@ -57,6 +80,9 @@ class ArmPlant {
   const ArmModel& model() const noexcept { return model_; }
   const Vector7d& peak_torques() const noexcept { return peak_; }
 
+  void channels(sim::Log& log) const;
+  void record(sim::LogRow& row, const State& x, const Input& u, double t) const noexcept;
+
  private:
   ArmModel model_;
   ArmDisturbance dist_;
@@ -67,4 +93,4 @@ class ArmPlant {
   mutable std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
-}  // namespace mobman::sim
+}  // namespace mobman

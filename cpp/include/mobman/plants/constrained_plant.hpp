@@ -12,7 +12,8 @@ namespace mobman {
 
 // Plant on the constrained model: state x = [X, Y, theta, v_x, omega, i_L, i_R],
 // q_d = S(q) eta (3.89), eta_d from (3.121), currents from (3.71); input:
-// side voltages [V]. Satisfies the Plant concept of sim/loop.hpp.
+// side voltages [V]. A Plant (control/interface.hpp); its channels are the
+// free-body plant's (plants/base_measurement.hpp).
 class ConstrainedPlant {
  public:
   using State = Eigen::Matrix<double, 7, 1>;
@@ -46,6 +47,11 @@ class ConstrainedPlant {
     dx.segment<2>(3) = reduced_acceleration(p_, eta, side_torques(p_, x.tail<2>()), p_.x_icr);
     dx.tail<2>() = current_rate(p_, u, x.tail<2>(), wheel_speeds(p_, x(3), x(4)));
     return dx;
+  }
+
+  void channels(sim::Log& log) const { base_channels(log); }
+  void record(sim::LogRow& row, const State& x, const Input& u, double /*t*/) const noexcept {
+    record_base(row, measure(x), u, p_);
   }
 
   // Kinetic energy eta^T Mbar eta / 2 plus the armatures' magnetic energy [J].

@@ -2,18 +2,33 @@
 // The model the seed's adaptive design assumes (4.10)-(4.13): after the
 // nonlinear feedback (4.8)-(4.9), three decoupled double integrators
 //   m X'' = u_x,  m Y'' = u_y,  I theta'' = u_theta   (world frame).
-// For a skid-steer vehicle this decoupling is not realisable (DESIGN.md
-// errata 5: B(q) has rank 2 and (3.87) forbids free lateral motion); this
-// plant is the seed's design as the seed assumes it ("seed" mode of the MRAC
-// scenario). Mass and inertia may step at t_change (a payload put on board).
+// For a skid-steer vehicle this decoupling is not realisable
+// (docs/seed-errata.md: B(q) has rank 2 and (3.87) forbids free lateral
+// motion); this plant is the seed's design as the seed assumes it ("seed"
+// design of the MRAC scenario). Mass and inertia may step when a payload is
+// put on board (plants/payload.hpp).
+// Channels: pose, velocity (world) [m, rad; m/s, rad/s]; input [N, N, N m];
+// mass [kg] and yaw_inertia [kg m^2] at t.
 #include <Eigen/Core>
-#include <limits>
+#include <optional>
+
+#include "mobman/options.hpp"
+#include "mobman/plants/payload.hpp"
+#include "mobman/sim/log.hpp"
 
 namespace mobman {
 
-struct PlanarInertia {
-  double mass = 150.0;       // [kg]
-  double yaw_inertia = 4.25; // [kg m^2]
+struct PlanarPlantOptions {
+  double mass = kUnset;         // m [kg]
+  double yaw_inertia = kUnset;  // I [kg m^2]
+  std::optional<Payload> payload;
+  static auto fields() {
+    using S = PlanarPlantOptions;
+    using namespace options;
+    return std::make_tuple(option("mass", &S::mass, positive(), "m [kg]"),
+                           option("yaw_inertia", &S::yaw_inertia, positive(), "I [kg m^2]"),
+                           option("payload", &S::payload, "a payload put on board (absent: none)"));
+  }
 };
 
 class DecoupledPlanarPlant {
@@ -23,24 +38,28 @@ class DecoupledPlanarPlant {
   using Measurement = State;                  // the seed measures the full state
   static constexpr int kPositions = 3;
 
-  // Throws ModelError unless masses and inertias are finite and > 0.
-  explicit DecoupledPlanarPlant(PlanarInertia before,
-                                PlanarInertia after,
-                                double t_change = std::numeric_limits<double>::infinity());
+  // Validates the options (ModelError naming plant.<key>).
+  explicit DecoupledPlanarPlant(const PlanarPlantOptions& options);
 
-  const PlanarInertia& inertia_at(double t) const noexcept { return t < t_change_ ? before_ : after_; }
+  double mass_at(double t) const noexcept { return t < t_change_ ? options_.mass : options_.payload->mass; }
+  double yaw_inertia_at(double t) const noexcept {
+    return t < t_change_ ? options_.yaw_inertia : options_.payload->yaw_inertia;
+  }
 
   State derivative(const State& x, const Input& u, double t) const noexcept {
-    const PlanarInertia& p = inertia_at(t);
     State d;
-    d << x.tail<3>(), u(0) / p.mass, u(1) / p.mass, u(2) / p.yaw_inertia;
+    const double m = mass_at(t);
+    d << x.tail<3>(), u(0) / m, u(1) / m, u(2) / yaw_inertia_at(t);
     return d;
   }
   Measurement measure(const State& x) const noexcept { return x; }
 
+  void channels(sim::Log& log) const;
+  void record(sim::LogRow& row, const State& x, const Input& u, double t) const noexcept;
+
  private:
-  PlanarInertia before_, after_;
-  double t_change_;
+  PlanarPlantOptions options_;
+  double t_change_;  // the payload's time (infinity: none)
 };
 
 }  // namespace mobman

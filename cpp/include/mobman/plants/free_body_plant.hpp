@@ -10,20 +10,25 @@
 //
 // State x = [X, Y, theta, X_d, Y_d, theta_d, i_L, i_R] (world-frame pose and
 // its rate, armature currents); input u = side voltages [u_L, u_R] [V].
-// Satisfies the Plant concept of sim/loop.hpp.
+// A Plant (control/interface.hpp).
 //
-// Optional payload: from t = payload_time on, mass and yaw inertia are those
-// of `loaded` (a load put on board at once; the normal loads, hence the
-// ground resistance, grow with the mass). Geometry, friction coefficients and
-// drive stay those of the empty vehicle.
+// Optional payload (plants/payload.hpp): from its time on, mass and yaw
+// inertia are the payload's (a load put on board at once; the normal loads,
+// hence the ground resistance, grow with the mass). Geometry, friction
+// coefficients and drive stay those of the empty vehicle.
+// Channels (plants/base_measurement.hpp): pose, body_velocity, current,
+// wheel_speed (the measurement); voltage (the input) [V]; side_torque
+// (3.70) [N m]; mass, yaw_inertia at t.
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
-#include "mobman/plants/base_measurement.hpp"
 #include "mobman/base/electric_drive.hpp"
 #include "mobman/base/wheel_friction.hpp"
+#include "mobman/plants/base_measurement.hpp"
+#include "mobman/plants/payload.hpp"
 
 namespace mobman {
 
@@ -34,14 +39,14 @@ class FreeBodyPlant {
   using Measurement = BaseMeasurement;
   static constexpr int kPositions = 3;  // x.head<3>() integrates x.segment<3>(3)
 
-  explicit FreeBodyPlant(const BaseParams& p) : p_(p), loaded_(p) { p_.validate(); }
-  // With a payload: `loaded` differs from `p` in mass and yaw_inertia only.
-  FreeBodyPlant(const BaseParams& p, const BaseParams& loaded, double payload_time)
-      : p_(p), loaded_(p), payload_time_(payload_time) {
+  explicit FreeBodyPlant(const BaseParams& p, const std::optional<Payload>& payload = std::nullopt)
+      : p_(p), loaded_(p) {
     p_.validate();
-    if (!std::isfinite(payload_time)) throw ModelError("payload.time: must be finite");
-    loaded_.mass = loaded.mass;
-    loaded_.yaw_inertia = loaded.yaw_inertia;
+    if (!payload) return;
+    validate(*payload, "payload");
+    payload_time_ = payload->time;
+    loaded_.mass = payload->mass;
+    loaded_.yaw_inertia = payload->yaw_inertia;
     loaded_.validate();
   }
   const BaseParams& params() const noexcept { return p_; }
@@ -90,6 +95,11 @@ class FreeBodyPlant {
     const Measurement m = measure(x);
     dx.tail<2>() = current_rate(p_, u, x.tail<2>(), m.wheel_speed);
     return dx;
+  }
+
+  void channels(sim::Log& log) const { base_channels(log); }
+  void record(sim::LogRow& row, const State& x, const Input& u, double t) const noexcept {
+    record_base(row, measure(x), u, params_at(t));
   }
 
   // Stored energy: kinetic energy of the body (3.102) plus the magnetic

@@ -4,6 +4,8 @@
 // body velocity eta_d = [v_d, omega_d] that realises it (3.126).
 #include <Eigen/Core>
 
+#include "mobman/sim/log.hpp"
+
 namespace mobman {
 
 struct BaseReferenceSample {
@@ -13,5 +15,16 @@ struct BaseReferenceSample {
   Eigen::Vector2d eta = Eigen::Vector2d::Zero();     // [v_d, omega_d]
   Eigen::Vector2d eta_dot = Eigen::Vector2d::Zero(); // [v_d_dot, omega_d_dot]
 };
+
+// The channels of every base reference: reference_pose [X_d, Y_d, theta_d]
+// (world) and reference_eta [v_d, omega_d].
+inline void base_reference_channels(sim::Log& log) {
+  log.add("reference_pose", 3);
+  log.add("reference_eta", 2);
+}
+inline void record_base_reference(sim::LogRow& row, const BaseReferenceSample& r) noexcept {
+  row.put(r.q);
+  row.put(r.eta);
+}
 
 }  // namespace mobman

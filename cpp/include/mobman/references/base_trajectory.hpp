@@ -47,8 +47,11 @@ class BaseTrajectory {
   // P and its first three derivatives (columns 0..3) at t. Waypoints outside
   // [t_0, t_N] extrapolate the end polynomials.
   Eigen::Matrix<double, 2, 4> path(double t) const noexcept;
-  // The reference at t (Reference concept of sim/loop.hpp).
+  // The reference at t (a Reference, control/interface.hpp).
+  using Sample = BaseReferenceSample;
   BaseReferenceSample sample(double t) const noexcept;
+  void channels(sim::Log& log) const { base_reference_channels(log); }
+  void record(sim::LogRow& row, const Sample& r) const noexcept { record_base_reference(row, r); }
 
  private:
   BaseTrajectory() = default;

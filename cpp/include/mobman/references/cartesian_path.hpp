@@ -11,8 +11,9 @@
 #include <Eigen/Core>
 
 #include "mobman/model/arm_model.hpp"
+#include "mobman/options.hpp"
 
-namespace mobman::sim {
+namespace mobman {
 
 struct CartesianPath {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();     // [m]
@@ -37,4 +38,26 @@ struct CartesianPath {
 // R = Rz(yaw) Ry(pitch) Rx(roll) (rpy: roll, pitch, yaw [rad]).
 Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) noexcept;
 
-}  // namespace mobman::sim
+// A CartesianPath as the data files give it (orientation as roll, pitch, yaw).
+struct CartesianPathOptions {
+  Eigen::Vector3d centre = Eigen::Vector3d::Constant(kUnset);           // [m]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Constant(kUnset);         // [m/s]
+  Eigen::Vector3d amplitude = Eigen::Vector3d::Constant(kUnset);        // [m]
+  Eigen::Vector3d phase = Eigen::Vector3d::Constant(kUnset);            // [rad]
+  double angular_frequency = kUnset;                                    // [rad/s]
+  Eigen::Vector3d orientation_rpy = Eigen::Vector3d::Constant(kUnset);  // [rad]
+  static auto fields() {
+    using S = CartesianPathOptions;
+    using namespace options;
+    return std::make_tuple(option("centre", &S::centre, finite(), "c [m], base frame"),
+                           option("velocity", &S::velocity, finite(), "drift v [m/s]"),
+                           option("amplitude", &S::amplitude, finite(), "amplitude per axis [m]"),
+                           option("phase", &S::phase, finite(), "phase per axis [rad]"),
+                           option("angular_frequency", &S::angular_frequency, non_negative(), "w [rad/s]"),
+                           option("orientation_rpy", &S::orientation_rpy, finite(),
+                                  "flange orientation Rz(yaw) Ry(pitch) Rx(roll) [rad]"));
+  }
+  CartesianPath path() const;
+};
+
+}  // namespace mobman

@@ -35,10 +35,12 @@
 #include <vector>
 
 #include "mobman/control/arm/joint_gains.hpp"
+#include "mobman/options.hpp"
 #include "mobman/kinematics/ik_srs.hpp"
 #include "mobman/references/cartesian_path.hpp"
+#include "mobman/sim/log.hpp"
 
-namespace mobman::sim {
+namespace mobman {
 
 struct LimitViolation {
   std::string kind;   // "reach", "ik", "singular", "position", "velocity", "acceleration", "torque"
@@ -70,6 +72,23 @@ struct JointReferenceOptions {
   Vector7d weights = Vector7d::Ones();        // ik_nearest's joint weights
 };
 
+// The [trajectory] table of an arm experiment: the flange path and the IK
+// start of its joint reference (the grid comes from the loop).
+struct ArmPathOptions {
+  CartesianPathOptions path;
+  Vector7d initial_guess = Vector7d::Constant(kUnset);  // [rad] ik_nearest's start at t0
+  Vector7d ik_weights = Vector7d::Constant(kUnset);     // ik_nearest's joint weights
+  static auto fields() {
+    using S = ArmPathOptions;
+    using namespace options;
+    return std::make_tuple(inline_options("path", &S::path, "the flange path"),
+                           option("initial_guess", &S::initial_guess, finite(), "ik_nearest's start at t0 [rad]"),
+                           option("ik_weights", &S::ik_weights, non_negative(), "ik_nearest's joint weights"));
+  }
+  // The reference options on the grid of `loop` (t0, dt, steps).
+  JointReferenceOptions on_grid(double t0, double dt, int steps) const;
+};
+
 class JointReference {
  public:
   using Sample = ArmReferenceSample;
@@ -79,9 +98,16 @@ class JointReference {
   // not an error (see report.complete / report.feasible).
   JointReference(const ArmModel& model, const CartesianPath& path, const JointReferenceOptions& options,
                  FeasibilityReport& report);
+  // The same, keeping the report (report()).
+  JointReference(const ArmModel& model, const CartesianPath& path, const JointReferenceOptions& options);
+  const FeasibilityReport& report() const noexcept { return report_; }
 
   // The grid sample nearest to t (clamped to the grid). noexcept, no allocation.
   Sample sample(double t) const noexcept;
+  // Channels: q_d, qd_d, qdd_d [rad, rad/s, rad/s^2]; ee_desired (the path's
+  // flange position, base frame) [m].
+  void channels(sim::Log& log) const;
+  void record(sim::LogRow& row, const Sample& r) const noexcept;
   int steps() const noexcept { return static_cast<int>(q_.size()); }
   const std::vector<Vector7d>& q() const noexcept { return q_; }
   const std::vector<Vector7d>& qd() const noexcept { return qd_; }
@@ -91,10 +117,11 @@ class JointReference {
   double t0_ = 0.0, dt_ = 1e-3;
   std::vector<Vector7d> q_, qd_, qdd_;
   std::vector<Eigen::Vector3d> p_;
+  FeasibilityReport report_;
 };
 
 // Feasibility only (no reference kept).
 FeasibilityReport check_feasibility(const ArmModel& model, const CartesianPath& path,
                                     const JointReferenceOptions& options);
 
-}  // namespace mobman::sim
+}  // namespace mobman

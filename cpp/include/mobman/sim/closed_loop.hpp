@@ -3,20 +3,17 @@
 // Plant of the loop (sim/loop.hpp). The seed's MRAC is a continuous-time
 // design (filters 1/(s+1), (s+1)^-2, s^2/(s+1)^-2 and an estimator ODE): run
 // this way, its closed loop is exactly W_m when the parameters are known,
-// instead of a zero-order-hold approximation of it.
-//
-// ContinuousController concept:
-//   using State = Eigen::Matrix<double, Nc, 1>;
-//   Input output(const State& xc, const Measurement& y, const Sample& r, double t) const noexcept;
-//   State derivative(const State& xc, const Measurement& y, const Input& u, const Sample& r,
-//                    double t) const noexcept;
-//   State constrain(const State& xc) const noexcept;   // e.g. projection of estimates
-// with Input/Measurement those of the plant and Sample that of the reference.
+// instead of a zero-order-hold approximation of it. The ContinuousController
+// concept is in control/interface.hpp.
 //
 // ClosedLoop's State is [plant state; controller state]; its Input is an
 // extra input added to the controller's (a disturbance, or a sampled outer
-// loop; ZeroInput gives none).
+// loop; ZeroInput gives none). It records the plant's channels (with the
+// input the plant receives) and the controller's.
 #include <Eigen/Core>
+
+#include "mobman/control/interface.hpp"
+#include "mobman/sim/log.hpp"
 
 namespace mobman::sim {
 
@@ -66,6 +63,15 @@ class ClosedLoop {
     State c = x;
     c.template tail<kControllerStates>() = controller_.constrain(controller_state(x));
     return c;
+  }
+
+  void channels(Log& log) const {
+    if constexpr (has_channels<Plant>::value) plant_.channels(log);
+    if constexpr (has_channels<Controller>::value) controller_.channels(log);
+  }
+  void record(LogRow& row, const State& x, const Input& extra, double t) const noexcept {
+    if constexpr (has_channels<Plant>::value) plant_.record(row, plant_state(x), Input(control(x, t) + extra), t);
+    if constexpr (has_channels<Controller>::value) controller_.record(row, controller_state(x), reference_.sample(t));
   }
 
  private:

@@ -2,6 +2,9 @@
 // Fixed-step integrators of x_dot = f(x, t) for the simulation loop
 // (sim/loop.hpp). State is a fixed-size Eigen vector; no allocation.
 #include <Eigen/Core>
+#include <utility>
+
+#include "mobman/options.hpp"
 
 namespace mobman::sim {
 
@@ -39,3 +42,12 @@ State integrate_step(Integrator method, F&& f, const State& x, double t, double 
 }
 
 }  // namespace mobman::sim
+
+namespace mobman::options {
+template <>
+struct EnumNames<sim::Integrator> {
+  static constexpr std::pair<sim::Integrator, const char*> values[] = {{sim::Integrator::kRk4, "rk4"},
+                                                                       {sim::Integrator::kSemiImplicitEuler,
+                                                                        "semi_implicit_euler"}};
+};
+}  // namespace mobman::options

@@ -2,8 +2,11 @@
 // Log: named channels of fixed width, each a preallocated row-major array of
 // `rows` samples. Built (and allocated) at configuration time; put() in the
 // loop only writes into the arrays (noexcept, no allocation). Channels are
-// addressed by the index returned by add() so the loop never looks up names.
+// addressed by the index returned by add() so the loop never looks up names;
+// LogRow writes one sample of consecutive channels in the order they were
+// added (the components' record(), control/interface.hpp).
 #include <Eigen/Core>
+#include <cassert>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -46,6 +49,7 @@ class Log {
   void put(int channel, int k, double v) noexcept { row(channel, k)[0] = v; }
   template <class Derived>
   void put(int channel, int k, const Eigen::MatrixBase<Derived>& v) noexcept {
+    assert(v.size() == channels_[static_cast<size_t>(channel)].width);
     double* r = row(channel, k);
     for (Eigen::Index i = 0; i < v.size(); ++i) r[i] = v(i);
   }
@@ -53,6 +57,24 @@ class Log {
  private:
   int rows_ = 0;
   std::vector<Channel> channels_;
+};
+
+// One sample (row k) of a log, written channel after channel from `first`:
+// each put() fills the next channel (its width of values). noexcept.
+class LogRow {
+ public:
+  LogRow(Log& log, int k, int first = 0) noexcept : log_(log), k_(k), channel_(first) {}
+  void put(double v) noexcept { log_.put(channel_++, k_, v); }
+  template <class Derived>
+  void put(const Eigen::MatrixBase<Derived>& v) noexcept {
+    log_.put(channel_++, k_, v);
+  }
+  void put(bool b) noexcept { put(b ? 1.0 : 0.0); }
+  int next_channel() const noexcept { return channel_; }
+
+ private:
+  Log& log_;
+  int k_, channel_;
 };
 
 }  // namespace mobman::sim

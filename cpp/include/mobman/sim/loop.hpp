@@ -1,38 +1,14 @@
 #pragma once
-// The one fixed-rate simulation loop (DESIGN.md, "Simulation and scenarios:
-// one mechanism each"). Every experiment -- the base's tracking, the arm's
-// computed torque, MRAC -- is a configuration of run_loop with its own
-// plant, controller, reference and recorder. Everything it calls must be
-// real-time safe: noexcept, no allocation, no I/O.
-//
-// Concepts (C++17: checked by use, documented here):
-//
-//   Plant
-//     using State       = Eigen::Matrix<double, N, 1>;   fixed size
-//     using Input       = a fixed-size Eigen vector (actuator commands)
-//     using Measurement = what the controller sees
-//     static constexpr int kPositions;   leading entries of State integrated
-//                                        from the others (semi-implicit Euler)
-//     State derivative(const State& x, const Input& u, double t) const noexcept;
-//     Measurement measure(const State& x) const noexcept;
-//
-//   Controller
-//     Input step(const Measurement& y, const Reference::Sample& r, double t) noexcept;
-//     (may keep internal state: integrators, filters, estimates)
-//
-//   Reference
-//     Sample sample(double t) const noexcept;   desired state and derivatives
-//                                               (analytic, not differenced)
+// The one fixed-rate simulation loop. Every experiment -- the base's
+// tracking, the arm's computed torque, MRAC -- runs a plant, a controller and
+// a reference of the concepts of control/interface.hpp through run_loop, and
+// a recorder writes each sample into a preallocated log (sim/recorder.hpp,
+// sim/run.hpp). Everything it calls is real-time safe: noexcept, no
+// allocation, no I/O.
 //
 //   Recorder (callable)
 //     void operator()(int k, double t, const State& x, const Measurement& y,
 //                     const Sample& r, const Input& u) noexcept;
-//     writes sample k into preallocated storage (sim/log.hpp).
-//
-//   Optional, on the Plant:
-//     State constrain(const State& x) const noexcept;
-//     applied after every integration step: keeps states that live in a set
-//     (projected adaptive estimates, see sim/closed_loop.hpp) inside it.
 //
 // A continuous-time controller (filters and estimates integrated with the
 // plant, as the seed's MRAC is) runs through the same loop: see
@@ -46,29 +22,50 @@
 #include <type_traits>
 #include <utility>
 
+#include "mobman/control/interface.hpp"
+#include "mobman/options.hpp"
 #include "mobman/sim/integrators.hpp"
 
 namespace mobman::sim {
 
-namespace detail {
-template <class P, class = void>
-struct has_constrain : std::false_type {};
-template <class P>
-struct has_constrain<P, std::void_t<decltype(std::declval<const P&>().constrain(std::declval<const typename P::State&>()))>>
-    : std::true_type {};
-}  // namespace detail
-
+// The loop's time grid and integration.
 struct LoopSettings {
-  double dt = 1e-3;   // control period [s]
-  int steps = 0;      // number of control periods
-  int substeps = 1;   // integration steps per control period
+  double dt = kUnset;  // control period [s]
+  int steps = 0;       // number of control periods
+  int substeps = 1;    // integration steps per control period
   Integrator integrator = Integrator::kRk4;
-  double t0 = 0.0;
+  double t0 = 0.0;     // time of the first sample [s]
+  static auto fields() {
+    using S = LoopSettings;
+    using namespace options;
+    return std::make_tuple(
+        option("dt", &S::dt, positive(), "control period [s]"),
+        option("steps", &S::steps, at_least(1), "number of control periods"),
+        with_default(option("substeps", &S::substeps, between(1, 1000), "integration steps per control period"), 1),
+        with_default(option("integrator", &S::integrator, "integration method"), Integrator::kRk4),
+        with_default(option("t0", &S::t0, finite(), "time of the first sample [s]"), 0.0));
+  }
 };
 
-// Configuration-time check of the settings (ModelError naming simulation.dt,
-// simulation.steps, simulation.substeps or simulation.t0).
-void validate(const LoopSettings& s);
+// A run of `duration` seconds, as the data files give it.
+struct SimulationOptions {
+  double duration = kUnset;  // [s]
+  double dt = kUnset;        // control period [s]
+  int substeps = 1;
+  Integrator integrator = Integrator::kRk4;
+  static auto fields() {
+    using S = SimulationOptions;
+    using namespace options;
+    return std::make_tuple(
+        option("duration", &S::duration, positive(), "simulated time [s]"),
+        option("dt", &S::dt, positive(), "control period [s]"),
+        with_default(option("substeps", &S::substeps, between(1, 1000), "integration steps per control period"), 1),
+        with_default(option("integrator", &S::integrator, "integration method"), Integrator::kRk4));
+  }
+  void check(const std::string& where) const;
+  // round(duration / dt) periods from t = 0.
+  LoopSettings loop() const;
+};
 
 enum class LoopStatus { kOk, kNonFinite };
 
@@ -93,7 +90,7 @@ LoopResult run_loop(const Plant& plant, Controller& controller, const Reference&
     const auto f = [&](const State& xs, double ts) noexcept { return plant.derivative(xs, u, ts); };
     for (int j = 0; j < s.substeps; ++j) {
       x = integrate_step<Plant::kPositions>(s.integrator, f, x, t + j * h, h);
-      if constexpr (detail::has_constrain<Plant>::value) x = plant.constrain(x);
+      if constexpr (has_constrain<Plant>::value) x = plant.constrain(x);
     }
     if (!x.allFinite()) {
       res.status = LoopStatus::kNonFinite;

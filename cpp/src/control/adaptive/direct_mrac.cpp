@@ -16,14 +16,14 @@ void require(bool ok, const std::string& field, const std::string& what) {
   if (!ok) throw ModelError(field + ": " + what);
 }
 
-Parameters ideal_parameters(const DirectMracOptions& o, double m) noexcept {
-  const MrcGains g = MrcGains::matching(o.model, o.lambda, m);
+Parameters ideal_parameters(const ReferenceModel& model, const DirectMracOptions& o, double m) noexcept {
+  const MrcGains g = MrcGains::matching(model, o.lambda, m);
   return Parameters(g.theta1, g.theta2, g.theta3, g.c0);
 }
 
-const DirectMracOptions& validated(const DirectMracOptions& o) {
+const DirectMracOptions& validated(const ReferenceModel& model, const DirectMracOptions& o) {
   require_positive_pole(o.lambda);
-  const double limit = 2.0 * o.model.zeta() * o.model.wn();
+  const double limit = 2.0 * model.zeta() * model.wn();
   // W_m(s)(s + p0) = wn^2 (s + p0)/(s^2 + 2 zeta wn s + wn^2): Re at s = jw is
   // proportional to p0 wn^2 + (2 zeta wn - p0) w^2, positive for every w iff 0 < p0 < 2 zeta wn.
   require(o.spr_pole > 0.0 && o.spr_pole < limit, "spr_pole",
@@ -53,21 +53,21 @@ const DirectMracOptions& validated(const DirectMracOptions& o) {
 
 // Bounding box of the segment {theta*(m): m in the priors}, widened by `margin`
 // times each component's largest magnitude on it (sign selects the bound).
-Parameters box_bound(const DirectMracOptions& o, double margin, double sign) noexcept {
-  const Parameters lo = ideal_parameters(o, o.mass_lower), hi = ideal_parameters(o, o.mass_upper);
+Parameters box_bound(const ReferenceModel& model, const DirectMracOptions& o, double margin, double sign) noexcept {
+  const Parameters lo = ideal_parameters(model, o, o.mass_lower), hi = ideal_parameters(model, o, o.mass_upper);
   const Parameters size = lo.cwiseAbs().cwiseMax(hi.cwiseAbs());
   return sign > 0.0 ? Parameters(lo.cwiseMax(hi) + margin * size) : Parameters(lo.cwiseMin(hi) - margin * size);
 }
 
-GradientEstimatorOptions estimator_options(const DirectMracOptions& o) {
+GradientEstimatorOptions estimator_options(const ReferenceModel& model, const DirectMracOptions& o) {
   GradientEstimatorOptions e;
   const double m_mid = 0.5 * (o.mass_lower + o.mass_upper);
   if (o.parametrization == DirectParametrization::kFull) {
-    const Parameters scale = ideal_parameters(o, m_mid).cwiseAbs();
+    const Parameters scale = ideal_parameters(model, o, m_mid).cwiseAbs();
     e.gamma = o.gamma.cwiseProduct(ParameterVector(scale.cwiseAbs2()));
-    e.initial = ideal_parameters(o, o.mass_initial);
-    e.lower = box_bound(o, o.box_margin, -1.0);
-    e.upper = box_bound(o, o.box_margin, +1.0);
+    e.initial = ideal_parameters(model, o, o.mass_initial);
+    e.lower = box_bound(model, o, o.box_margin, -1.0);
+    e.upper = box_bound(model, o, o.box_margin, +1.0);
   } else {
     e.gamma = o.gamma * (m_mid * m_mid);
     e.initial = ParameterVector::Constant(1, o.mass_initial);
@@ -83,12 +83,13 @@ GradientEstimatorOptions estimator_options(const DirectMracOptions& o) {
 }  // namespace
 
 DirectMrac::DirectMrac(const DirectMracOptions& options)
-    : opt_(validated(options)),
-      a_(ideal_parameters(opt_, 0.0)),
-      b_(ideal_parameters(opt_, 1.0) - a_),
-      lower_(box_bound(opt_, opt_.parametrization == DirectParametrization::kFull ? opt_.box_margin : 0.0, -1.0)),
-      upper_(box_bound(opt_, opt_.parametrization == DirectParametrization::kFull ? opt_.box_margin : 0.0, +1.0)),
-      estimator_(estimator_options(opt_)) {}
+    : model_((validate(options, "controller"), options.model.model())),
+      opt_(validated(model_, options)),
+      a_(ideal_parameters(model_, opt_, 0.0)),
+      b_(ideal_parameters(model_, opt_, 1.0) - a_),
+      lower_(box_bound(model_, opt_, opt_.parametrization == DirectParametrization::kFull ? opt_.box_margin : 0.0, -1.0)),
+      upper_(box_bound(model_, opt_, opt_.parametrization == DirectParametrization::kFull ? opt_.box_margin : 0.0, +1.0)),
+      estimator_(estimator_options(model_, opt_)) {}
 
 DirectMrac::State DirectMrac::initial_state(double y0) const noexcept {
   State x = State::Zero();
@@ -138,7 +139,7 @@ double DirectMrac::control(const State& x, double y, double r) const noexcept {
 }
 
 DirectMrac::State DirectMrac::derivative(const State& x, double u, double y, double r) const noexcept {
-  const double w = opt_.model.wn(), z = opt_.model.zeta();
+  const double w = model_.wn(), z = model_.zeta();
   State d;
   d(0) = -opt_.lambda * x(0) + u;
   d(1) = -opt_.lambda * x(1) + y;

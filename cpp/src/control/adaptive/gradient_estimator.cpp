@@ -15,31 +15,25 @@ void require(bool ok, const std::string& field, const std::string& what) {
 
 }  // namespace
 
+void GradientEstimatorOptions::check(const std::string& where) const {
+  const auto n = gamma.size();
+  const auto key = [&](const char* k) { return options::join(where, k); };
+  require(initial.size() == n, key("initial"), "must have as many entries as gamma (" + std::to_string(n) + ")");
+  require(lower.size() == 0 || lower.size() == n, key("lower"), "must be empty or have as many entries as gamma");
+  require(upper.size() == 0 || upper.size() == n, key("upper"), "must be empty or have as many entries as gamma");
+  for (int i = 0; i < lower.size() && i < upper.size(); ++i)
+    require(lower(i) < upper(i), key("lower"),
+            "entry " + std::to_string(i) + " must be < upper, got " + format_value(lower(i)) +
+                " >= " + format_value(upper(i)));
+  if (ball_radius > 0.0) require(ball_center.size() == n, key("ball_center"), "must have as many entries as gamma");
+}
+
 GradientEstimator::GradientEstimator(GradientEstimatorOptions o) : opt_(std::move(o)) {
+  validate(opt_, "estimator");
   const auto n = opt_.gamma.size();
-  require(n >= 1 && n <= kMaxParameters, "gamma", "needs 1 to " + std::to_string(kMaxParameters) + " entries");
-  require(opt_.initial.size() == n, "initial", "must have as many entries as gamma");
-  for (int i = 0; i < n; ++i) {
-    require(opt_.gamma(i) > 0.0 && std::isfinite(opt_.gamma(i)), "gamma[" + std::to_string(i) + "]",
-            "must be finite and > 0, got " + std::to_string(opt_.gamma(i)));
-    require(std::isfinite(opt_.initial(i)), "initial[" + std::to_string(i) + "]", "must be finite");
-  }
   if (opt_.lower.size() == 0) opt_.lower = ParameterVector::Constant(n, -std::numeric_limits<double>::infinity());
   if (opt_.upper.size() == 0) opt_.upper = ParameterVector::Constant(n, std::numeric_limits<double>::infinity());
-  require(opt_.lower.size() == n && opt_.upper.size() == n, "lower/upper", "must have as many entries as gamma");
-  for (int i = 0; i < n; ++i)
-    require(opt_.lower(i) < opt_.upper(i), "lower[" + std::to_string(i) + "]",
-            "must be < upper, got " + std::to_string(opt_.lower(i)) + " >= " + std::to_string(opt_.upper(i)));
-  if (opt_.ball_radius > 0.0) {
-    require(opt_.ball_center.size() == n && opt_.ball_center.allFinite(), "ball_center",
-            "must have as many finite entries as gamma");
-    require(std::isfinite(opt_.ball_radius), "ball_radius", "must be finite");
-  }
-  require(opt_.ball_radius >= 0.0, "ball_radius", "must be >= 0");
-  require(opt_.alpha >= 0.0 && std::isfinite(opt_.alpha), "alpha", "must be finite and >= 0");
-  require(opt_.sigma >= 0.0 && std::isfinite(opt_.sigma), "sigma", "must be finite and >= 0");
-  require(opt_.dead_zone >= 0.0 && std::isfinite(opt_.dead_zone), "dead_zone", "must be finite and >= 0");
-  require(contains(opt_.initial, 1e-12), "initial", "must lie inside the projection set");
+  require(contains(opt_.initial, 1e-12), "estimator.initial", "must lie inside the projection set");
   theta_ = opt_.initial;
 }
 

@@ -8,15 +8,20 @@ namespace {
 constexpr int kA = PlanarDirectMrac::kAxisStates;
 
 const PlanarDirectMracOptions& validated(const PlanarDirectMracOptions& o) {
-  if (o.mass.model.wn() != o.inertia.model.wn() || o.mass.model.zeta() != o.inertia.model.zeta())
-    throw ModelError("inertia.model: the three axes follow the same reference model (4.1)");
+  validate(o, "controller");
+  const ReferenceModel a = o.mass.model.model(), b = o.inertia.model.model();
+  if (a.wn() != b.wn() || a.zeta() != b.zeta())
+    throw ModelError("controller.inertia: the three axes follow the same reference model (4.1)");
   return o;
 }
 
 }  // namespace
 
 PlanarDirectMrac::PlanarDirectMrac(const PlanarDirectMracOptions& options)
-    : opt_(validated(options)), mass_(options.mass), inertia_(options.inertia) {}
+    : PlanarAdaptiveAxes(validated(options).mass.model.model(), options.prefilter),
+      opt_(options),
+      mass_(options.mass),
+      inertia_(options.inertia) {}
 
 PlanarDirectMrac::State PlanarDirectMrac::initial_state() const noexcept {
   State x;
@@ -39,10 +44,6 @@ PlanarDirectMrac::Parameters PlanarDirectMrac::parameters(const State& xc) const
 
 Eigen::Vector3d PlanarDirectMrac::model_output(const State& xc) const noexcept {
   return Eigen::Vector3d(xc(6), xc(kA + 6), xc(2 * kA + 6));
-}
-
-Eigen::Vector3d PlanarDirectMrac::reference_input(const BaseReferenceSample& r) const noexcept {
-  return opt_.prefilter ? opt_.mass.model.inverse(r.q, r.q_dot, r.q_ddot) : r.q;
 }
 
 PlanarDirectMrac::Input PlanarDirectMrac::output(const State& xc, const Measurement& y, const BaseReferenceSample& r,

@@ -15,8 +15,9 @@ GradientEstimatorOptions one_parameter(const GradientEstimatorOptions& o, const 
 }  // namespace
 
 PlanarMrac::PlanarMrac(const PlanarMracOptions& options)
-    : opt_(options),
-      mrac_(options.model, options.lambda, options.filter_pole),
+    : PlanarAdaptiveAxes((validate(options, "controller"), options.model.model()), options.prefilter),
+      opt_(options),
+      mrac_(model(), options.lambda, options.filter_pole),
       mass_(one_parameter(options.mass, "mass")),
       inertia_(one_parameter(options.inertia, "inertia")) {}
 
@@ -32,10 +33,6 @@ Eigen::Vector3d PlanarMrac::estimates(const State& xc) const noexcept {
   const double m = 0.5 * (m1 + m2);  // kJoint keeps m1 = m2
   return opt_.mass_estimation == MassEstimation::kSeparate ? Eigen::Vector3d(m1, m2, xc(kEstimates + 2))
                                                            : Eigen::Vector3d(m, m, xc(kEstimates + 2));
-}
-
-Eigen::Vector3d PlanarMrac::reference_input(const BaseReferenceSample& r) const noexcept {
-  return opt_.prefilter ? opt_.model.inverse(r.q, r.q_dot, r.q_ddot) : r.q;
 }
 
 PlanarMrac::Input PlanarMrac::output(const State& xc, const Measurement& y, const BaseReferenceSample& r,

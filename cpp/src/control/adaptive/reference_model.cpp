@@ -83,4 +83,16 @@ Eigen::Matrix2d ReferenceModel::A() const noexcept {
 
 Eigen::Vector2d ReferenceModel::b() const noexcept { return {0.0, wn_ * wn_}; }
 
+void ReferenceModelOptions::check(const std::string& where) const {
+  const bool pair = wn && zeta && !settling_time && !overshoot_pct;
+  const bool specs = settling_time && overshoot_pct && !wn && !zeta;
+  if (!pair && !specs)
+    throw ModelError((where.empty() ? std::string("reference model") : where) +
+                     ": give either wn and zeta or settling_time and overshoot_pct");
+}
+
+ReferenceModel ReferenceModelOptions::model() const {
+  return wn ? ReferenceModel(*wn, *zeta) : ReferenceModel::from_specs(*settling_time, *overshoot_pct);
+}
+
 }  // namespace mobman

@@ -17,29 +17,27 @@ double pole_from_settling(double t_s) { return -std::log(0.02) / t_s; }
 
 }  // namespace
 
-void VelocityMracOptions::validate(double dt) const {
+void VelocityMracOptions::check(const std::string& where) const {
+  if (estimator.gamma.size() != 2)
+    throw ModelError(options::join(where, "estimator") + ".gamma: needs 2 entries [m, J], got " +
+                     std::to_string(estimator.gamma.size()));
+}
+
+void VelocityMracOptions::check_rate(double dt) const {
   require(dt > 0 && std::isfinite(dt), "simulation.dt", "must be > 0", dt);
-  require(settling_time_v > 0 && std::isfinite(settling_time_v), "controller.settling_time_v", "must be > 0 s",
-          settling_time_v);
-  require(settling_time_w > 0 && std::isfinite(settling_time_w), "controller.settling_time_w", "must be > 0 s",
-          settling_time_w);
-  // The sampled loop and the drive's current loop must be faster than the model.
   for (const auto& [k, ts] : {std::pair<const char*, double>{"controller.settling_time_v", settling_time_v},
                               {"controller.settling_time_w", settling_time_w}})
     require(pole_from_settling(ts) * dt < 0.5, k, "must be > -ln(0.02) dt / 0.5 = " +
             std::to_string(-std::log(0.02) * dt / 0.5) + " s", ts);
-  require(filter_pole > 0 && std::isfinite(filter_pole), "controller.filter_pole", "must be > 0 1/s", filter_pole);
-  require(current_bandwidth > 0 && current_bandwidth * dt < 1.0, "controller.current_bandwidth",
+  require(current_bandwidth * dt < 1.0, "controller.current_bandwidth",
           "must be in (0, 1/dt = " + std::to_string(1.0 / dt) + ") rad/s", current_bandwidth);
-  if (estimator.gamma.size() != 2)
-    throw ModelError("estimator.gamma: needs 2 entries [m, J], got " + std::to_string(estimator.gamma.size()));
 }
 
 VelocityMrac::VelocityMrac(const BaseParams& model, const VelocityMracOptions& options, double dt)
     : unit_(model),
       opt_(options),
       dt_(dt),
-      est_((options.validate(dt), options.estimator)),
+      est_((validate(options, "controller"), options.check_rate(dt), options.estimator)),
       drive_(model, options.current_bandwidth) {
   unit_.validate();
   unit_.mass = 1.0;
@@ -132,6 +130,26 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
 Eigen::Vector2d VelocityMrac::step(const BaseMeasurement& y, const Eigen::Vector2d& eta_c,
                                    const Eigen::Vector2d& eta_ff) noexcept {
   return drive_.step(torque_command(y, eta_c, eta_ff), y.current, y.wheel_speed, dt_);
+}
+
+void VelocityMrac::channels(sim::Log& log) const {
+  log.add("reference_input", 2);
+  log.add("model_velocity", 2);
+  log.add("estimates", 2);
+  log.add("regressor", 4);
+  log.add("adapting", 1);
+  log.add("torque_demand", 2);
+  drive_.channels(log);
+}
+
+void VelocityMrac::record(sim::LogRow& row) const noexcept {
+  row.put(r_);
+  row.put(eta_m_);
+  row.put(estimates());
+  row.put(Eigen::Vector4d(phi_(0, 0), phi_(1, 0), phi_(0, 1), phi_(1, 1)));
+  row.put(adapting());
+  row.put(tau_);
+  drive_.record(row);
 }
 
 }  // namespace mobman

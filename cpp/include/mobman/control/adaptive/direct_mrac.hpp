@@ -38,28 +38,45 @@
 #include "mobman/control/adaptive/gradient_estimator.hpp"
 #include "mobman/control/adaptive/indirect_mrac.hpp"
 #include "mobman/control/adaptive/reference_model.hpp"
+#include "mobman/options.hpp"
 
 namespace mobman {
 
 enum class DirectParametrization { kFull, kStructured };
 
 struct DirectMracOptions {
-  ReferenceModel model{10.0, 0.707};  // W_m (4.1)
-  double lambda = 1.0;                // Lambda(s) = s + lambda of the control law (4.2)
-  double spr_pole = 1.0;              // p0 of L(s) = s + p0; 0 < p0 < 2 zeta wn (W_m L SPR)
+  ReferenceModelOptions model;  // W_m (4.1)
+  double lambda = kUnset;       // Lambda(s) = s + lambda of the control law (4.2) [1/s]
+  double spr_pole = kUnset;     // p0 of L(s) = s + p0; 0 < p0 < 2 zeta wn (W_m L SPR) [1/s]
   DirectParametrization parametrization = DirectParametrization::kFull;
   // Prior of the plant's mass (or inertia): theta(0) = theta*(mass_initial).
-  double mass_initial = 175.0, mass_lower = 100.0, mass_upper = 250.0;
+  double mass_initial = kUnset, mass_lower = kUnset, mass_upper = kUnset;
   // kFull: the box around {theta*(m)} is widened by box_margin times each
   // component's largest magnitude over the priors (>= 0; theta1* does not
   // depend on m, so its box has width 2 box_margin |theta1*|; > 0 needed).
-  double box_margin = 0.25;
+  double box_margin = kUnset;
   // Adaptation gains of the relative parameters theta_i / |theta_i*(m_mid)|
   // (4 entries, kFull) or p / m_mid (1 entry, kStructured), m_mid the middle
   // of the priors: Gamma_i = gamma_i |theta_i*(m_mid)|^2 (resp. gamma m_mid^2).
   ParameterVector gamma;
-  double sigma = 0.0;      // sigma-modification towards theta(0), >= 0
-  double dead_zone = 0.0;  // no adaptation while |e1| <= dead_zone [m], >= 0
+  double sigma = kUnset;      // sigma-modification towards theta(0), >= 0
+  double dead_zone = kUnset;  // no adaptation while |e1| <= dead_zone [m], >= 0
+  static auto fields() {
+    using S = DirectMracOptions;
+    using namespace options;
+    return std::make_tuple(
+        inline_options("model", &S::model, "reference model W_m (4.1)"),
+        option("lambda", &S::lambda, positive(), "Lambda(s) = s + lambda of the control law (4.2) [1/s]"),
+        option("spr_pole", &S::spr_pole, positive(), "p0 of L(s) = s + p0, in (0, 2 zeta wn) [1/s]"),
+        option("parametrization", &S::parametrization, "which parameters are adapted"),
+        option("mass_initial", &S::mass_initial, positive(), "prior: initial mass (or inertia)"),
+        option("mass_lower", &S::mass_lower, positive(), "prior: lower bound"),
+        option("mass_upper", &S::mass_upper, positive(), "prior: upper bound"),
+        option("box_margin", &S::box_margin, non_negative(), "widening of the full parametrisation's box"),
+        option("gamma", &S::gamma, length(1, 4), positive(), "adaptation gains of the relative parameters"),
+        option("sigma", &S::sigma, non_negative(), "sigma-modification towards theta(0)"),
+        option("dead_zone", &S::dead_zone, non_negative(), "no adaptation while |e1| <= dead_zone [m]"));
+  }
 };
 
 class DirectMrac {
@@ -73,6 +90,7 @@ class DirectMrac {
   explicit DirectMrac(const DirectMracOptions& options);
 
   const DirectMracOptions& options() const noexcept { return opt_; }
+  const ReferenceModel& model() const noexcept { return model_; }
   // Filters and reference model at rest at output y0 (reference r = y0),
   // parameters at theta*(mass_initial).
   State initial_state(double y0 = 0.0) const noexcept;
@@ -105,6 +123,7 @@ class DirectMrac {
   Eigen::Vector4d omega(const State& x, double y, double r) const noexcept;
   Parameters theta_rate(const State& x, double y) const noexcept;
 
+  ReferenceModel model_;
   DirectMracOptions opt_;
   Parameters a_, b_;  // theta*(m) = a + m b
   Parameters lower_, upper_;
@@ -112,3 +131,11 @@ class DirectMrac {
 };
 
 }  // namespace mobman
+
+namespace mobman::options {
+template <>
+struct EnumNames<DirectParametrization> {
+  static constexpr std::pair<DirectParametrization, const char*> values[] = {
+      {DirectParametrization::kFull, "full"}, {DirectParametrization::kStructured, "structured"}};
+};
+}  // namespace mobman::options

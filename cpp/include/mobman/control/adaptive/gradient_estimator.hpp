@@ -11,8 +11,10 @@
 // construction (bounded-size vectors, noexcept).
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 
 #include "mobman/fwd.hpp"
+#include "mobman/options.hpp"
 
 namespace mobman {
 
@@ -30,14 +32,32 @@ struct GradientEstimatorOptions {
   // Ball constraint |theta - ball_center| <= ball_radius, when ball_radius > 0.
   ParameterVector ball_center;
   double ball_radius = 0.0;
-  double alpha = 1.0;      // normalisation weight in m_s^2 = 1 + alpha phi^T phi, >= 0
-  double sigma = 0.0;      // leakage, >= 0
-  double dead_zone = 0.0;  // no adaptation while |eps m_s| <= dead_zone, >= 0
+  double alpha = kUnset;      // normalisation weight in m_s^2 = 1 + alpha phi^T phi, >= 0
+  double sigma = kUnset;      // leakage, >= 0
+  double dead_zone = kUnset;  // no adaptation while |eps m_s| <= dead_zone, >= 0
+  static auto fields() {
+    using S = GradientEstimatorOptions;
+    using namespace options;
+    return std::make_tuple(
+        option("gamma", &S::gamma, length(1, kMaxParameters), positive(), "diagonal adaptation gains"),
+        option("initial", &S::initial, length(1, kMaxParameters), finite(), "theta(0), inside the set"),
+        option("lower", &S::lower, length(0, kMaxParameters), extended(finite()), "box: lower bounds (empty: none)"),
+        option("upper", &S::upper, length(0, kMaxParameters), extended(finite()), "box: upper bounds (empty: none)"),
+        with_default(option("ball_center", &S::ball_center, length(0, kMaxParameters), finite(),
+                            "ball constraint: centre (with ball_radius > 0)"),
+                     ParameterVector()),
+        with_default(option("ball_radius", &S::ball_radius, non_negative(), "ball constraint: radius (0: none)"), 0.0),
+        option("alpha", &S::alpha, non_negative(), "normalisation weight: m_s^2 = 1 + alpha |phi|^2"),
+        option("sigma", &S::sigma, non_negative(), "leakage towards theta(0) (sigma-modification)"),
+        option("dead_zone", &S::dead_zone, non_negative(), "no adaptation while |eps m_s| <= dead_zone"));
+  }
+  // Sizes agree, lower < upper, theta(0) inside the set.
+  void check(const std::string& where) const;
 };
 
 class GradientEstimator {
  public:
-  // Validates sizes and values; throws ModelError naming the field.
+  // Validates the options (ModelError naming estimator.<key>).
   explicit GradientEstimator(GradientEstimatorOptions options);
 
   int size() const noexcept { return static_cast<int>(opt_.gamma.size()); }

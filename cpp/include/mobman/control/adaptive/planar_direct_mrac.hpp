@@ -14,6 +14,7 @@
 #include "mobman/references/base_trajectory.hpp"
 #include "mobman/plants/decoupled_planar_plant.hpp"
 #include "mobman/control/adaptive/direct_mrac.hpp"
+#include "mobman/control/adaptive/planar_adaptive.hpp"
 
 namespace mobman {
 
@@ -24,14 +25,19 @@ struct PlanarDirectMracOptions {
   DirectMracOptions mass, inertia;
   // Exact tracking: r = W_m^{-1} q_d (as PlanarMracOptions::prefilter).
   bool prefilter = false;
+  static auto fields() {
+    using S = PlanarDirectMracOptions;
+    using namespace options;
+    return std::make_tuple(option("mass", &S::mass, "the x and y axes' law (priors of the mass)"),
+                           option("inertia", &S::inertia, "the theta axis' law (priors of the yaw inertia)"),
+                           option("prefilter", &S::prefilter, "r = W_m^-1 q_d (exact tracking) instead of r = q_d"));
+  }
 };
 
-class PlanarDirectMrac {
+class PlanarDirectMrac : public PlanarAdaptiveAxes {
  public:
   static constexpr int kAxisStates = DirectMrac::kStates;
   using State = Eigen::Matrix<double, 3 * kAxisStates, 1>;
-  using Input = DecoupledPlanarPlant::Input;
-  using Measurement = DecoupledPlanarPlant::Measurement;
   using Parameters = Eigen::Matrix<double, 12, 1>;  // theta of x, y, theta axes
 
   // Validates the options (ModelError naming the field); the two axes must
@@ -45,7 +51,6 @@ class PlanarDirectMrac {
   Parameters parameters(const State& xc) const noexcept;
   // Model outputs y_m of the three axes.
   Eigen::Vector3d model_output(const State& xc) const noexcept;
-  Eigen::Vector3d reference_input(const BaseReferenceSample& r) const noexcept;
 
   Input output(const State& xc, const Measurement& y, const BaseReferenceSample& r, double t) const noexcept;
   State derivative(const State& xc, const Measurement& y, const Input& u, const BaseReferenceSample& r,
@@ -54,6 +59,19 @@ class PlanarDirectMrac {
 
   void set_frozen(bool frozen) noexcept;
   const DirectMrac& axis(int i) const noexcept { return i < 2 ? mass_ : inertia_; }
+
+  // reference_input, estimates, mass_estimates (control/adaptive/planar_adaptive.hpp),
+  // parameters (12: theta1, theta2, theta3, c0 of x, y, theta), model_output (y_m of x, y, theta).
+  void channels(sim::Log& log) const {
+    axis_channels(log);
+    log.add("parameters", 12);
+    log.add("model_output", 3);
+  }
+  void record(sim::LogRow& row, const State& xc, const BaseReferenceSample& r) const noexcept {
+    record_axes(row, r, estimates(xc), mass_estimates(xc));
+    row.put(parameters(xc));
+    row.put(model_output(xc));
+  }
 
  private:
   PlanarDirectMracOptions opt_;

@@ -14,6 +14,8 @@
 #include "mobman/plants/decoupled_planar_plant.hpp"
 #include "mobman/control/adaptive/gradient_estimator.hpp"
 #include "mobman/control/adaptive/indirect_mrac.hpp"
+#include "mobman/control/adaptive/planar_adaptive.hpp"
+#include "mobman/options.hpp"
 
 namespace mobman {
 
@@ -26,23 +28,33 @@ enum class MassEstimation {
 };
 
 struct PlanarMracOptions {
-  ReferenceModel model{10.0, 0.707};  // (4.1)
-  double lambda = 1.0;                // Lambda(s) = s + lambda of the control law (4.2)
-  double filter_pole = 1.0;           // (s + lf)^2 of the parametric model (4.20)
-  GradientEstimatorOptions mass;      // for m1 and m2 (one parameter)
-  GradientEstimatorOptions inertia;   // for I (one parameter)
+  ReferenceModelOptions model;        // W_m (4.1)
+  double lambda = kUnset;             // Lambda(s) = s + lambda of the control law (4.2) [1/s]
+  double filter_pole = kUnset;        // (s + lf)^2 of the parametric model (4.20) [1/s]
   MassEstimation mass_estimation = MassEstimation::kAverage;
   // Exact tracking: r = W_m^{-1} q_d from the trajectory's derivatives, so
   // that the model output (not only the plant) equals q_d; the seed uses r = q_d.
   bool prefilter = false;
+  GradientEstimatorOptions mass;      // for m1 and m2 (one parameter)
+  GradientEstimatorOptions inertia;   // for I (one parameter)
+  static auto fields() {
+    using S = PlanarMracOptions;
+    using namespace options;
+    return std::make_tuple(
+        inline_options("model", &S::model, "reference model W_m (4.1)"),
+        option("lambda", &S::lambda, positive(), "Lambda(s) = s + lambda of the control law (4.2) [1/s]"),
+        option("filter_pole", &S::filter_pole, positive(), "(s + lf)^2 of the parametric model (4.20) [1/s]"),
+        option("mass_estimation", &S::mass_estimation, "how the x and y axes estimate the mass"),
+        option("prefilter", &S::prefilter, "r = W_m^-1 q_d (exact tracking) instead of r = q_d"),
+        option("mass", &S::mass, "estimator of m (one parameter, 4.27-4.28)"),
+        option("inertia", &S::inertia, "estimator of I (one parameter, 4.29)"));
+  }
 };
 
-class PlanarMrac {
+class PlanarMrac : public PlanarAdaptiveAxes {
  public:
   static constexpr int kFilterStates = IndirectMrac::kStates;
   using State = Eigen::Matrix<double, 3 * kFilterStates + 3, 1>;
-  using Input = DecoupledPlanarPlant::Input;
-  using Measurement = DecoupledPlanarPlant::Measurement;
 
   // Validates the options (ModelError naming the field).
   explicit PlanarMrac(const PlanarMracOptions& options);
@@ -53,8 +65,6 @@ class PlanarMrac {
   Eigen::Vector3d estimates(const State& xc) const noexcept;
   // The raw mass estimates [m1_hat, m2_hat] of the x and y axes.
   Eigen::Vector2d mass_estimates(const State& xc) const noexcept { return xc.segment<2>(3 * kFilterStates); }
-  // The reference input r of each axis at a trajectory sample.
-  Eigen::Vector3d reference_input(const BaseReferenceSample& r) const noexcept;
 
   Input output(const State& xc, const Measurement& y, const BaseReferenceSample& r, double t) const noexcept;
   State derivative(const State& xc, const Measurement& y, const Input& u, const BaseReferenceSample& r,
@@ -65,6 +75,12 @@ class PlanarMrac {
   void set_frozen(bool frozen) noexcept;
   const IndirectMrac& axis() const noexcept { return mrac_; }
 
+  // reference_input, estimates, mass_estimates (control/adaptive/planar_adaptive.hpp).
+  void channels(sim::Log& log) const { axis_channels(log); }
+  void record(sim::LogRow& row, const State& xc, const BaseReferenceSample& r) const noexcept {
+    record_axes(row, r, estimates(xc), mass_estimates(xc));
+  }
+
  private:
   PlanarMracOptions opt_;
   IndirectMrac mrac_;
@@ -72,3 +88,11 @@ class PlanarMrac {
 };
 
 }  // namespace mobman
+
+namespace mobman::options {
+template <>
+struct EnumNames<MassEstimation> {
+  static constexpr std::pair<MassEstimation, const char*> values[] = {
+      {MassEstimation::kAverage, "average"}, {MassEstimation::kSeparate, "separate"}, {MassEstimation::kJoint, "joint"}};
+};
+}  // namespace mobman::options

@@ -4,6 +4,10 @@
 // < 5 % overshoot). Configuration-time construction validates; the response
 // functions are cheap and noexcept.
 #include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "mobman/options.hpp"
 
 namespace mobman {
 
@@ -42,6 +46,25 @@ class ReferenceModel {
 
  private:
   double wn_, zeta_;
+};
+
+// A ReferenceModel as a configuration gives it: either wn and zeta, or a 2 %
+// settling time and a percent overshoot (ReferenceModel::from_specs).
+struct ReferenceModelOptions {
+  std::optional<double> wn, zeta, settling_time, overshoot_pct;
+  static auto fields() {
+    using S = ReferenceModelOptions;
+    using namespace options;
+    return std::make_tuple(option("wn", &S::wn, positive(), "natural frequency [rad/s] (with zeta)"),
+                           option("zeta", &S::zeta, positive(), "damping ratio (with wn)"),
+                           option("settling_time", &S::settling_time, positive(),
+                                  "2 % settling time [s] (with overshoot_pct, instead of wn and zeta)"),
+                           option("overshoot_pct", &S::overshoot_pct, Domain{0.0, 100.0, false, true},
+                                  "percent overshoot (with settling_time)"));
+  }
+  // Exactly one of the two pairs.
+  void check(const std::string& where) const;
+  ReferenceModel model() const;
 };
 
 }  // namespace mobman

@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "mobman/base/electric_drive.hpp"
+#include "mobman/sim/log.hpp"
 
 namespace mobman {
 
@@ -113,6 +114,18 @@ class DriveStage {
   Eigen::Vector2d current_limit() const noexcept { return limiter_.limit(); }   // for the next period [A]
   // Whether the last step clamped a current reference.
   bool saturated() const noexcept { return saturated_; }
+
+  // current_reference [A], current_limit [A], saturated (1 while clamped).
+  void channels(sim::Log& log) const {
+    log.add("current_reference", 2);
+    log.add("current_limit", 2);
+    log.add("saturated", 1);
+  }
+  void record(sim::LogRow& row) const noexcept {
+    row.put(i_ref_);
+    row.put(current_limit());
+    row.put(saturated_);
+  }
 
  private:
   double torque_per_amp_ = 0;

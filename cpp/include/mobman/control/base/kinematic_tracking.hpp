@@ -17,28 +17,29 @@
 #include <cmath>
 #include <string>
 
-#include "mobman/references/base_trajectory.hpp"
+#include "mobman/math/angles.hpp"
+#include "mobman/options.hpp"
+#include "mobman/references/base_reference_sample.hpp"
 
 namespace mobman {
 
 struct KinematicTrackingGains {
-  double k_x = 0;      // [1/s]
-  double k_y = 0;      // [1/m^2]
-  double k_theta = 0;  // [1/m]
-  void validate() const {
-    const std::pair<const char*, double> g[] = {{"k_x", k_x}, {"k_y", k_y}, {"k_theta", k_theta}};
-    for (const auto& [k, v] : g)
-      if (!(v > 0 && std::isfinite(v)))
-        throw ModelError(std::string("controller.") + k + ": must be > 0 and finite, got " + std::to_string(v));
+  double k_x = kUnset;      // [1/s]
+  double k_y = kUnset;      // [1/m^2]
+  double k_theta = kUnset;  // [1/m]
+  static auto fields() {
+    using S = KinematicTrackingGains;
+    using namespace options;
+    return std::make_tuple(option("k_x", &S::k_x, positive(), "along-track gain [1/s]"),
+                           option("k_y", &S::k_y, positive(), "cross-track gain [1/m^2]"),
+                           option("k_theta", &S::k_theta, positive(), "heading gain [1/m]"));
   }
 };
-
-inline double wrap_angle(double a) noexcept { return std::remainder(a, 2 * M_PI); }
 
 class KinematicTracking {
  public:
   KinematicTracking() = default;
-  KinematicTracking(const KinematicTrackingGains& g, double x_icr) : g_(g), x_icr_(x_icr) { g_.validate(); }
+  KinematicTracking(const KinematicTrackingGains& g, double x_icr) : g_(g), x_icr_(x_icr) { validate(g_, "controller"); }
 
   // [e_x, e_y, e_th]: the guide point's error in the body frame and the heading error.
   Eigen::Vector3d error(const Eigen::Vector3d& q, const Eigen::Vector3d& q_d) const noexcept {

@@ -18,26 +18,32 @@
 #include "mobman/plants/base_measurement.hpp"
 #include "mobman/base/reduced_dynamics.hpp"
 #include "mobman/control/base/drive_stage.hpp"
+#include "mobman/options.hpp"
 
 namespace mobman {
 
 struct VelocityControllerGains {
-  double bandwidth = 0;          // K_p = bandwidth [1/s] (both rows)
-  double integral = 0;           // K_i [1/s^2], >= 0
-  double current_bandwidth = 0;  // w_c of the drive's current loop [rad/s]
-  bool model_feedforward = true; // include Cbar eta + Rbar (else pure PI through Mbar)
-  void validate(double dt) const {
-    auto bad = [](const char* k, const std::string& what, double v) {
-      throw ModelError(std::string("controller.") + k + ": " + what + ", got " + std::to_string(v));
-    };
-    if (!(bandwidth > 0 && std::isfinite(bandwidth))) bad("velocity_bandwidth", "must be > 0", bandwidth);
-    if (!(integral >= 0 && std::isfinite(integral))) bad("velocity_integral", "must be >= 0", integral);
-    if (!(current_bandwidth > 0 && std::isfinite(current_bandwidth)))
-      bad("current_bandwidth", "must be > 0", current_bandwidth);
-    // Discrete loops at period dt: keep each bandwidth below the sampling rate.
-    if (!(bandwidth * dt < 0.5)) bad("velocity_bandwidth", "must be < 0.5/dt = " + std::to_string(0.5 / dt), bandwidth);
+  double bandwidth = kUnset;          // K_p = bandwidth [1/s] (both rows)
+  double integral = kUnset;           // K_i [1/s^2], >= 0
+  double current_bandwidth = kUnset;  // w_c of the drive's current loop [rad/s]
+  bool model_feedforward = true;      // include Cbar eta + Rbar (else pure PI through Mbar)
+  static auto fields() {
+    using S = VelocityControllerGains;
+    using namespace options;
+    return std::make_tuple(option("velocity_bandwidth", &S::bandwidth, positive(), "K_p of the velocity loop [1/s]"),
+                           option("velocity_integral", &S::integral, non_negative(), "K_i of the velocity loop [1/s^2]"),
+                           option("current_bandwidth", &S::current_bandwidth, positive(),
+                                  "bandwidth of the drive's current loop [rad/s]"),
+                           option("model_feedforward", &S::model_feedforward, "Cbar eta + Rbar of (3.121) fed forward"));
+  }
+  // The discrete loops at period dt: each bandwidth below the sampling rate.
+  void check_rate(double dt) const {
+    if (!(bandwidth * dt < 0.5))
+      throw ModelError("controller.velocity_bandwidth: must be < 0.5/dt = " + format_value(0.5 / dt) + ", got " +
+                       format_value(bandwidth));
     if (!(current_bandwidth * dt < 1.0))
-      bad("current_bandwidth", "must be < 1/dt = " + std::to_string(1.0 / dt), current_bandwidth);
+      throw ModelError("controller.current_bandwidth: must be < 1/dt = " + format_value(1.0 / dt) + ", got " +
+                       format_value(current_bandwidth));
   }
 };
 
@@ -48,7 +54,8 @@ class VelocityController {
       : p_(model), g_(g), dt_(dt), drive_(model, g.current_bandwidth) {
     p_.validate();
     if (!(dt > 0 && std::isfinite(dt))) throw ModelError("controller.dt: must be > 0, got " + std::to_string(dt));
-    g_.validate(dt);
+    validate(g_, "controller");
+    g_.check_rate(dt);
   }
 
   void reset() noexcept {
@@ -68,6 +75,16 @@ class VelocityController {
     const Eigen::Vector2d u = drive_.step(tau_, m.current, m.wheel_speed, dt_);
     if (!drive_.saturated()) integral_ += dt_ * e;  // anti-windup
     return u;
+  }
+
+  // torque_demand (before the limits) [N m] and the drive stage's channels.
+  void channels(sim::Log& log) const {
+    log.add("torque_demand", 2);
+    drive_.channels(log);
+  }
+  void record(sim::LogRow& row) const noexcept {
+    row.put(tau_);
+    drive_.record(row);
   }
 
   const Eigen::Vector2d& torque_demand() const noexcept { return tau_; }       // before limiting [N m]

@@ -59,22 +59,41 @@
 #include "mobman/control/base/drive_stage.hpp"
 #include "mobman/control/adaptive/gradient_estimator.hpp"
 #include "mobman/math/lti_filter.hpp"
+#include "mobman/options.hpp"
+#include "mobman/sim/log.hpp"
 
 namespace mobman {
 
 struct VelocityMracOptions {
-  double settling_time_v = 0;     // 2 % settling time of the v reference model [s]
-  double settling_time_w = 0;     // ... of the omega reference model [s]
-  double filter_pole = 0;         // lambda of the parametric model's filters [1/s]
-  double current_bandwidth = 0;   // w_c of the drive's current loop [rad/s]
-  bool prefilter = true;          // r = eta_c + eta_ff / a (else r = eta_c)
+  double settling_time_v = kUnset;    // 2 % settling time of the v reference model [s]
+  double settling_time_w = kUnset;    // ... of the omega reference model [s]
+  double filter_pole = kUnset;        // lambda of the parametric model's filters [1/s]
+  double current_bandwidth = kUnset;  // w_c of the drive's current loop [rad/s]
+  bool prefilter = true;              // r = eta_c + eta_ff / a (else r = eta_c)
   bool freeze_when_saturated = true;
   // Resistance and Coriolis terms at the measured lateral velocity v_y (true)
   // or at the constraint's v_y = -x_ICR omega (false: the constrained model).
   bool measured_lateral_velocity = true;
   GradientEstimatorOptions estimator;  // two parameters [m, J]
-  // Throws ModelError naming the field (prefix "controller." / "estimator.").
-  void validate(double dt) const;
+  static auto fields() {
+    using S = VelocityMracOptions;
+    using namespace options;
+    return std::make_tuple(
+        option("settling_time_v", &S::settling_time_v, positive(), "2 % settling time of v's reference model [s]"),
+        option("settling_time_w", &S::settling_time_w, positive(), "2 % settling time of omega's reference model [s]"),
+        option("filter_pole", &S::filter_pole, positive(), "lambda of the parametric model's 1/(s + lambda) [1/s]"),
+        option("current_bandwidth", &S::current_bandwidth, positive(), "bandwidth of the drive's current loop [rad/s]"),
+        option("prefilter", &S::prefilter, "r = eta_c + eta_d_dot / a (the reference's acceleration fed forward)"),
+        option("freeze_when_saturated", &S::freeze_when_saturated, "estimator frozen while the drive limits the current"),
+        option("measured_lateral_velocity", &S::measured_lateral_velocity,
+               "resistance at the measured v_y (else at v_y = -x_ICR omega of 3.87)"),
+        option("estimator", &S::estimator, "normalised gradient estimator of theta = [m, J]"));
+  }
+  // Two estimated parameters [m, J].
+  void check(const std::string& where) const;
+  // The sampled loops at period dt must be faster than the reference models;
+  // throws ModelError naming controller.<key>.
+  void check_rate(double dt) const;
 };
 
 class VelocityMrac {
@@ -105,6 +124,12 @@ class VelocityMrac {
   const Eigen::Vector2d& poles() const noexcept { return a_; }
   const Eigen::Vector2d& model_velocity() const noexcept { return eta_m_; }    // eta_m at this step's sample
   const Eigen::Vector2d& reference_input() const noexcept { return r_; }       // r of this step
+  // reference_input r, model_velocity eta_m, estimates [m_hat, J_hat], regressor
+  // [Phi_m,v, Phi_J,v, Phi_m,w, Phi_J,w], adapting (1 while the estimator runs),
+  // torque_demand [N m], and the drive stage's channels.
+  void channels(sim::Log& log) const;
+  void record(sim::LogRow& row) const noexcept;
+
   const Eigen::Vector2d& torque_demand() const noexcept { return tau_; }       // before limiting [N m]
   const Eigen::Vector2d& current_reference() const noexcept { return drive_.current_reference(); }  // [A]
   Eigen::Vector2d current_limit() const noexcept { return drive_.current_limit(); }

@@ -3,7 +3,7 @@
 // linearisation, regressor. Every method takes batches (leading dimensions).
 #include <cstring>
 
-#include "binders.hpp"
+#include "expose.hpp"
 #include "mobman/dynamics/coriolis_matrix.hpp"
 #include "mobman/dynamics/energy.hpp"
 #include "mobman/dynamics/forward_dynamics.hpp"
@@ -61,7 +61,7 @@ std::string doc(const std::string& s, bool env = true) { return env ? s + kEnvDo
 
 }  // namespace
 
-void bind_dynamics(PyArm& arm) {
+void expose_dynamics(PyArm& arm) {
   arm.def(
          "rnea",
          [](const ArmModel& a, py::handle q, py::handle qd, py::handle qdd, py::handle g, py::handle bv,

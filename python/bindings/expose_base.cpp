@@ -1,11 +1,12 @@
-// The skid-steer base (mobman._core.SkidSteer): parameters, kinematics
-// helpers, plant derivatives and the tracking simulation.
+// The skid-steer base (mobman._core.SkidSteer): its parameters (model/
+// base_params.hpp) and kinematics (base/), and the free-body plant's
+// derivative and energy for arrays of states.
 #include <pybind11/stl.h>
 
-#include "binders.hpp"
-#include "scenario_args.hpp"
+#include "expose.hpp"
 #include "mobman/base/skid_steer_kinematics.hpp"
-#include "mobman/experiments/base_tracking.hpp"
+#include "mobman/base/wheel_friction.hpp"
+#include "mobman/plants/free_body_plant.hpp"
 
 namespace mobman::py_bind {
 namespace {
@@ -28,24 +29,6 @@ py::dict params_to_dict(const BaseParams& p) {
   return d;
 }
 
-py::dict reference_samples(const BaseTrajectory& ref, py::handle t_h) {
-  const Batch t = as_batch(t_h, "t", {});
-  Array q = new_output(t.batch_shape, {3}), qd = new_output(t.batch_shape, {3}), qdd = new_output(t.batch_shape, {3}),
-        eta = new_output(t.batch_shape, {2}), etad = new_output(t.batch_shape, {2});
-  for (py::ssize_t k = 0; k < t.count; ++k) {
-    const BaseReferenceSample s = ref.sample(t.array.data()[k]);
-    for (int i = 0; i < 3; ++i) {
-      q.mutable_data()[3 * k + i] = s.q(i);
-      qd.mutable_data()[3 * k + i] = s.q_dot(i);
-      qdd.mutable_data()[3 * k + i] = s.q_ddot(i);
-    }
-    for (int i = 0; i < 2; ++i) eta.mutable_data()[2 * k + i] = s.eta(i), etad.mutable_data()[2 * k + i] = s.eta_dot(i);
-  }
-  py::dict out;
-  out["q"] = q, out["q_dot"] = qd, out["q_ddot"] = qdd, out["eta"] = eta, out["eta_dot"] = etad;
-  return out;
-}
-
 // ---- batched map of (..., n_in) -> (..., n_out)
 template <int NIn, int NOut, class F>
 Array map_rows(py::handle x, const char* name, F&& f) {
@@ -58,46 +41,9 @@ Array map_rows(py::handle x, const char* name, F&& f) {
   return out;
 }
 
-sim::Integrator integrator_from(const std::string& s) {
-  if (s == "rk4") return sim::Integrator::kRk4;
-  if (s == "semi_implicit_euler") return sim::Integrator::kSemiImplicitEuler;
-  throw py::value_error("simulation.integrator: unknown '" + s + "'; allowed: rk4, semi_implicit_euler");
-}
-
-sim::BasePlantKind plant_from(const std::string& s) {
-  if (s == "free_body") return sim::BasePlantKind::kFreeBody;
-  if (s == "constrained") return sim::BasePlantKind::kConstrained;
-  throw py::value_error("simulation.plant: unknown '" + s + "'; allowed: free_body, constrained");
-}
-
-py::dict simulate(const BaseParams& plant, const BaseParams& model, const py::dict& reference, const py::dict& gains,
-                  double duration, double dt, int substeps, const std::string& integrator, const std::string& plant_kind,
-                  py::handle initial_pose, py::handle initial_velocity) {
-  const std::string w = "controller";
-  refuse_unknown(gains, {"k_x", "k_y", "k_theta", "velocity_bandwidth", "velocity_integral", "current_bandwidth",
-                         "model_feedforward"}, w);
-  const KinematicTrackingGains kg{number(gains, "k_x", w), number(gains, "k_y", w), number(gains, "k_theta", w)};
-  const VelocityControllerGains vg{number(gains, "velocity_bandwidth", w), number(gains, "velocity_integral", w),
-                                   number(gains, "current_bandwidth", w), boolean(gains, "model_feedforward", w)};
-  sim::BaseTrackingSettings s;
-  s.loop = loop_settings(duration, dt, substeps);
-  const BaseTrajectory ref = reference_from_dict(reference, model.x_icr);
-  s.loop.integrator = integrator_from(integrator);
-  s.plant = plant_from(plant_kind);
-  s.initial_pose = vecN<3>(initial_pose, "initial_pose");
-  s.initial_body_velocity = vecN<3>(initial_velocity, "initial_velocity");
-  sim::BaseTrackingResult r = [&] {
-    py::gil_scoped_release release;
-    return sim::run_base_tracking(plant, model, kg, vg, ref, s);
-  }();
-  py::dict out = log_to_dict(r.log, r.loop.steps_done);
-  out["status"] = r.loop.status == sim::LoopStatus::kOk ? "ok" : "non_finite";
-  return out;
-}
-
 }  // namespace
 
-void bind_base(py::module_& m) {
+void expose_base(py::module_& m) {
   py::class_<BaseParams> cls(m, "SkidSteer",
                              "Skid-steering base (seed §3.3): constant parameters and the C++ kernels. Body frame: "
                              "origin at the CoM, x forward, y left; world frame: X, Y, heading theta.");
@@ -136,7 +82,7 @@ void bind_base(py::module_& m) {
       })
       .def("free_body_derivative", [](const BaseParams& p, py::handle x, py::handle u) {
         const FreeBodyPlant plant(p);
-        const Eigen::Vector2d uv = vec2(u, "voltage");
+        const Eigen::Vector2d uv = vecN<2>(u, "voltage");
         return map_rows<8, 8>(x, "state", [&](const auto& s) -> FreeBodyPlant::State { return plant.derivative(s, uv, 0.0); });
       }, py::arg("state"), py::arg("voltage"),
          "Time derivative of the free-body plant's state [X, Y, theta, X_dot, Y_dot, theta_dot, i_L, i_R] "
@@ -144,13 +90,7 @@ void bind_base(py::module_& m) {
       .def("free_body_energy", [](const BaseParams& p, py::handle x) {
         const FreeBodyPlant plant(p);
         return map_rows<8, 1>(x, "state", [&](const auto& s) { return Eigen::Matrix<double, 1, 1>(plant.energy(s)); });
-      }, py::arg("state"), "Kinetic + magnetic energy of free-body plant states (..., 8) -> (..., 1) [J].")
-      .def("_reference", [](const BaseParams& p, const py::dict& ref, py::handle t) {
-        return reference_samples(reference_from_dict(ref, p.x_icr), t);
-      })
-      .def("_simulate", &simulate, py::arg("model"), py::arg("reference"), py::arg("gains"), py::arg("duration"),
-           py::arg("dt"), py::arg("substeps"), py::arg("integrator"), py::arg("plant"), py::arg("initial_pose"),
-           py::arg("initial_velocity"));
+      }, py::arg("state"), "Kinetic + magnetic energy of free-body plant states (..., 8) -> (..., 1) [J].");
   m.def("turning_radius", [](double vo, double vi, double track) { return turning_radius(vo, vi, track); },
         py::arg("v_outer"), py::arg("v_inner"), py::arg("track"),
         "Turning radius (3.62, corrected: (V_o+V_i)/(V_o-V_i) d/2) [m]; inf for a straight line.");

@@ -1,6 +1,8 @@
 #pragma once
-// Each bind_*.cpp adds one group of methods to the Python class of ArmModel
-// (mobman._core.Arm); module.cpp calls them in order.
+// The bindings of mobman._core, one expose_<folder>.cpp per folder of
+// cpp/include/mobman (module.cpp calls them in order), and what they share:
+// the Python class of ArmModel (mobman._core.Arm, extended by several files),
+// the batch helpers of the arm's kernels, logs and run results as numpy.
 #include <pybind11/pybind11.h>
 
 #include <array>
@@ -8,21 +10,40 @@
 
 #include "arrays.hpp"
 #include "mobman/model/arm_model.hpp"
+#include "mobman/references/base_trajectory.hpp"
+#include "mobman/references/joint_reference.hpp"
+#include "mobman/sim/run.hpp"
 
 namespace mobman::py_bind {
 
 using PyArm = py::class_<ArmModel>;
 
-void bind_model(py::module_& m, PyArm& arm);
-void bind_kinematics(PyArm& arm);
-void bind_base(py::module_& m);
-void bind_ik(PyArm& arm);
-void bind_control(py::module_& m);
-void bind_mrac(py::module_& m);
-void bind_base_mrac(py::module_& m);
-void bind_direct_mrac(py::module_& m);
-void bind_arm_tracking(py::module_& m);
-void bind_dynamics(PyArm& arm);
+void expose_model(py::module_& m, PyArm& arm);
+void expose_kinematics(PyArm& arm);
+void expose_ik(PyArm& arm);
+void expose_dynamics(PyArm& arm);
+void expose_base(py::module_& m);
+void expose_control(py::module_& m);
+void expose_plants(py::module_& m);
+void expose_references(py::module_& m);
+void expose_sim(py::module_& m);
+void expose_experiments(py::module_& m);
+
+// The first `rows` samples of every channel: name -> (rows,) or (rows, width).
+py::dict log_to_dict(const sim::Log& log, py::ssize_t rows);
+// A base trajectory from its table: type = line, circle, figure_eight, sine or
+// waypoints and that kind's keys (docs/base.md); errors name `where`.<key>.
+BaseTrajectory reference_from_dict(const py::dict& d, double x_icr, const std::string& where = "reference");
+// A feasibility report as a dict (feasible, complete, violations, ...).
+py::dict report_to_dict(const FeasibilityReport& r);
+
+// A fixed-size vector from any sequence of N finite numbers (`name` in errors).
+template <int N>
+Eigen::Matrix<double, N, 1> vecN(py::handle v, const std::string& name) {
+  const Batch b = as_batch(v, name.c_str(), {N});
+  if (!b.batch_shape.empty()) throw py::value_error(name + ": expected " + std::to_string(N) + " numbers");
+  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(b.array.data());
+}
 
 // Applies f(q, out) to every q of a batch (q: (..., dof)), writing an output
 // of trailing shape `out_shape` per configuration.

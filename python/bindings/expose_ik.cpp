@@ -9,7 +9,7 @@
 #include <memory>
 #include <sstream>
 
-#include "binders.hpp"
+#include "expose.hpp"
 #include "mobman/kinematics/ik_srs.hpp"
 
 namespace mobman::py_bind {
@@ -106,7 +106,7 @@ Vector7d vector7_arg(py::handle h, const char* name) {
 
 }  // namespace
 
-void bind_ik(PyArm& arm) {
+void expose_ik(PyArm& arm) {
   arm.def(
          "ik",
          [](const ArmModel& a, py::handle T, py::handle psi) {

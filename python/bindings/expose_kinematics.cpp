@@ -1,7 +1,7 @@
 // Forward kinematics, joint frames, Jacobian, centre of mass.
 #include <cstring>
 
-#include "binders.hpp"
+#include "expose.hpp"
 #include "mobman/kinematics/center_of_mass.hpp"
 #include "mobman/kinematics/jacobian.hpp"
 
@@ -18,14 +18,14 @@ void write_pose(const Pose& P, double* o) {
 }
 
 JacobianFrame parse_frame(const std::string& f) {
-  if (f == "base" || f == "world") return JacobianFrame::kBase;
+  if (f == "base") return JacobianFrame::kBase;
   if (f == "ee" || f == "tip") return JacobianFrame::kTip;
   throw py::value_error("frame: expected 'base' or 'ee', got '" + f + "'");
 }
 
 }  // namespace
 
-void bind_kinematics(PyArm& arm) {
+void expose_kinematics(PyArm& arm) {
   arm.def(
          "fk",
          [](const ArmModel& a, py::handle q) {

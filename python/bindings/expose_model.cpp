@@ -2,7 +2,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "binders.hpp"
+#include "expose.hpp"
 #include "mobman/io/urdf.hpp"
 
 namespace mobman::py_bind {
@@ -81,7 +81,7 @@ Array matrix4(const Pose& P) {
 
 }  // namespace
 
-void bind_model(py::module_& m, PyArm& arm) {
+void expose_model(py::module_& m, PyArm& arm) {
   arm.def(py::init([](const ArmModel& other) { return other; }), py::arg("model"),
           "Copy of another model (used by subclasses' factories).")
       .def_static(

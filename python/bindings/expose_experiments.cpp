@@ -1,0 +1,69 @@
+// mobman._core.experiments: the experiments the scenarios run
+// (experiments/), each a function of typed options.
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include "expose.hpp"
+#include "mobman/experiments/arm_tracking.hpp"
+#include "mobman/experiments/base_mrac.hpp"
+#include "mobman/experiments/base_tracking.hpp"
+#include "mobman/experiments/planar_mrac.hpp"
+#include "options.hpp"
+
+namespace mobman::py_bind {
+
+void expose_experiments(py::module_& m) {
+  bind_options<ModelScaling>(m, "ModelScaling", "A perturbed copy of an arm model (model/model_scaling.hpp).");
+  bind_options<ArmControllerOptions>(m, "ArmControllerOptions", "The arm's joint-torque controller.");
+  bind_options<ArmTrackingPlantOptions>(m, "ArmTrackingPlantOptions", "The true arm of the tracking experiment.");
+  bind_options<ArmTrackingOptions>(m, "ArmTrackingOptions",
+                                   "The arm's computed-torque tracking (experiments/arm_tracking.hpp).");
+  bind_options<BaseTrackingOptions>(m, "BaseTrackingOptions", "The base's tracking (experiments/base_tracking.hpp).");
+  bind_options<BaseMracOptions>(m, "BaseMracOptions", "MRAC of the real base (experiments/base_mrac.hpp).");
+  bind_options<StepOptions>(m, "StepOptions", "A step response of a frozen adaptive loop.");
+  bind_options<PlanarRunOptions>(m, "PlanarRunOptions", "A run of the seed's decoupled model.");
+
+  const auto release = py::call_guard<py::gil_scoped_release>();
+  m.def(
+      "run_arm_tracking",
+      [](const ArmModel& arm, const ArmTrackingOptions& o) {
+        ArmTrackingResult r = [&] {
+          py::gil_scoped_release unlocked;
+          return run_arm_tracking(arm, o);
+        }();
+        return py::make_tuple(report_to_dict(r.report), r.run ? py::cast(std::move(*r.run)) : py::none());
+      },
+      py::arg("arm"), py::arg("options"),
+      "(report, run): the path's feasibility on the true arm and the run, None when the path has no joint "
+      "reference (out of reach).");
+  m.def(
+      "arm_path_feasibility",
+      [](const ArmModel& arm, const ArmPathOptions& path, double duration, double dt) {
+        const FeasibilityReport r = [&] {
+          py::gil_scoped_release unlocked;
+          return arm_path_feasibility(arm, path, duration, dt);
+        }();
+        return report_to_dict(r);
+      },
+      py::arg("arm"), py::arg("trajectory"), py::arg("duration"), py::arg("dt"),
+      "Reach, joint position, velocity, acceleration and torque limits of a flange path sampled every dt.");
+  m.def("run_base_tracking", &run_base_tracking, py::arg("plant"), py::arg("model"), py::arg("reference"),
+        py::arg("options"), release, "`plant`: the true vehicle, `model`: the controller's.");
+  m.def("run_base_mrac", &run_base_mrac, py::arg("plant"), py::arg("model"), py::arg("reference"), py::arg("options"),
+        release);
+  m.def("base_mrac_step_response", &base_mrac_step_response, py::arg("plant"), py::arg("model"),
+        py::arg("controller"), py::arg("theta"), py::arg("step"), py::arg("dt"), release,
+        "Step of v from rest with the estimates frozen at theta = [m_hat, J_hat].");
+  m.def("run_planar_mrac", &run_planar_mrac, py::arg("plant"), py::arg("controller"), py::arg("reference"),
+        py::arg("run"), release);
+  m.def("run_planar_direct_mrac", &run_planar_direct_mrac, py::arg("plant"), py::arg("controller"),
+        py::arg("reference"), py::arg("run"), release);
+  m.def("planar_step_response", &planar_step_response, py::arg("plant"), py::arg("controller"), py::arg("m_hat"),
+        py::arg("I_hat"), py::arg("step"), py::arg("dt"), release,
+        "Step of x_d with the estimators frozen at (m_hat, I_hat) (Fig 5.5).");
+  m.def("planar_direct_step_response", &planar_direct_step_response, py::arg("plant"), py::arg("controller"),
+        py::arg("theta_x"), py::arg("step"), py::arg("dt"), release,
+        "Step of x_d with the x law's parameters frozen at theta_x.");
+}
+
+}  // namespace mobman::py_bind
