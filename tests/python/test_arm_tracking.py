@@ -9,7 +9,7 @@ from importlib import resources
 import numpy as np
 import pytest
 
-from mobman import _core, scenarios
+from mobman import _core, config, scenarios
 from mobman.arm import Arm
 from mobman.scenarios import arm_tracking
 
@@ -22,7 +22,7 @@ def runs(tmp_path_factory):
     cfg = out / "short.toml"
     cfg.write_text(SHORT)
     return {mode: (scenarios.run("arm-tracking", config=cfg, out=out, mode=mode), out / f"arm-tracking-{mode}")
-            for mode in arm_tracking.MODES}
+            for mode in config.modes(arm_tracking.DEFAULTS)}
 
 
 def test_metrics_file_has_the_required_keys(runs):
@@ -89,9 +89,10 @@ def test_the_literal_path_as_the_trajectory_is_not_simulated(tmp_path):
 def test_reference_is_consistent_with_fk_and_jacobian():
     arm = Arm.lwa3()
     d = tomllib.loads((resources.files("mobman") / "data" / "arm_tracking.toml").read_text())
-    sim = {k: d[k] for k in ("dt", "substeps", "integrator", "initial_error")} | {"duration": 0.5}
-    res = _core.simulate_arm_tracking(arm, d["trajectory"], d["controller"], d["model"], d["plant"], d["noise"], sim)
-    log = res["log"]
+    options = arm_tracking.options_of(config.load(arm_tracking.DEFAULTS)).replace(duration=0.5)
+    report, run = _core.experiments.run_arm_tracking(arm, options)
+    assert report["complete"] and run.status == "ok" and run.steps_done == 500
+    log = run.log
     T = arm.fk(log["q_d"])
     assert np.abs(T[:, :3, 3] - log["ee_desired"]).max() < 1e-9
     J = arm.jacobian(log["q_d"])
@@ -109,14 +110,14 @@ def test_reference_is_consistent_with_fk_and_jacobian():
     ("[controller]\nkind = 'pid'\n", "controller.kind"),
     ("[model]\nmass_scale = -0.5\n", "model.mass_scale"),
     ("[trajectory]\ncentre = [1.0, 2.0]\n", "trajectory.centre"),
-    ("dt = -0.001\n", "simulation.dt"),
+    ("dt = -0.001\n", "^dt: must be > 0"),
     ("[plant]\nfriction_smoothing_velocity = 0.0\n", "plant.friction_smoothing_velocity"),
-    ("integrator = 'euler'\n", "simulation.integrator"),
+    ("integrator = 'euler'\n", "^integrator: expected one of 'rk4', 'semi_implicit_euler'"),
 ])
 def test_bad_configs_are_refused_naming_the_key(tmp_path, toml, key):
     cfg = tmp_path / "bad.toml"
     cfg.write_text(toml)
-    with pytest.raises(ValueError, match=key.replace(".", r"\.")):
+    with pytest.raises(ValueError, match=key if key.startswith("^") else key.replace(".", r"\.")):
         scenarios.run("arm-tracking", config=cfg, out=tmp_path)
 
 

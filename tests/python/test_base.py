@@ -39,7 +39,7 @@ def test_bad_parameters_name_the_key(base, key, value, message):
 
 
 def test_bad_files_refused(tmp_path, base):
-    good = (mobman.base.DATA / "rmp400.toml").read_text()
+    good = (mobman.config.DATA / "rmp400.toml").read_text()
     f = tmp_path / "v.toml"
     f.write_text(good.replace("[drive]", "[drive]\nbogus = 1.0"))
     with pytest.raises(ValueError, match="'bogus': unknown key"):
@@ -50,7 +50,7 @@ def test_bad_files_refused(tmp_path, base):
     f.write_text(good.replace("gear_ratio = 24.0", ""))
     with pytest.raises(ValueError, match="'gear_ratio': missing"):
         mobman.SkidSteer.from_toml(f)
-    assert mobman.SkidSteer.from_toml(mobman.base.DATA / "rmp400.toml").params == base.params
+    assert mobman.SkidSteer.from_toml(mobman.config.DATA / "rmp400.toml").params == base.params
 
 
 @given(finite, finite)
@@ -124,11 +124,11 @@ def test_simulate_refuses_bad_input(base):
         base.simulate(dict(type="circle", centre=[0, 0]), 1.0)
     with pytest.raises(ValueError, match="reference.colour: unknown key"):
         base.simulate(dict(SINE, colour=1), 1.0)
-    with pytest.raises(ValueError, match="controller: unknown gain"):
+    with pytest.raises(ValueError, match=r"controller\.k_z: unknown key"):
         base.simulate(SINE, 1.0, gains=dict(k_z=1.0))
     with pytest.raises(ValueError, match="controller.k_y"):
         base.simulate(SINE, 1.0, gains=dict(k_y=-1.0))
-    with pytest.raises(ValueError, match="simulation.plant"):
+    with pytest.raises(ValueError, match="^plant: expected one of 'free_body', 'constrained'"):
         base.simulate(SINE, 1.0, plant="hovercraft")
     with pytest.raises(ValueError, match="initial_pose"):
         base.simulate(SINE, 1.0, initial_pose=[0, 0])

@@ -1,18 +1,27 @@
 """mobman run mrac --mode seed-direct: the direct form of the seed's MRAC against the indirect form
 (control/adaptive/direct_mrac.hpp, docs/mrac.md "Direct form")."""
-import tomllib
-from importlib import resources
-
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from mobman import _core, scenarios
+from mobman import _core, config, scenarios
+from mobman.scenarios import mrac
+
+experiments = _core.experiments
 
 
 def _config():
-    with resources.files("mobman.data").joinpath("mrac.toml").open("rb") as f:
-        return tomllib.load(f)
+    return config.load(mrac.DEFAULTS)
+
+
+def _simulate(cfg, direct, plant=None, mass=None, duration=None):
+    """A run of the direct form (the seed design's plant and reference)."""
+    cfg = dict(cfg, mass_estimator=mass or cfg["mass_estimator"],
+               simulation=dict(cfg["simulation"], duration=duration or cfg["simulation"]["duration"]))
+    plant = _core.plants.PlanarPlantOptions(**plant) if plant else mrac.planar_plant(cfg, False)
+    reference = _core.references.BaseTrajectory.from_dict(cfg["reference"])
+    return mrac.logged(experiments.run_planar_direct_mrac(plant, mrac.direct_controller(cfg, direct), reference,
+                                                          mrac.planar_run(cfg)))
 
 
 def _direct(cfg, form="full", **changes):
@@ -57,9 +66,10 @@ def test_seed_direct_reports_the_comparison(run):
 
 def test_ideal_frozen_parameters_give_the_reference_model():
     cfg = _config()
-    model = _core.ReferenceModel(cfg["controller"]["wn"], cfg["controller"]["zeta"])
-    log = _core.planar_direct_step_response(cfg["plant"], cfg["controller"], _direct(cfg), cfg["mass_estimator"],
-                                            cfg["inertia_estimator"], _ideal(cfg, 150.0), 1.0, 5.0, 1e-3)
+    model = _core.control.ReferenceModel(cfg["controller"]["wn"], cfg["controller"]["zeta"])
+    log = mrac.logged(experiments.planar_direct_step_response(
+        mrac.planar_plant(cfg, False), mrac.direct_controller(cfg, _direct(cfg)), _ideal(cfg, 150.0),
+        experiments.StepOptions(size=1.0, duration=5.0), 1e-3))
     assert np.max(np.abs(log["pose"][:, 0] - model.step_response(log["t"]))) < 1e-6
 
 
@@ -69,8 +79,7 @@ def test_parameters_never_leave_their_set(m0, m, form):
     cfg = _config()
     mass = dict(cfg["mass_estimator"], initial=m0)
     d = _direct(cfg, form, box_margin=0.05)
-    log = _core.simulate_planar_direct_mrac({"mass": m, "yaw_inertia": 4.25}, cfg["controller"], d, mass,
-                                            cfg["inertia_estimator"], cfg["reference"], 5.0, 1e-3)
+    log = _simulate(cfg, d, plant={"mass": m, "yaw_inertia": 4.25}, mass=mass, duration=5.0)
     theta = log["parameters"][:, :8].reshape(-1, 2, 4)
     lo, hi = _ideal(cfg, 100.0), _ideal(cfg, 250.0)
     size = np.maximum(np.abs(lo), np.abs(hi))
@@ -83,13 +92,11 @@ def test_parameters_never_leave_their_set(m0, m, form):
 
 def test_bad_direct_settings_are_refused():
     cfg = _config()
-    args = (cfg["plant"], cfg["controller"])
-    rest = (cfg["mass_estimator"], cfg["inertia_estimator"], cfg["reference"], 1.0)
     with pytest.raises(ValueError, match="spr_pole"):
-        _core.simulate_planar_direct_mrac(*args, _direct(cfg, spr_pole=20.0), *rest)
+        _simulate(cfg, _direct(cfg, spr_pole=20.0), duration=1.0)
     with pytest.raises(ValueError, match="parametrization"):
-        _core.simulate_planar_direct_mrac(*args, _direct(cfg, parametrization="both"), *rest)
-    with pytest.raises(ValueError, match="mass_gamma"):
-        _core.simulate_planar_direct_mrac(*args, _direct(cfg, "structured", mass_gamma=[1.0, 1.0, 1.0, 1.0]), *rest)
-    with pytest.raises(ValueError, match="unknown|gains"):
-        _core.simulate_planar_direct_mrac(*args, _direct(cfg, gains=1.0), *rest)
+        _simulate(cfg, _direct(cfg, parametrization="both"), duration=1.0)
+    with pytest.raises(ValueError, match=r"direct\.mass\.gamma: needs 1 entry"):  # [direct] mass_gamma: the x, y law's
+        _simulate(cfg, _direct(cfg, "structured", mass_gamma=[1.0, 1.0, 1.0, 1.0]), duration=1.0)
+    with pytest.raises(ValueError, match="direct.gains: unknown key"):
+        _simulate(cfg, _direct(cfg, gains=1.0), duration=1.0)

@@ -1,13 +1,12 @@
 """mobman run mrac: the seed's adaptive controller (chapters 4-5), acceptance."""
 import json
 import os
-import tomllib
-from importlib import resources
 
 import numpy as np
 import pytest
 
-from mobman import _core, cli, scenarios
+from mobman import _core, cli, config, scenarios
+from mobman.scenarios import mrac
 
 
 @pytest.fixture(scope="module")
@@ -40,9 +39,11 @@ def test_payload_estimates_reconverge(runs):
 
 
 def test_true_parameters_give_the_reference_model():
-    cfg = tomllib.loads((resources.files("mobman") / "data" / "mrac.toml").read_text())
-    log = _core.planar_step_response(cfg["plant"], cfg["controller"], 150.0, 4.25, 1.0, 5.0, 1e-3)
-    wm = _core.ReferenceModel(10.0, 0.707)
+    cfg = config.load(mrac.DEFAULTS)
+    step = _core.experiments.StepOptions(size=1.0, duration=5.0)
+    log = mrac.logged(_core.experiments.planar_step_response(
+        mrac.planar_plant(cfg, False), mrac.planar_controller(cfg, cfg["controller"]), 150.0, 4.25, step, 1e-3))
+    wm = _core.control.ReferenceModel(10.0, 0.707)
     np.testing.assert_allclose(log["pose"][:, 0], wm.step_response(log["t"]), atol=1e-6)
 
 
@@ -63,7 +64,7 @@ def test_metrics_file_and_figures(tmp_path):
     ("[controller]\nzeta = 'high'\n", "'controller.zeta' must be float"),
     ("[mass_estimator]\ngamma = -1.0\n", "gamma"),
     ("[mass_estimator]\ninitial = 300.0\n", "initial: must lie inside"),
-    ("[plant]\nmass = 0.0\n", "mass: must be finite and > 0"),
+    ("[plant]\nmass = 0.0\n", "plant.mass: must be > 0, got 0"),
     ("[simulation]\nduration = 0.0\n", "simulation.duration"),
     ("[simulaton]\nduration = 1.0\n", "unknown key 'simulaton'"),
 ])
@@ -147,8 +148,7 @@ def test_slalom_payload_reconverges_and_the_skid_model_matters(slalom_runs):
 
 
 def test_slalom_modes_are_in_the_demo():
-    from mobman.scenarios import mrac
-    assert {"consistent-slalom", "consistent-slalom-payload"} <= set(mrac.DEMO_MODES)
+    assert {"consistent-slalom", "consistent-slalom-payload"} <= set(config.modes(mrac.DEFAULTS))
 
 
 def test_consistent_metrics_and_figures(consistent_runs):
@@ -163,11 +163,13 @@ def test_consistent_metrics_and_figures(consistent_runs):
 
 
 def test_consistent_true_parameters_give_the_reference_model():
-    cfg = tomllib.loads((resources.files("mobman") / "data" / "mrac.toml").read_text())
+    cfg = config.load(mrac.DEFAULTS)
     c = cfg["consistent"]
     from mobman.base import SkidSteer
     v = SkidSteer.rmp400().with_params(mass=150.0, yaw_inertia=4.25)
-    log = _core.base_mrac_step_response(v, v, c["controller"], c["estimator"], 150.0, 4.25, 0.5, 2.0, 1e-3)
+    step = _core.experiments.StepOptions(size=0.5, duration=2.0)
+    log = mrac.logged(_core.experiments.base_mrac_step_response(v, v, mrac.velocity_mrac(cfg, c["estimator"]),
+                                                                [150.0, 4.25], step, 1e-3))
     # On the free-body plant through the drive: a/(s+a) up to the current loop's lag
     # 1/w_c = 3.3 ms, which shifts the response by at most a / w_c * step = 0.016 m/s.
     a = -np.log(0.02) / c["controller"]["settling_time_v"]
@@ -181,7 +183,7 @@ def test_consistent_true_parameters_give_the_reference_model():
     ("[consistent.controller]\nsettling_time_v = -1.0\n", "controller.settling_time_v"),
     ("[consistent.controller]\nbandwidth = 1.0\n", "unknown key 'consistent.controller.bandwidth'"),
     ("[consistent.estimator]\ninitial = [300.0, 5.0]\n", "initial: must lie inside"),
-    ("[consistent.estimator]\ngamma = [1.0, -1.0]\n", "gamma[1]"),
+    ("[consistent.estimator]\ngamma = [1.0, -1.0]\n", "consistent.estimator.gamma: entry 1 must be > 0"),
     ("[consistent.kinematic]\nk_x = 0.0\n", "k_x"),
     ("[consistent]\nduraton = 1.0\n", "unknown key 'consistent.duraton'"),
 ])

@@ -57,7 +57,7 @@ def test_unbiased_on_persistently_exciting_data(n, seed):
 
 
 @pytest.mark.parametrize("kw, match", [
-    (dict(gamma=[0.0], initial=[1.0]), r"gamma\[0\]"),
+    (dict(gamma=[0.0], initial=[1.0]), r"estimator\.gamma: entry 0 must be > 0"),
     (dict(gamma=[1.0], initial=[5.0], lower=[0.0], upper=[2.0]), "initial: must lie inside"),
     (dict(gamma=[1.0], initial=[np.nan]), "finite"),
     (dict(gamma=[1.0], initial=[1.0], sigma=-1.0), "sigma"),

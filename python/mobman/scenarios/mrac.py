@@ -48,7 +48,7 @@ _control, _experiments, _references = _core.control, _core.experiments, _core.re
 _HINT = "reduce the estimator gains or the time step"
 
 
-def _logged(run, x_icr: float | None = None) -> dict:
+def logged(run, x_icr: float | None = None) -> dict:
     """The log of a run that did not diverge, with truth = [m, I] (and J = I + m x_ICR^2 for the real base)."""
     require_ok(run, NAME, _HINT)
     log = run.log
@@ -57,20 +57,20 @@ def _logged(run, x_icr: float | None = None) -> dict:
     return log
 
 
-def _plant(config: dict, payload: bool):
+def planar_plant(config: dict, payload: bool):
     """The seed design's plant, with the payload of [payload] if `payload`."""
     table = dict(config["plant"], payload=config["payload"]) if payload else config["plant"]
     return _core.plants.PlanarPlantOptions.from_dict(table, "plant")
 
 
-def _planar_controller(config: dict, controller: dict):
+def planar_controller(config: dict, controller: dict):
     estimator = _control.GradientEstimatorOptions.from_dict
     return _control.PlanarMracOptions.from_dict(
         dict(controller, mass=estimator(config["mass_estimator"], "mass_estimator"),
              inertia=estimator(config["inertia_estimator"], "inertia_estimator")), "controller")
 
 
-def _planar_run(config: dict):
+def planar_run(config: dict):
     return _experiments.PlanarRunOptions.from_dict(config["simulation"], "simulation")
 
 
@@ -108,13 +108,13 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         raise ValueError(f"variant.design: expected 'seed', 'consistent' or 'direct', got {design!r}")
     payload = config["variant"]["payload"]
     controller = dict(config["controller"])
-    plant = _plant(config, payload)
+    plant = planar_plant(config, payload)
     sim = config["simulation"]
     reference = _references.BaseTrajectory.from_dict(config["reference"], 0.0)
 
     def simulate(ctrl: dict) -> dict:
-        return _logged(_experiments.run_planar_mrac(plant, _planar_controller(config, ctrl), reference,
-                                                    _planar_run(config)))
+        return logged(_experiments.run_planar_mrac(plant, planar_controller(config, ctrl), reference,
+                                                    planar_run(config)))
 
     log = simulate(controller)
     t, est, truth = log["t"], log["estimates"], log["truth"]
@@ -123,8 +123,8 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     step = config["step"]
     # Fig 5.5 on the vehicle as it is at the end (with the payload, if any).
     final_plant = _core.plants.PlanarPlantOptions(mass=float(truth[-1, 0]), yaw_inertia=float(truth[-1, 1]))
-    step_log = _logged(_experiments.planar_step_response(
-        final_plant, _planar_controller(config, controller), float(m_hat[-1]), float(I_hat[-1]),
+    step_log = logged(_experiments.planar_step_response(
+        final_plant, planar_controller(config, controller), float(m_hat[-1]), float(I_hat[-1]),
         _experiments.StepOptions.from_dict(step, "step"), sim["dt"]))
     metrics = {
         "mode": mode,
@@ -182,7 +182,7 @@ def _estimator(config: dict) -> dict:
     return dict(c["estimator"], gamma=c["slalom"]["gamma"]) if config["variant"]["slalom"] else dict(c["estimator"])
 
 
-def _velocity_mrac(config: dict, estimator: dict, **changes):
+def velocity_mrac(config: dict, estimator: dict, **changes):
     c = config["consistent"]
     return _control.VelocityMracOptions.from_dict(
         dict(c["controller"], **changes,
@@ -197,10 +197,10 @@ def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict |
     options = {"duration": changes.get("duration", c["duration"]), "dt": c["dt"], "plant": plant_kind,
                "initial_pose": changes.get("initial_pose", c["initial_pose"]),
                "initial_velocity": c["initial_velocity"], "kinematic": c["kinematic"],
-               "controller": _velocity_mrac(config, estimator or c["estimator"], **controller), "payload": payload}
+               "controller": velocity_mrac(config, estimator or c["estimator"], **controller), "payload": payload}
     run = _experiments.run_base_mrac(vehicle, vehicle, vehicle.trajectory(reference),
                                      _experiments.BaseMracOptions.from_dict(options, "consistent"))
-    return _logged(run, vehicle.params["x_icr"])
+    return logged(run, vehicle.params["x_icr"])
 
 
 def _excitation(log: dict, estimator: dict, t0: float = 10.0) -> dict:
@@ -268,8 +268,8 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     # Step response of v on the vehicle as it is at the end, with the final estimates.
     final = vehicle.with_params(mass=float(m_true[-1]), yaw_inertia=float(I_true[-1]))
     step = c["step"]
-    step_log = _logged(_experiments.base_mrac_step_response(
-        final, final, _velocity_mrac(config, estimator), [float(m_hat[-1]), float(J_hat[-1])],
+    step_log = logged(_experiments.base_mrac_step_response(
+        final, final, velocity_mrac(config, estimator), [float(m_hat[-1]), float(J_hat[-1])],
         _experiments.StepOptions.from_dict(step, "consistent.step"), c["dt"]))
     # The excitation and saturation studies run with mode consistent only (the
     # payload does not change them); their straight line is also plotted. The
@@ -358,7 +358,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
 
 # ---- mode seed-direct (issue 7, docs/mrac.md "Direct form") ----------------------------------------------
 
-def _direct_settings(config: dict, parametrization: str) -> dict:
+def direct_settings(config: dict, parametrization: str) -> dict:
     d = {k: v for k, v in config["direct"].items() if k != "structured"}
     d["parametrization"] = parametrization
     if parametrization == "structured":
@@ -379,9 +379,15 @@ def _form_summary(t, m_hat, I_hat, truth, err, step_log, size) -> dict:
     return out
 
 
-def _direct_controller(config: dict, direct: dict):
+_DIRECT_KEYS = {"parametrization", "spr_pole", "box_margin", "mass_gamma", "inertia_gamma", "sigma", "dead_zone"}
+
+
+def direct_controller(config: dict, direct: dict):
     """The direct form's options: the reference model and pre-filter of [controller], the law of [direct], the
     priors of [mass_estimator] and [inertia_estimator]."""
+    unknown = sorted(set(direct) - _DIRECT_KEYS)
+    if unknown:
+        raise ValueError(f"direct.{unknown[0]}: unknown key; allowed: {sorted(_DIRECT_KEYS)}")
     c = config["controller"]
     axis = {k: c[k] for k in _control.ReferenceModelOptions.keys() + ["lambda"] if k in c}
     axis.update({k: direct[k] for k in ("parametrization", "spr_pole", "box_margin", "sigma", "dead_zone")})
@@ -398,14 +404,14 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
     start = time.perf_counter()
     controller, sim, step = dict(config["controller"]), config["simulation"], config["step"]
     mass, inertia = config["mass_estimator"], config["inertia_estimator"]
-    plant = _plant(config, False)
+    plant = planar_plant(config, False)
     reference = _references.BaseTrajectory.from_dict(config["reference"], 0.0)
     step_options = _experiments.StepOptions.from_dict(step, "step")
     logs, steps, forms = {}, {}, {}
     for form in ("full", "structured"):
-        direct = _direct_controller(config, _direct_settings(config, form))
-        log = _logged(_experiments.run_planar_direct_mrac(plant, direct, reference, _planar_run(config)))
-        steps[form] = _logged(_experiments.planar_direct_step_response(plant, direct, log["parameters"][-1, :4],
+        direct = direct_controller(config, direct_settings(config, form))
+        log = logged(_experiments.run_planar_direct_mrac(plant, direct, reference, planar_run(config)))
+        steps[form] = logged(_experiments.planar_direct_step_response(plant, direct, log["parameters"][-1, :4],
                                                                        step_options, sim["dt"]))
         logs[form] = log
         err = log["pose"] - log["reference_pose"]
@@ -419,11 +425,11 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
         forms["direct_" + form]["max_abs_input"] = {
             k: float(np.abs(log["input"][:, i]).max()) for i, k in enumerate(["u_x", "u_y", "u_theta"])}
     # The indirect form of mode seed, on the same plant, trajectory and step.
-    ind = _logged(_experiments.run_planar_mrac(plant, _planar_controller(config, controller), reference,
-                                               _planar_run(config)))
+    ind = logged(_experiments.run_planar_mrac(plant, planar_controller(config, controller), reference,
+                                               planar_run(config)))
     ind_m, ind_I = ind["estimates"][:, 0], ind["estimates"][:, 2]
-    steps["indirect"] = _logged(_experiments.planar_step_response(
-        plant, _planar_controller(config, controller), float(ind_m[-1]), float(ind_I[-1]), step_options, sim["dt"]))
+    steps["indirect"] = logged(_experiments.planar_step_response(
+        plant, planar_controller(config, controller), float(ind_m[-1]), float(ind_I[-1]), step_options, sim["dt"]))
     forms["indirect"] = _form_summary(ind["t"], ind_m, ind_I, ind["truth"], ind["pose"] - ind["reference_pose"],
                                       steps["indirect"], step["size"])
     forms["indirect"]["m1_hat_final_x_axis"] = float(ind["mass_estimates"][-1, 0])

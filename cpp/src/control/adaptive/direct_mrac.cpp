@@ -39,15 +39,6 @@ const DirectMracOptions& validated(const ReferenceModel& model, const DirectMrac
   require(!full || (o.box_margin > 0.0 && std::isfinite(o.box_margin)), "box_margin",
           "must be finite and > 0 for the full parametrisation (theta1* does not depend on m), got " +
               std::to_string(o.box_margin));
-  const int n = full ? 4 : 1;
-  require(o.gamma.size() == n, "gamma",
-          std::string("needs ") + (full ? "4 entries (full parametrisation)" : "1 entry (structured parametrisation)") +
-              ", got " + std::to_string(o.gamma.size()));
-  for (int i = 0; i < n; ++i)
-    require(o.gamma(i) > 0.0 && std::isfinite(o.gamma(i)), "gamma[" + std::to_string(i) + "]",
-            "must be finite and > 0, got " + std::to_string(o.gamma(i)));
-  require(o.sigma >= 0.0 && std::isfinite(o.sigma), "sigma", "must be finite and >= 0");
-  require(o.dead_zone >= 0.0 && std::isfinite(o.dead_zone), "dead_zone", "must be finite and >= 0");
   return o;
 }
 
@@ -81,6 +72,13 @@ GradientEstimatorOptions estimator_options(const ReferenceModel& model, const Di
 }
 
 }  // namespace
+
+void DirectMracOptions::check(const std::string& where) const {
+  const bool full = parametrization == DirectParametrization::kFull;
+  require(gamma.size() == (full ? 4 : 1), options::join(where, "gamma"),
+          std::string("needs ") + (full ? "4 entries (full parametrisation)" : "1 entry (structured parametrisation)") +
+              ", got " + std::to_string(gamma.size()));
+}
 
 DirectMrac::DirectMrac(const DirectMracOptions& options)
     : model_((validate(options, "controller"), options.model.model())),

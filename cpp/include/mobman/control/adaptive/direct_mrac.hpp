@@ -77,6 +77,8 @@ struct DirectMracOptions {
         option("sigma", &S::sigma, non_negative(), "sigma-modification towards theta(0)"),
         option("dead_zone", &S::dead_zone, non_negative(), "no adaptation while |e1| <= dead_zone [m]"));
   }
+  // gamma has 4 entries (kFull) or 1 (kStructured).
+  void check(const std::string& where) const;
 };
 
 class DirectMrac {
