@@ -14,7 +14,7 @@ option(MOBMAN_BUILD_TESTS "Build the GoogleTest suite (ctest)" OFF)
 option(MOBMAN_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 # Opt-in for local benchmarks only: the wheel stays portable. Eigen's maximum
 # alignment is pinned to 16 bytes so that Eigen objects keep the same layout
-# and allocator as in Debian's generically built KDL (DESIGN.md, build traps).
+# and allocator as in Debian's generically built KDL (docs/design.md, "Build").
 option(MOBMAN_NATIVE "Compile with -march=native (local benchmarks only)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)

@@ -10,7 +10,7 @@ DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev
                 libgtest-dev libbenchmark-dev python3-pykdl python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all demo test system-deps venv install cpp-test py-test bench clean
+.PHONY: all demo test system-deps venv install cpp-test py-test bench stubs clean
 
 all: test
 
@@ -60,6 +60,12 @@ bench: install
 	cmake --build build/bench-native -j $(JOBS)
 	taskset -c $(BENCH_CPU) $(VENV)/bin/python bench/compare.py \
 	  --bench-exe build/bench/bench/bench_kinematics --bench-exe build/bench-native/bench/bench_kinematics
+
+# The type stubs of mobman._core (python/mobman/_core/*.pyi), regenerated from the built
+# extension after a change to python/bindings (tests/python/test_stubs.py checks them).
+stubs: install
+	rm -f python/mobman/_core/*.pyi
+	$(VENV)/bin/pybind11-stubgen mobman._core -o python
 
 clean:
 	rm -rf build $(VENV) mobman-out

@@ -27,6 +27,8 @@ foreach(src ${MOBMAN_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE mobman_core benchmark::benchmark)
   target_include_directories(${name} SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  # The tests' KDL helpers (kdl_support.hpp): the peers are checked as the tests check them.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/cpp)
   target_compile_definitions(${name} PRIVATE
     MOBMAN_LWA3_URDF="${PROJECT_SOURCE_DIR}/python/mobman/data/lwa3.urdf"
     MOBMAN_BENCH_FLAGS="${MOBMAN_BENCH_FLAGS}")

@@ -43,6 +43,13 @@ const ArmModel& arm() {
   return m;
 }
 
+// The program's one T, built on first use: the states and the peers' solvers.
+template <class T>
+T& instance() {
+  static T t;
+  return t;
+}
+
 struct States {
   static constexpr int kCount = 64;
   std::array<Vec7, kCount> q, qd, qdd, tau;
@@ -58,15 +65,11 @@ struct States {
       }
   }
 };
-const States& states() {
-  static const States s;
-  return s;
-}
 
 #define MOBMAN_BENCH(name, ...)                       \
   void name(benchmark::State& st) {                    \
     const ArmModel& m = arm();                         \
-    const States& s = states();                        \
+    const States& s = instance<States>();              \
     int k = 0;                                         \
     for (auto _ : st) {                                \
       const auto& q = s.q[k];                          \
@@ -80,31 +83,20 @@ const States& states() {
   }                                                    \
   BENCHMARK(name);
 
-MOBMAN_BENCH(mobman_rnea, {
-  VectorJ t;
-  rnea(m, q, qd, qdd, t);
-  benchmark::DoNotOptimize(t);
-})
-MOBMAN_BENCH(mobman_mass_matrix, {
-  MatrixJ M;
-  mass_matrix(m, q, M);
-  benchmark::DoNotOptimize(M);
-})
-MOBMAN_BENCH(mobman_coriolis_matrix, {
-  MatrixJ C;
-  coriolis_matrix(m, q, qd, C);
-  benchmark::DoNotOptimize(C);
-})
-MOBMAN_BENCH(mobman_gravity, {
-  VectorJ g;
-  gravity(m, q, g);
-  benchmark::DoNotOptimize(g);
-})
-MOBMAN_BENCH(mobman_nonlinear_effects, {
-  VectorJ h;
-  nonlinear_effects(m, q, qd, h);
-  benchmark::DoNotOptimize(h);
-})
+// A kernel with one output: `out`, of type Type, declared in the loop (as a
+// caller's would be) and kept from the optimiser.
+#define MOBMAN_BENCH_OUT(name, Type, ...) \
+  MOBMAN_BENCH(name, {                    \
+    Type out;                             \
+    __VA_ARGS__;                          \
+    benchmark::DoNotOptimize(out);        \
+  })
+
+MOBMAN_BENCH_OUT(mobman_rnea, VectorJ, rnea(m, q, qd, qdd, out))
+MOBMAN_BENCH_OUT(mobman_mass_matrix, MatrixJ, mass_matrix(m, q, out))
+MOBMAN_BENCH_OUT(mobman_coriolis_matrix, MatrixJ, coriolis_matrix(m, q, qd, out))
+MOBMAN_BENCH_OUT(mobman_gravity, VectorJ, gravity(m, q, out))
+MOBMAN_BENCH_OUT(mobman_nonlinear_effects, VectorJ, nonlinear_effects(m, q, qd, out))
 // C(q, qd) qd alone, the quantity KDL's ChainDynParam::JntToCoriolis returns:
 // the nonlinear effects without gravity.
 MOBMAN_BENCH(mobman_coriolis_vector, {
@@ -113,23 +105,11 @@ MOBMAN_BENCH(mobman_coriolis_vector, {
   nonlinear_effects(m, q, qd, c, no_gravity);
   benchmark::DoNotOptimize(c);
 })
-MOBMAN_BENCH(mobman_forward_dynamics_aba, {
-  VectorJ a;
-  forward_dynamics_aba(m, q, qd, tau, a);
-  benchmark::DoNotOptimize(a);
-})
-MOBMAN_BENCH(mobman_forward_dynamics_cholesky, {
-  VectorJ a;
-  forward_dynamics_cholesky(m, q, qd, tau, a);
-  benchmark::DoNotOptimize(a);
-})
+MOBMAN_BENCH_OUT(mobman_forward_dynamics_aba, VectorJ, forward_dynamics_aba(m, q, qd, tau, out))
+MOBMAN_BENCH_OUT(mobman_forward_dynamics_cholesky, VectorJ, forward_dynamics_cholesky(m, q, qd, tau, out))
 MOBMAN_BENCH(mobman_kinetic_energy, benchmark::DoNotOptimize(kinetic_energy(m, q, qd)))
 MOBMAN_BENCH(mobman_potential_energy, benchmark::DoNotOptimize(potential_energy(m, q)))
-MOBMAN_BENCH(mobman_friction, {
-  VectorJ F;
-  friction(m, qd, F, FrictionModel::kSmooth);
-  benchmark::DoNotOptimize(F);
-})
+MOBMAN_BENCH_OUT(mobman_friction, VectorJ, friction(m, qd, out, FrictionModel::kSmooth))
 MOBMAN_BENCH(mobman_rnea_derivatives, {
   MatrixJ dq, dv, M;
   rnea_derivatives(m, q, qd, qdd, dq, dv, M);
@@ -143,11 +123,7 @@ MOBMAN_BENCH(mobman_linearize, {
   benchmark::DoNotOptimize(A);
   benchmark::DoNotOptimize(B);
 })
-MOBMAN_BENCH(mobman_regressor, {
-  RegressorMatrix Y;
-  regressor(m, q, qd, qdd, Y);
-  benchmark::DoNotOptimize(Y);
-})
+MOBMAN_BENCH_OUT(mobman_regressor, RegressorMatrix, regressor(m, q, qd, qdd, out))
 
 // ------------------------------------------------------------------- KDL
 struct Kdl {
@@ -160,7 +136,7 @@ struct Kdl {
   KDL::JntArray out{7};
   KDL::JntSpaceInertiaMatrix M{7};
   Kdl() {
-    const States& s = states();
+    const States& s = instance<States>();
     for (int k = 0; k < States::kCount; ++k) {
       q[k] = qd[k] = qdd[k] = tau[k] = KDL::JntArray(7);
       q[k].data = s.q[k];
@@ -170,14 +146,10 @@ struct Kdl {
     }
   }
 };
-Kdl& kdl() {
-  static Kdl K;
-  return K;
-}
 
 #define KDL_BENCH(name, ...)        \
   void name(benchmark::State& st) {  \
-    Kdl& K = kdl();                  \
+    Kdl& K = instance<Kdl>();        \
     int k = 0;                       \
     for (auto _ : st) {              \
       __VA_ARGS__;                   \
@@ -215,15 +187,11 @@ struct Pin {
     return model;
   }
 };
-Pin& pin() {
-  static Pin P;
-  return P;
-}
 
 #define PIN_BENCH(name, ...)            \
   void name(benchmark::State& st) {      \
-    Pin& P = pin();                      \
-    const States& s = states();          \
+    Pin& P = instance<Pin>();            \
+    const States& s = instance<States>(); \
     int k = 0;                           \
     for (auto _ : st) {                  \
       __VA_ARGS__;                       \

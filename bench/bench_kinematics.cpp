@@ -23,19 +23,21 @@
 // the URDF (revolute-z joints at the same placements, the same inertials, an
 // operational frame at the flange). That keeps Pinocchio header-only: the
 // URDF parser lives in the wheel's libpinocchio_parsers.so, which is built
-// against the wheel's urdfdom and generic flags (DESIGN.md, build traps).
+// against the wheel's urdfdom and generic flags (docs/design.md, "Build").
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "mobman/io/kdl_chain.hpp"
 #include "mobman/io/urdf.hpp"
 #include "mobman/kinematics/center_of_mass.hpp"
 #include "mobman/kinematics/jacobian.hpp"
+#include "kdl_support.hpp"
 
 #ifdef MOBMAN_HAVE_PINOCCHIO
 #include <pinocchio/algorithm/center-of-mass.hpp>
@@ -49,8 +51,10 @@ namespace {
 
 using mobman::ArmModel;
 using mobman::Pose;
+using mobman::test::pose_error;  // against a KDL::Frame (the tests'); against Pinocchio below
 
 constexpr int kSamples = 64;  // joint vectors cycled through (power of two)
+using Bench = void (*)(benchmark::State&);
 
 struct Fixture {
   ArmModel model = mobman::load_urdf_file(MOBMAN_LWA3_URDF, "base_link", "flange");
@@ -97,15 +101,6 @@ struct Fixture {
 Fixture& fixture() {
   static Fixture f;
   return f;
-}
-
-double pose_error(const Pose& a, const KDL::Frame& b) {
-  double e = 0.0;
-  for (int r = 0; r < 3; ++r) {
-    e = std::max(e, std::abs(a.p(r) - b.p(r)));
-    for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(a.R(r, c) - b.M(r, c)));
-  }
-  return e;
 }
 
 #ifdef MOBMAN_HAVE_PINOCCHIO
@@ -161,6 +156,19 @@ bool peers_agree() {
   return err < 1e-12;
 }
 
+// Times compute(s) over the cycled samples s, one per iteration, for a
+// computation that writes its result: DoNotOptimize(written) and
+// ClobberMemory keep the writes.
+template <class Written, class Compute>
+void time_writes(benchmark::State& st, const Written& written, Compute compute) {
+  unsigned k = 0;
+  for (auto _ : st) {
+    compute(k++ & (kSamples - 1));
+    benchmark::DoNotOptimize(written);
+    benchmark::ClobberMemory();
+  }
+}
+
 // ------------------------------------------------------------------- mobman
 void fk_mobman(benchmark::State& st) {
   Fixture& f = fixture();
@@ -174,23 +182,13 @@ void fk_mobman(benchmark::State& st) {
 void jacobian_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::Jacobian J;
-  unsigned k = 0;
-  for (auto _ : st) {
-    mobman::jacobian(f.model, f.q[k++ & (kSamples - 1)], J);
-    benchmark::DoNotOptimize(J.data());
-    benchmark::ClobberMemory();
-  }
+  time_writes(st, J.data(), [&](unsigned s) { mobman::jacobian(f.model, f.q[s], J); });
 }
 
 void frames_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::FrameArray frames;
-  unsigned k = 0;
-  for (auto _ : st) {
-    mobman::joint_frames(f.model, f.q[k++ & (kSamples - 1)], frames);
-    benchmark::DoNotOptimize(frames.data());
-    benchmark::ClobberMemory();
-  }
+  time_writes(st, frames.data(), [&](unsigned s) { mobman::joint_frames(f.model, f.q[s], frames); });
 }
 
 void com_mobman(benchmark::State& st) {
@@ -206,34 +204,19 @@ void com_mobman(benchmark::State& st) {
 void fk_kdl(benchmark::State& st) {
   Fixture& f = fixture();
   KDL::Frame T;
-  unsigned k = 0;
-  for (auto _ : st) {
-    f.kdl_fk.JntToCart(f.q_kdl[k++ & (kSamples - 1)], T);
-    benchmark::DoNotOptimize(T);
-    benchmark::ClobberMemory();
-  }
+  time_writes(st, T, [&](unsigned s) { f.kdl_fk.JntToCart(f.q_kdl[s], T); });
 }
 
 void jacobian_kdl(benchmark::State& st) {
   Fixture& f = fixture();
   KDL::Jacobian J(f.chain.getNrOfJoints());
-  unsigned k = 0;
-  for (auto _ : st) {
-    f.kdl_jac.JntToJac(f.q_kdl[k++ & (kSamples - 1)], J);
-    benchmark::DoNotOptimize(J.data.data());
-    benchmark::ClobberMemory();
-  }
+  time_writes(st, J.data.data(), [&](unsigned s) { f.kdl_jac.JntToJac(f.q_kdl[s], J); });
 }
 
 void frames_kdl(benchmark::State& st) {
   Fixture& f = fixture();
   std::vector<KDL::Frame> frames(f.chain.getNrOfSegments());
-  unsigned k = 0;
-  for (auto _ : st) {
-    f.kdl_fk.JntToCart(f.q_kdl[k++ & (kSamples - 1)], frames);
-    benchmark::DoNotOptimize(frames.data());
-    benchmark::ClobberMemory();
-  }
+  time_writes(st, frames.data(), [&](unsigned s) { f.kdl_fk.JntToCart(f.q_kdl[s], frames); });
 }
 
 #ifdef MOBMAN_HAVE_PINOCCHIO
@@ -241,38 +224,37 @@ void frames_kdl(benchmark::State& st) {
 void fk_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
-  unsigned k = 0;
-  for (auto _ : st) {
-    pinocchio::forwardKinematics(f.pin_model, data, f.q[k++ & (kSamples - 1)]);
+  time_writes(st, data.oMf[f.pin_flange], [&](unsigned s) {
+    pinocchio::forwardKinematics(f.pin_model, data, f.q[s]);
     pinocchio::updateFramePlacement(f.pin_model, data, f.pin_flange);
-    benchmark::DoNotOptimize(data.oMf[f.pin_flange]);
-    benchmark::ClobberMemory();
-  }
+  });
 }
 
 void jacobian_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
   pinocchio::Data::Matrix6x J = pinocchio::Data::Matrix6x::Zero(6, f.pin_model.nv);
-  unsigned k = 0;
-  for (auto _ : st) {
-    pinocchio::computeFrameJacobian(f.pin_model, data, f.q[k++ & (kSamples - 1)], f.pin_flange,
-                                    pinocchio::LOCAL_WORLD_ALIGNED, J);
-    benchmark::DoNotOptimize(J.data());
-    benchmark::ClobberMemory();
-  }
+  time_writes(st, J.data(), [&](unsigned s) {
+    pinocchio::computeFrameJacobian(f.pin_model, data, f.q[s], f.pin_flange, pinocchio::LOCAL_WORLD_ALIGNED, J);
+  });
 }
 
 void com_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
-  unsigned k = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(pinocchio::centerOfMass(f.pin_model, data, f.q[k++ & (kSamples - 1)]));
-    benchmark::ClobberMemory();
-  }
+  time_writes(st, data.com[0], [&](unsigned s) { pinocchio::centerOfMass(f.pin_model, data, f.q[s]); });
 }
+#else
+constexpr Bench fk_pinocchio = nullptr, jacobian_pinocchio = nullptr, com_pinocchio = nullptr;  // not built
 #endif
+
+// Registers quantity/mobman, quantity/pinocchio and quantity/kdl in that
+// order, the peers that are null (not built, or without the quantity) left out.
+void register_peers(const std::string& quantity, Bench mobman, Bench pinocchio, Bench kdl) {
+  benchmark::RegisterBenchmark((quantity + "/mobman").c_str(), mobman);
+  if (pinocchio) benchmark::RegisterBenchmark((quantity + "/pinocchio").c_str(), pinocchio);
+  if (kdl) benchmark::RegisterBenchmark((quantity + "/kdl").c_str(), kdl);
+}
 
 }  // namespace
 
@@ -281,25 +263,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_kinematics: the peers disagree; the timings would compare different work\n");
     return 1;
   }
-  benchmark::RegisterBenchmark("fk/mobman", fk_mobman);
-#ifdef MOBMAN_HAVE_PINOCCHIO
-  benchmark::RegisterBenchmark("fk/pinocchio", fk_pinocchio);
-#endif
-  benchmark::RegisterBenchmark("fk/kdl", fk_kdl);
-  benchmark::RegisterBenchmark("jacobian/mobman", jacobian_mobman);
-#ifdef MOBMAN_HAVE_PINOCCHIO
-  benchmark::RegisterBenchmark("jacobian/pinocchio", jacobian_pinocchio);
-#endif
-  benchmark::RegisterBenchmark("jacobian/kdl", jacobian_kdl);
-  benchmark::RegisterBenchmark("frames/mobman", frames_mobman);
-#ifdef MOBMAN_HAVE_PINOCCHIO
-  benchmark::RegisterBenchmark("frames/pinocchio", fk_pinocchio);
-#endif
-  benchmark::RegisterBenchmark("frames/kdl", frames_kdl);
-  benchmark::RegisterBenchmark("com/mobman", com_mobman);
-#ifdef MOBMAN_HAVE_PINOCCHIO
-  benchmark::RegisterBenchmark("com/pinocchio", com_pinocchio);
-#endif
+  register_peers("fk", fk_mobman, fk_pinocchio, fk_kdl);
+  register_peers("jacobian", jacobian_mobman, jacobian_pinocchio, jacobian_kdl);
+  register_peers("frames", frames_mobman, fk_pinocchio, frames_kdl);  // Pinocchio's fk computes every frame
+  register_peers("com", com_mobman, com_pinocchio, nullptr);          // KDL has no centre of mass
   benchmark::AddCustomContext("mobman_flags", MOBMAN_BENCH_FLAGS);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -137,7 +137,7 @@ void expose_control(py::module_& m) {
         return "ReferenceModel(wn=" + std::to_string(r.wn()) + ", zeta=" + std::to_string(r.zeta()) + ")";
       });
 
-  py::class_<MrcGains>(m, "MrcGains", "Model-reference gains for the plant 1/(m s^2) (seed 4.2-4.5, errata 2).")
+  py::class_<MrcGains>(m, "MrcGains", "Model-reference gains for the plant 1/(m s^2) (seed 4.2-4.5, docs/seed-errata.md).")
       .def_static("matching", &MrcGains::matching, py::arg("model"), py::arg("lambda_"), py::arg("m"))
       .def_readonly("theta1", &MrcGains::theta1)
       .def_readonly("theta2", &MrcGains::theta2)

@@ -13,7 +13,6 @@
 namespace mobman::py_bind {
 
 void expose_experiments(py::module_& m) {
-  bind_options<ModelScaling>(m, "ModelScaling", "A perturbed copy of an arm model (model/model_scaling.hpp).");
   bind_options<ArmControllerOptions>(m, "ArmControllerOptions", "The arm's joint-torque controller.");
   bind_options<ArmTrackingPlantOptions>(m, "ArmTrackingPlantOptions", "The true arm of the tracking experiment.");
   bind_options<ArmTrackingOptions>(m, "ArmTrackingOptions",

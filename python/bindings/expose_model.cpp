@@ -3,10 +3,27 @@
 #include <pybind11/stl.h>
 
 #include "expose.hpp"
+#include "mobman/model/model_scaling.hpp"
+#include "options.hpp"
 #include "mobman/io/urdf.hpp"
 
 namespace mobman::py_bind {
 namespace {
+
+// [f(joint) for every joint of a], in chain order.
+template <class F>
+py::list per_joint(const ArmModel& a, F&& f) {
+  py::list out;
+  for (const Joint& j : a.joints()) out.append(f(j));
+  return out;
+}
+
+// One name of every joint, in chain order (a list of str in Python): Joint::name or Joint::link_name.
+std::vector<std::string> joint_strings(const ArmModel& a, std::string Joint::*field) {
+  std::vector<std::string> v;
+  for (const Joint& j : a.joints()) v.push_back(j.*field);
+  return v;
+}
 
 Eigen::Matrix3d matrix3(py::handle h, const std::string& name) {
   const Batch b = as_batch(h, name.c_str(), {3, 3});
@@ -82,6 +99,7 @@ Array matrix4(const Pose& P) {
 }  // namespace
 
 void expose_model(py::module_& m, PyArm& arm) {
+  bind_options<ModelScaling>(m, "ModelScaling", "A perturbed copy of an arm model (model/model_scaling.hpp).");
   arm.def(py::init([](const ArmModel& other) { return other; }), py::arg("model"),
           "Copy of another model (used by subclasses' factories).")
       .def_static(
@@ -112,6 +130,11 @@ void expose_model(py::module_& m, PyArm& arm) {
       .def_static("from_urdf_file", &load_urdf_file, py::arg("path"), py::arg("base_link"), py::arg("tip_link"))
       .def_static("from_urdf_string", &load_urdf_string, py::arg("xml"), py::arg("base_link"), py::arg("tip_link"))
       .def("to_urdf", &to_urdf, "URDF text of this model (17 significant digits: loading it gives the model back).")
+      .def("_scaled", [](const ArmModel& a, const ModelScaling& s) { return scaled_model(a, s, "scaling"); },
+           py::arg("scaling"))
+      .def("_with_friction_smoothing", [](const ArmModel& a, double delta) {
+        return with_friction_smoothing(a, delta, "friction");
+      }, py::arg("smoothing_velocity"))
       .def_property_readonly("name", &ArmModel::name)
       .def_property_readonly("base_link", &ArmModel::base_link)
       .def_property_readonly("tip_link", &ArmModel::tip_link)
@@ -119,20 +142,8 @@ void expose_model(py::module_& m, PyArm& arm) {
       .def_property_readonly("mass", &ArmModel::total_mass, "Total mass of the moving links [kg].")
       .def_property_readonly("stretched_reach", &ArmModel::stretched_reach,
                              "Base-to-tip distance with the chain stretched along a line [m].")
-      .def_property_readonly(
-          "joint_names",
-          [](const ArmModel& a) {
-            std::vector<std::string> v;
-            for (const Joint& j : a.joints()) v.push_back(j.name);
-            return v;
-          })
-      .def_property_readonly(
-          "link_names",
-          [](const ArmModel& a) {
-            std::vector<std::string> v;
-            for (const Joint& j : a.joints()) v.push_back(j.link_name);
-            return v;
-          })
+      .def_property_readonly("joint_names", [](const ArmModel& a) { return joint_strings(a, &Joint::name); })
+      .def_property_readonly("link_names", [](const ArmModel& a) { return joint_strings(a, &Joint::link_name); })
       .def_property_readonly(
           "joint_limits", [](const ArmModel& a) { return py::make_tuple(limits_array(a.lower_limits()), limits_array(a.upper_limits())); },
           "(lower, upper) joint position limits [rad].")
@@ -165,8 +176,7 @@ void expose_model(py::module_& m, PyArm& arm) {
       .def_property_readonly(
           "placements",
           [](const ArmModel& a) {
-            py::list out;
-            for (const Joint& j : a.joints()) out.append(matrix4(j.placement));
+            py::list out = per_joint(a, [](const Joint& j) { return matrix4(j.placement); });
             out.append(matrix4(a.tip_placement()));
             return out;
           },
@@ -174,23 +184,21 @@ void expose_model(py::module_& m, PyArm& arm) {
       .def_property_readonly(
           "link_inertials",
           [](const ArmModel& a) {
-            py::list out;
-            for (const Joint& j : a.joints())
-              out.append(py::dict(py::arg("mass") = j.link.mass, py::arg("com") = Eigen::Vector3d(j.link.com),
-                                  py::arg("inertia") = Eigen::Matrix3d(j.link.inertia)));
-            return out;
+            return per_joint(a, [](const Joint& j) {
+              return py::dict(py::arg("mass") = j.link.mass, py::arg("com") = Eigen::Vector3d(j.link.com),
+                              py::arg("inertia") = Eigen::Matrix3d(j.link.inertia));
+            });
           },
           "Per link: mass [kg], com (3,) [m] in the link frame, inertia (3,3) about the CoM [kg m^2].")
       .def_property_readonly(
           "joint_friction",
           [](const ArmModel& a) {
-            py::list out;
-            for (const Joint& j : a.joints())
-              out.append(py::dict(py::arg("viscous") = j.friction.viscous, py::arg("coulomb") = j.friction.coulomb,
-                                  py::arg("static_friction") = j.friction.static_friction,
-                                  py::arg("stribeck_velocity") = j.friction.stribeck_velocity,
-                                  py::arg("smoothing_velocity") = j.friction.smoothing_velocity));
-            return out;
+            return per_joint(a, [](const Joint& j) {
+              return py::dict(py::arg("viscous") = j.friction.viscous, py::arg("coulomb") = j.friction.coulomb,
+                              py::arg("static_friction") = j.friction.static_friction,
+                              py::arg("stribeck_velocity") = j.friction.stribeck_velocity,
+                              py::arg("smoothing_velocity") = j.friction.smoothing_velocity);
+            });
           },
           "Per joint friction parameters of (3.57): viscous [N m s/rad], coulomb, static_friction [N m], "
           "stribeck_velocity, smoothing_velocity [rad/s].");

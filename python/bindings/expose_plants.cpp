@@ -26,6 +26,15 @@ void add_dynamics(Class& cls) {
           py::arg("state"), py::arg("input"), py::arg("t") = 0.0, "dx/dt of the state for the input at time t.");
 }
 
+// state(a, b): the static Plant::state of two vectors, of sizes A and B, named a and b.
+template <class Plant, int A, int B, class Class>
+void add_state(Class& cls, const char* a, const char* b, const char* doc = nullptr) {
+  cls.def_static(
+      "state",
+      [a, b](py::handle x, py::handle y) { return Eigen::VectorXd(Plant::state(vecN<A>(x, a), vecN<B>(y, b))); },
+      py::arg(a), py::arg(b), doc);
+}
+
 }  // namespace
 
 void expose_plants(py::module_& m) {
@@ -43,37 +52,25 @@ void expose_plants(py::module_& m) {
             return ArmPlant(model, d.value_or(ArmDisturbance{}), noise.value_or(ArmNoise{}));
           }),
           py::arg("model"), py::arg("disturbance") = py::none(), py::arg("noise") = py::none(),
-          "None: no disturbance, no noise.")
-      .def_static(
-          "state", [](py::handle q, py::handle qd) { return Eigen::VectorXd(ArmPlant::state(vecN<7>(q, "q"), vecN<7>(qd, "qd"))); },
-          py::arg("q"), py::arg("qd"));
+          "None: no disturbance, no noise.");
+  add_state<ArmPlant, 7, 7>(arm, "q", "qd");
   add_dynamics<ArmPlant>(arm);
 
   py::class_<FreeBodyPlant> free_body(m, "FreeBodyPlant",
                                       "The skid-steer base as a free planar body with wheel friction, driven by its "
                                       "electrical drive (plants/free_body_plant.hpp). State [X, Y, theta, X', Y', "
                                       "theta', i_L, i_R] (world), input: side voltages [V].");
-  free_body
-      .def(py::init<const BaseParams&, const std::optional<Payload>&>(), py::arg("base"),
-           py::arg("payload") = py::none())
-      .def_static(
-          "state",
-          [](py::handle pose, py::handle v) {
-            return Eigen::VectorXd(FreeBodyPlant::state(vecN<3>(pose, "pose"), vecN<3>(v, "body_velocity")));
-          },
-          py::arg("pose"), py::arg("body_velocity"), "The state at a world pose and a body velocity [v_x, v_y, omega].");
+  free_body.def(py::init<const BaseParams&, const std::optional<Payload>&>(), py::arg("base"),
+                py::arg("payload") = py::none());
+  add_state<FreeBodyPlant, 3, 3>(free_body, "pose", "body_velocity",
+                                 "The state at a world pose and a body velocity [v_x, v_y, omega].");
   add_dynamics<FreeBodyPlant>(free_body);
 
   py::class_<ConstrainedPlant> constrained(m, "ConstrainedPlant",
                                            "The skid-steer base on its constrained model (3.121) with the drive "
                                            "(plants/constrained_plant.hpp). State [X, Y, theta, v, omega, i_L, i_R].");
-  constrained.def(py::init<const BaseParams&>(), py::arg("base"))
-      .def_static(
-          "state",
-          [](py::handle pose, py::handle eta) {
-            return Eigen::VectorXd(ConstrainedPlant::state(vecN<3>(pose, "pose"), vecN<2>(eta, "eta")));
-          },
-          py::arg("pose"), py::arg("eta"), "The state at a world pose and eta = [v, omega].");
+  constrained.def(py::init<const BaseParams&>(), py::arg("base"));
+  add_state<ConstrainedPlant, 3, 2>(constrained, "pose", "eta", "The state at a world pose and eta = [v, omega].");
   add_dynamics<ConstrainedPlant>(constrained);
 
   py::class_<DecoupledPlanarPlant> planar(m, "DecoupledPlanarPlant",

@@ -173,7 +173,27 @@ void expose_references(py::module_& m) {
            py::arg("arm"), py::arg("trajectory"), py::arg("t0"), py::arg("dt"), py::arg("steps"))
       .def_property_readonly("report", [](const JointReference& r) { return report_to_dict(r.report()); },
                              "Feasibility: reach, joint limits, torques, singularity (first violation per kind).")
-      .def_property_readonly("steps", &JointReference::steps, "Samples on the grid (fewer when incomplete).");
+      .def_property_readonly("steps", &JointReference::steps, "Samples on the grid (fewer when incomplete).")
+      .def(
+          "sample",
+          [](const JointReference& ref, py::handle t_h) {
+            const Batch t = as_batch(t_h, "t", {});
+            Array q = new_output(t.batch_shape, {7}), qd = new_output(t.batch_shape, {7}),
+                  qdd = new_output(t.batch_shape, {7}), p = new_output(t.batch_shape, {3});
+            for (py::ssize_t k = 0; k < t.count; ++k) {
+              const ArmReferenceSample s = ref.sample(t.array.data()[k]);
+              std::copy(s.q.data(), s.q.data() + 7, q.mutable_data() + 7 * k);
+              std::copy(s.qd.data(), s.qd.data() + 7, qd.mutable_data() + 7 * k);
+              std::copy(s.qdd.data(), s.qdd.data() + 7, qdd.mutable_data() + 7 * k);
+              std::copy(s.position.data(), s.position.data() + 3, p.mutable_data() + 3 * k);
+            }
+            py::dict out;
+            out["q"] = q, out["qd"] = qd, out["qdd"] = qdd, out["position"] = p;
+            return out;
+          },
+          py::arg("t"),
+          "The grid samples nearest to t (any shape): dict q, qd, qdd [rad, rad/s, rad/s^2], position (the "
+          "flange's, base frame) [m].");
 }
 
 }  // namespace mobman::py_bind

@@ -3,7 +3,8 @@
 // declaration alone: bind_options<O>(scope, "Name", doc) gives
 //   Name(**values)              every key given (unknown, missing, wrong type: ValueError naming the key)
 //   Name.from_dict(d, where)    the same from a TOML table; `where` prefixes the keys in errors
-//   o.key                       a property per field (checked on assignment)
+//   o.key                       a property per field (checked on assignment; o.lambda_ for a
+//                               key that is a Python keyword)
 //   o.to_dict(), o.replace(**changes), Name.keys(), repr
 // Values are converted strictly: numbers are int or float (not bool), an int
 // field takes an int, bools are bools, enums their names, vectors sequences
@@ -208,6 +209,13 @@ std::string field_doc(const F& f) {
   return doc;
 }
 
+// The Python attribute of a key: the key, or key_ where it is a Python keyword
+// (`lambda`); tables and keyword arguments keep the key itself.
+inline std::string attribute_name(const char* key) {
+  const bool keyword = py::module_::import("keyword").attr("iskeyword")(key).cast<bool>();
+  return keyword ? std::string(key) + "_" : std::string(key);
+}
+
 template <class O>
 void add_properties(py::class_<O>& cls, const std::string& prefix) {
   options::for_each_field<O>([&](const auto& f) {
@@ -243,7 +251,7 @@ void add_properties(py::class_<O>& cls, const std::string& prefix) {
       options::validate_value(value, key, domain, length, placement, where);
       o.*member = std::move(value);
     });
-    cls.def_property(f.key, getter, setter, field_doc(f).c_str());
+    cls.def_property(attribute_name(f.key).c_str(), getter, setter, field_doc(f).c_str());
   });
 }
 

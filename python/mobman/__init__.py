@@ -9,12 +9,12 @@ the experiments of the scenarios in mobman.experiments.
 """
 import sys
 
-from mobman._core import ModelError, control, experiments, plants, references, sim
+from mobman._core import ModelError, ModelScaling, control, experiments, plants, references, sim
 from mobman._core.control import GradientEstimator, MrcGains, ReferenceModel
 from mobman.arm import Arm
 from mobman.base import SkidSteer
 
-__all__ = ["Arm", "GradientEstimator", "ModelError", "MrcGains", "ReferenceModel", "SkidSteer", "control",
+__all__ = ["Arm", "GradientEstimator", "ModelError", "ModelScaling", "MrcGains", "ReferenceModel", "SkidSteer", "control",
            "experiments", "plants", "references", "sim"]
 __version__ = "0.1.0"
 

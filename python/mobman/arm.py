@@ -46,6 +46,15 @@ class Arm(_core.Arm):
         """Chain between two links of a URDF document given as text."""
         return cls(_core.Arm.from_urdf_string(xml, base_link, tip_link))
 
+    def scaled(self, scaling) -> "Arm":
+        """A perturbed copy (link masses, inertias, friction x the factors of a
+        mobman.ModelScaling): a controller's belief in a model-mismatch study."""
+        return type(self)(self._scaled(scaling))
+
+    def with_friction_smoothing(self, smoothing_velocity: float) -> "Arm":
+        """A copy whose smooth joint friction tanh(qd/delta) has delta = smoothing_velocity [rad/s]."""
+        return type(self)(self._with_friction_smoothing(smoothing_velocity))
+
     def __repr__(self) -> str:
         return f"Arm({self.name!r}, dof={self.dof}, mass={self.mass:.3f} kg, {self.base_link!r} -> {self.tip_link!r})"
 

@@ -1,4 +1,4 @@
-"""mobman command line: argparse only, no maths (DESIGN.md layers)."""
+"""mobman command line: argparse only, no maths (docs/design.md, layers)."""
 from __future__ import annotations
 
 import argparse

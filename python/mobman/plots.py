@@ -19,6 +19,16 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
+def _save_single(fig, ax, path: Path, title: str, xlabel: str, ylabel: str, grid: str = "major") -> Path:
+    """Labels, grid (`grid`: at which ticks), legend and title of a one-axes figure, then _save."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3, which=grid)
+    ax.legend()
+    ax.set_title(title)
+    return _save(fig, path)
+
+
 def workspace(points: np.ndarray, manipulability: np.ndarray, path: Path) -> Path:
     """Flange positions (base frame) coloured by Yoshikawa manipulability."""
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.5))
@@ -193,13 +203,8 @@ def mrac_trajectory(log: dict, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.plot(log["reference_pose"][:, 0], log["reference_pose"][:, 1], "k--", lw=1.5, label="desired")
     ax.plot(log["pose"][:, 0], log["pose"][:, 1], color="tab:blue", lw=1.2, label="actual")
-    ax.set_xlabel("X [m]")
-    ax.set_ylabel("Y [m]")
     ax.set_aspect("equal")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    ax.set_title("MRAC: desired and actual trajectory")
-    return _save(fig, path)
+    return _save_single(fig, ax, path, "MRAC: desired and actual trajectory", "X [m]", "Y [m]")
 
 
 def mrac_states(log: dict, path: Path) -> Path:
@@ -268,12 +273,7 @@ def mrac_step(logs: dict, model, size: float, path: Path, title: str = "Step res
     ax.plot(t, size * model.step_response(t), "k--", lw=1.0, label="reference model W_m")
     ax.axhspan(size * 0.98, size * 1.02, color="0.85", label="±2 % band")
     ax.axvline(2.0, color="tab:red", lw=0.8, ls=":", label="2 s specification")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("x [m]")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    ax.set_title(title)
-    return _save(fig, path)
+    return _save_single(fig, ax, path, title, "t [s]", "x [m]")
 
 
 def mrac_consistent_parameters(log: dict, line: dict, bounds: dict, path: Path, label: str = "sine",
@@ -304,12 +304,7 @@ def mrac_velocity_step(log: dict, pole: float, size: float, path: Path) -> Path:
     ax.plot(t, log["body_velocity"][:, 0], color="tab:blue", lw=1.5, label="v, estimated parameters")
     ax.plot(t, size * (1 - np.exp(-pole * t)), "k--", lw=1.0, label="reference model a/(s+a)")
     ax.axhspan(size * 0.98, size * 1.02, color="0.85", label="±2 % band")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("v [m/s]")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    ax.set_title("Step response of v (free-body plant, drive limits)")
-    return _save(fig, path)
+    return _save_single(fig, ax, path, "Step response of v (free-body plant, drive limits)", "t [s]", "v [m/s]")
 
 
 def mrac_consistent_drive(log: dict, path: Path) -> Path:
@@ -447,12 +442,7 @@ def arm_error_comparison(logs: dict, path: Path, title: str = "") -> Path:
     for label, log in logs.items():
         err = np.linalg.norm(log["ee_position"] - log["ee_desired"], axis=1)
         ax.semilogy(log["t"], np.maximum(err, 1e-12), lw=1.2, label=label)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("|p - p_d| [m]")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend()
-    ax.set_title(title or "Flange position error")
-    return _save(fig, path)
+    return _save_single(fig, ax, path, title or "Flange position error", "t [s]", "|p - p_d| [m]", grid="both")
 
 
 def mrac_direct_parameters(logs: dict, bounds: dict, path: Path) -> Path:

@@ -110,7 +110,7 @@ TEST(ComputedTorque, EqualsCorrected361) {
     gravity(test::lwa3(), y.q, gq);
     friction(test::lwa3(), y.qd, F, FrictionModel::kSmooth);
     const Vector7d u = r.qdd + g.kd.cwiseProduct(r.qd - y.qd) + g.kp.cwiseProduct(r.q - y.q);
-    const Vector7d expected = M * u + C * y.qd + gq + F;  // C qd, not C u (errata 6)
+    const Vector7d expected = M * u + C * y.qd + gq + F;  // C qd, not C u
     EXPECT_LT((ctl.step(y, r, 0.0) - expected).norm(), 1e-9 * (1 + expected.norm()));
   }
 }

@@ -1,5 +1,5 @@
 // Skid-steer base: parameters, kinematics, friction, drive, plants,
-// trajectories, controllers and the tracking loop (issue 6 acceptance).
+// trajectories, controllers and the tracking loop (the acceptance of docs/base.md).
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -16,31 +16,20 @@
 #include "mobman/dynamics/mass_matrix.hpp"
 #include "mobman/dynamics/nonlinear_effects.hpp"
 #include "mobman/io/kdl_chain.hpp"
+#include "kdl_support.hpp"
 #include "test_support.hpp"
 
 namespace mobman {
 namespace {
 
 using test::lwa3;
-using test::random_chain;
 using test::random_q;
 using test::random_vector;
+using test::to_kdl;
 
-KDL::JntArray to_kdl(const Eigen::VectorXd& x) {
-  KDL::JntArray a(static_cast<unsigned>(x.size()));
-  a.data = x;
-  return a;
-}
-
-// The models compared: the LWA3 and random chains of 1..kMaxDof joints.
-std::vector<ArmModel> models() {
-  std::vector<ArmModel> out{lwa3()};
-  std::mt19937 rng(42);
-  for (int n : {1, 2, 3, 5, 7, 7, 9, 12}) out.push_back(random_chain(rng, n));
-  // DH chains: the kernels' path for placements about x, 6, 7 and any joints.
-  for (int n : {3, 6, 7, 9}) out.push_back(test::random_dh_chain(rng, n));
-  return out;
-}
+// The models compared: the LWA3, random chains of 1..kMaxDof joints and DH
+// chains (the kernels' path for placements about x, 6, 7 and any joints).
+std::vector<ArmModel> models() { return test::models(42, {1, 2, 3, 5, 7, 7, 9, 12}, {3, 6, 7, 9}); }
 
 struct KdlSolvers {
   KDL::Chain chain;

@@ -13,17 +13,11 @@ namespace mobman {
 namespace {
 
 using test::lwa3;
-using test::random_chain;
 using test::random_q;
 using test::random_vector;
 
-std::vector<ArmModel> models() {
-  std::vector<ArmModel> out{lwa3()};
-  std::mt19937 rng(43);
-  for (int n : {1, 2, 4, 7, 12}) out.push_back(random_chain(rng, n));
-  for (int n : {3, 6, 9}) out.push_back(test::random_dh_chain(rng, n));  // placements about x
-  return out;
-}
+// The LWA3, random chains and DH chains (placements about x).
+std::vector<ArmModel> models() { return test::models(43, {1, 2, 4, 7, 12}, {3, 6, 9}); }
 
 Environment random_environment(std::mt19937& rng) {
   Environment env;
@@ -44,86 +38,94 @@ MatrixJ central_difference(int n, Perturb&& tau_at) {
   return D;
 }
 
-TEST(DynamicsDerivatives, RneaDerivativesMatchFiniteDifferences) {
-  std::mt19937 rng(11);
+// Calls check(m, s, q, qd, qdd) for `samples` random states s = 0, 1, ... of
+// each model, drawn from rng in turn: q within the limits, |qd| <= 2, |qdd| <= 5.
+template <class Check>
+void for_random_states(std::mt19937& rng, int samples, Check&& check) {
   for (const ArmModel& m : models())
-    for (int s = 0; s < 30; ++s) {
+    for (int s = 0; s < samples; ++s) {
       const int n = m.dof();
       const Eigen::VectorXd q = random_q(m, rng), qd = random_vector(n, rng, 2.0), qdd = random_vector(n, rng, 5.0);
-      const Environment env = s % 2 ? random_environment(rng) : Environment{};
-      MatrixJ dq, dv, M, M_ref;
-      rnea_derivatives(m, q, qd, qdd, dq, dv, M, env);
-      mass_matrix(m, q, M_ref);
-      EXPECT_LT((M - M_ref).cwiseAbs().maxCoeff(), 1e-12);
-      const auto at = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
-        VectorJ t;
-        rnea(m, qq, vv, qdd, t, env);
-        return t;
-      };
-      const MatrixJ dq_fd = central_difference(n, [&](int j, double h) {
-        Eigen::VectorXd x = q;
-        x(j) += h;
-        return at(x, qd);
-      });
-      const MatrixJ dv_fd = central_difference(n, [&](int j, double h) {
-        Eigen::VectorXd x = qd;
-        x(j) += h;
-        return at(q, x);
-      });
-      const double scale = 1.0 + dq_fd.cwiseAbs().maxCoeff() + dv_fd.cwiseAbs().maxCoeff();
-      EXPECT_LT((dq - dq_fd).cwiseAbs().maxCoeff() / scale, 1e-7) << m.name() << " n=" << n;
-      EXPECT_LT((dv - dv_fd).cwiseAbs().maxCoeff() / scale, 1e-7) << m.name() << " n=" << n;
+      check(m, s, q, qd, qdd);
     }
+}
+
+TEST(DynamicsDerivatives, RneaDerivativesMatchFiniteDifferences) {
+  std::mt19937 rng(11);
+  for_random_states(rng, 30, [&](const ArmModel& m, int s, const auto& q, const auto& qd, const auto& qdd) {
+    const int n = m.dof();
+    const Environment env = s % 2 ? random_environment(rng) : Environment{};
+    MatrixJ dq, dv, M, M_ref;
+    rnea_derivatives(m, q, qd, qdd, dq, dv, M, env);
+    mass_matrix(m, q, M_ref);
+    EXPECT_LT((M - M_ref).cwiseAbs().maxCoeff(), 1e-12);
+    const auto at = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+      VectorJ t;
+      rnea(m, qq, vv, qdd, t, env);
+      return t;
+    };
+    const MatrixJ dq_fd = central_difference(n, [&](int j, double h) {
+      Eigen::VectorXd x = q;
+      x(j) += h;
+      return at(x, qd);
+    });
+    const MatrixJ dv_fd = central_difference(n, [&](int j, double h) {
+      Eigen::VectorXd x = qd;
+      x(j) += h;
+      return at(q, x);
+    });
+    const double scale = 1.0 + dq_fd.cwiseAbs().maxCoeff() + dv_fd.cwiseAbs().maxCoeff();
+    EXPECT_LT((dq - dq_fd).cwiseAbs().maxCoeff() / scale, 1e-7) << m.name() << " n=" << n;
+    EXPECT_LT((dv - dv_fd).cwiseAbs().maxCoeff() / scale, 1e-7) << m.name() << " n=" << n;
+  });
 }
 
 TEST(DynamicsDerivatives, LinearizationMatchesFiniteDifferencesOfForwardDynamics) {
   std::mt19937 rng(12);
-  for (const ArmModel& m : models())
-    for (int s = 0; s < 10; ++s) {
-      const int n = m.dof();
-      const Eigen::VectorXd q = random_q(m, rng), qd = random_vector(n, rng, 2.0), qdd = random_vector(n, rng, 5.0);
-      for (bool with_friction : {false, true}) {
-        StateMatrix A;
-        InputMatrix B;
-        const auto fm = with_friction ? std::optional<FrictionModel>(FrictionModel::kSmooth) : std::nullopt;
-        linearize(m, q, qd, qdd, A, B, Environment{}, fm);
-        // tau0 realises qdd at (q, qd); perturb x = [q; qd] and u = tau.
-        VectorJ tau0, F0;
-        rnea(m, q, qd, qdd, tau0);
-        const auto xdot = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
-          VectorJ a, F = VectorJ::Zero(n);
-          if (with_friction) friction(m, x.tail(n), F, FrictionModel::kSmooth);
-          forward_dynamics(m, x.head(n), x.tail(n), u - F, a);
-          Eigen::VectorXd out(2 * n);
-          out << x.tail(n), a;
-          return out;
-        };
-        Eigen::VectorXd x(2 * n);
-        x << q, qd;
-        Eigen::VectorXd u0 = tau0;
-        if (with_friction) {
-          friction(m, qd, F0, FrictionModel::kSmooth);
-          u0 += F0;
-        }
-        const double h = 1e-6;
-        Eigen::MatrixXd A_fd(2 * n, 2 * n), B_fd(2 * n, n);
-        for (int j = 0; j < 2 * n; ++j) {
-          Eigen::VectorXd xp = x, xm = x;
-          xp(j) += h;
-          xm(j) -= h;
-          A_fd.col(j) = (xdot(xp, u0) - xdot(xm, u0)) / (2 * h);
-        }
-        for (int j = 0; j < n; ++j) {
-          Eigen::VectorXd up = u0, um = u0;
-          up(j) += h;
-          um(j) -= h;
-          B_fd.col(j) = (xdot(x, up) - xdot(x, um)) / (2 * h);
-        }
-        const double sa = 1.0 + A_fd.cwiseAbs().maxCoeff(), sb = 1.0 + B_fd.cwiseAbs().maxCoeff();
-        EXPECT_LT((A - A_fd).cwiseAbs().maxCoeff() / sa, 1e-6) << m.name() << " friction=" << with_friction;
-        EXPECT_LT((B - B_fd).cwiseAbs().maxCoeff() / sb, 1e-6);
+  for_random_states(rng, 10, [&](const ArmModel& m, int, const auto& q, const auto& qd, const auto& qdd) {
+    const int n = m.dof();
+    for (bool with_friction : {false, true}) {
+      StateMatrix A;
+      InputMatrix B;
+      const auto fm = with_friction ? std::optional<FrictionModel>(FrictionModel::kSmooth) : std::nullopt;
+      linearize(m, q, qd, qdd, A, B, Environment{}, fm);
+      // tau0 realises qdd at (q, qd); perturb x = [q; qd] and u = tau.
+      VectorJ tau0, F0;
+      rnea(m, q, qd, qdd, tau0);
+      const auto xdot = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+        VectorJ a, F = VectorJ::Zero(n);
+        if (with_friction) friction(m, x.tail(n), F, FrictionModel::kSmooth);
+        forward_dynamics(m, x.head(n), x.tail(n), u - F, a);
+        Eigen::VectorXd out(2 * n);
+        out << x.tail(n), a;
+        return out;
+      };
+      Eigen::VectorXd x(2 * n);
+      x << q, qd;
+      Eigen::VectorXd u0 = tau0;
+      if (with_friction) {
+        friction(m, qd, F0, FrictionModel::kSmooth);
+        u0 += F0;
       }
+      const double h = 1e-6;
+      Eigen::MatrixXd A_fd(2 * n, 2 * n), B_fd(2 * n, n);
+      for (int j = 0; j < 2 * n; ++j) {
+        Eigen::VectorXd xp = x, xm = x;
+        xp(j) += h;
+        xm(j) -= h;
+        A_fd.col(j) = (xdot(xp, u0) - xdot(xm, u0)) / (2 * h);
+      }
+      for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd up = u0, um = u0;
+        up(j) += h;
+        um(j) -= h;
+        B_fd.col(j) = (xdot(x, up) - xdot(x, um)) / (2 * h);
+      }
+      const double sa = 1.0 + A_fd.cwiseAbs().maxCoeff(), sb = 1.0 + B_fd.cwiseAbs().maxCoeff();
+      EXPECT_LT((A - A_fd).cwiseAbs().maxCoeff() / sa, 1e-6) << m.name() << " friction=" << with_friction;
+      EXPECT_LT((B - B_fd).cwiseAbs().maxCoeff() / sb, 1e-6);
     }
+  });
 }
 
 ArmModel with_friction(const ArmModel& m, std::mt19937& rng) {

@@ -7,25 +7,14 @@
 #include "mobman/io/kdl_chain.hpp"
 #include "mobman/kinematics/center_of_mass.hpp"
 #include "mobman/kinematics/jacobian.hpp"
+#include "kdl_support.hpp"
 #include "test_support.hpp"
 
 namespace mobman {
 namespace {
 
-KDL::JntArray to_kdl(const Eigen::VectorXd& q) {
-  KDL::JntArray j(static_cast<unsigned>(q.size()));
-  j.data = q;
-  return j;
-}
-
-double pose_error(const Pose& a, const KDL::Frame& b) {
-  double e = 0.0;
-  for (int r = 0; r < 3; ++r) {
-    e = std::max(e, std::abs(a.p(r) - b.p(r)));
-    for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(a.R(r, c) - b.M(r, c)));
-  }
-  return e;
-}
+using test::pose_error;
+using test::to_kdl;
 
 void expect_matches_kdl(const ArmModel& m, int samples, unsigned seed) {
   const KDL::Chain chain = to_kdl_chain(m);

@@ -110,7 +110,7 @@ TEST(LtiFilter, ZeroOrderHoldDiscretisationIsExactForHeldInputs) {
 TEST(MrcGains, MatchTheSeedNumbers) {
   const MrcGains g = MrcGains::matching(ReferenceModel(10.0, 0.707), 1.0, 150.0);
   EXPECT_NEAR(g.theta1, -14.14, 1e-12);
-  EXPECT_NEAR(g.theta2, 14.14 * 150.0, 1e-9);   // errata 2: +14.14 m, not -14.14 m
+  EXPECT_NEAR(g.theta2, 14.14 * 150.0, 1e-9);   // docs/seed-errata.md: +14.14 m, not -14.14 m
   EXPECT_NEAR(g.theta3, -114.14 * 150.0, 1e-9);
   EXPECT_NEAR(g.c0, 100.0 * 150.0, 1e-9);
 }

@@ -193,10 +193,7 @@ TEST(PlanarMrac, TheLoopDoesNotAllocate) {
   auto rec = [&](int, double t, const Loop::State& xs, const auto&, const auto&, const auto&) noexcept {
     sink += xs(0) + cl.control(xs, t)(0);
   };
-  const std::size_t before = test::allocation_count();
-  const sim::LoopResult r = sim::run_loop(cl, none, ref, x, loop(2.0), rec);
-  EXPECT_EQ(test::allocation_count() - before, 0u);
-  EXPECT_EQ(r.status, sim::LoopStatus::kOk);
+  test::expect_loop_does_not_allocate(cl, none, ref, x, loop(2.0), rec);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

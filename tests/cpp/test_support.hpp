@@ -1,6 +1,8 @@
 #pragma once
 // Shared fixtures of the C++ tests: the packaged LWA3 model and random chains.
+#include <initializer_list>
 #include <random>
+#include <vector>
 
 #include "mobman/io/urdf.hpp"
 #include "mobman/model/arm_model.hpp"
@@ -69,6 +71,17 @@ inline ArmModel random_dh_chain(std::mt19937& rng, int dof) {
   std::vector<DHRow> dh(static_cast<size_t>(dof));
   for (int i = 0; i < dof; ++i) dh[static_cast<size_t>(i)] = {u(rng), u(rng), alphas[(i + dof) % 4], 0.0};
   return ArmModel::from_dh("dh", dh, base.joints());
+}
+
+// The models a kernel is compared on: the LWA3, then random chains and random
+// DH chains of the given joint counts, drawn in that order from one seed.
+inline std::vector<ArmModel> models(unsigned seed, std::initializer_list<int> chain_dofs,
+                                    std::initializer_list<int> dh_chain_dofs) {
+  std::vector<ArmModel> out{lwa3()};
+  std::mt19937 rng(seed);
+  for (int n : chain_dofs) out.push_back(random_chain(rng, n));
+  for (int n : dh_chain_dofs) out.push_back(random_dh_chain(rng, n));
+  return out;
 }
 
 }  // namespace mobman::test

@@ -1,5 +1,5 @@
-// Adaptive velocity control of the skid-steer base on (3.121) (issue 7, mode
-// "consistent"): with the true parameters the eta closed loop is its
+// Adaptive velocity control of the skid-steer base on (3.121) (the MRAC
+// scenario's design "consistent"): with the true parameters the eta closed loop is its
 // reference model; the estimates converge on the free-body plant and stay in
 // their sets; the loop does not allocate.
 #include <gtest/gtest.h>
@@ -334,10 +334,7 @@ TEST(VelocityMrac, LoopDoesNotAllocate) {
   double sink = 0;
   auto rec = [&](int, double, const FreeBodyPlant::State&, const BaseMeasurement& y, const BaseReferenceSample&,
                  const Eigen::Vector2d& u) noexcept { sink += y.pose(0) + u(0) + ctl.velocity().estimates()(0); };
-  const std::size_t before = test::allocation_count();
-  const sim::LoopResult r = sim::run_loop(plant, ctl, ref, x, loop(2.0), rec);
-  EXPECT_EQ(test::allocation_count() - before, 0u);
-  EXPECT_EQ(r.status, sim::LoopStatus::kOk);
+  test::expect_loop_does_not_allocate(plant, ctl, ref, x, loop(2.0), rec);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

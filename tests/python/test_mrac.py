@@ -9,6 +9,14 @@ from mobman import _core, cli, config, scenarios
 from mobman.scenarios import mrac
 
 
+def _refusal(tmp_path, capsys, toml: str, *mode: str) -> str:
+    """What `mobman run mrac [--mode ...]` prints on a config file holding `toml`, which it must refuse (exit 2)."""
+    cfg = tmp_path / "c.toml"
+    cfg.write_text(toml)
+    assert cli.main(["run", "mrac", *mode, "--config", str(cfg), "--out", str(tmp_path)]) == 2
+    return capsys.readouterr().err
+
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     out = tmp_path_factory.mktemp("mrac")
@@ -69,10 +77,7 @@ def test_metrics_file_and_figures(tmp_path):
     ("[simulaton]\nduration = 1.0\n", "unknown key 'simulaton'"),
 ])
 def test_bad_configs_are_refused_with_the_key(tmp_path, capsys, toml, match):
-    cfg = tmp_path / "c.toml"
-    cfg.write_text(toml)
-    assert cli.main(["run", "mrac", "--config", str(cfg), "--out", str(tmp_path)]) == 2
-    assert match in capsys.readouterr().err
+    assert match in _refusal(tmp_path, capsys, toml)
 
 
 def test_unknown_mode_is_refused(tmp_path, capsys):
@@ -80,7 +85,7 @@ def test_unknown_mode_is_refused(tmp_path, capsys):
     assert "--mode must be one of" in capsys.readouterr().err
 
 
-# ---- modes consistent, consistent-payload (issue 7, docs/mrac.md) ----------------------------------------
+# ---- design "consistent" (docs/mrac.md) ---------------------------------------------------------------
 
 @pytest.fixture(scope="module")
 def consistent_runs(tmp_path_factory):
@@ -188,7 +193,4 @@ def test_consistent_true_parameters_give_the_reference_model():
     ("[consistent]\nduraton = 1.0\n", "unknown key 'consistent.duraton'"),
 ])
 def test_consistent_bad_configs_are_refused_with_the_key(tmp_path, capsys, toml, match):
-    cfg = tmp_path / "c.toml"
-    cfg.write_text(toml)
-    assert cli.main(["run", "mrac", "--mode", "consistent", "--config", str(cfg), "--out", str(tmp_path)]) == 2
-    assert match in capsys.readouterr().err
+    assert match in _refusal(tmp_path, capsys, toml, "--mode", "consistent")

@@ -34,14 +34,7 @@ MOBMAN_CHAIN_INLINE void for_each_link_frame(const ArmModel& model, const Trig<K
 // measured slower: they do not vectorise).
 template <class F>
 inline decltype(auto) dispatch_dof(const ArmModel& model, F&& f) noexcept {
-  switch (model.dof()) {
-    case 7:
-      return f(Kernel<7, false>{});
-    case 6:
-      return f(Kernel<6, false>{});
-    default:
-      return f(Kernel<0, false>{});
-  }
+  return dispatch_joint_count<false>(model, f);
 }
 
 }  // namespace mobman::chain

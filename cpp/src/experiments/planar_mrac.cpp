@@ -49,6 +49,17 @@ sim::LoopSettings step_loop(const StepOptions& step, double dt) {
   return s.loop();
 }
 
+// Either form of the planar MRAC (Controller, built from its options) on the
+// decoupled plant, tracking `reference`.
+template <class Controller, class ControllerOptions>
+sim::RunResult run_planar(const PlanarPlantOptions& plant, const ControllerOptions& controller,
+                          const BaseTrajectory& reference, const PlanarRunOptions& run) {
+  validate(run, "simulation");
+  const Controller mrac(controller);
+  return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, reference, run.initial_state(), mrac.initial_state(),
+                             run.simulation.loop());
+}
+
 }  // namespace
 
 DecoupledPlanarPlant::State PlanarRunOptions::initial_state() const {
@@ -59,18 +70,12 @@ DecoupledPlanarPlant::State PlanarRunOptions::initial_state() const {
 
 sim::RunResult run_planar_mrac(const PlanarPlantOptions& plant, const PlanarMracOptions& controller,
                                const BaseTrajectory& reference, const PlanarRunOptions& run) {
-  validate(run, "simulation");
-  const PlanarMrac mrac(controller);
-  return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, reference, run.initial_state(), mrac.initial_state(),
-                             run.simulation.loop());
+  return run_planar<PlanarMrac>(plant, controller, reference, run);
 }
 
 sim::RunResult run_planar_direct_mrac(const PlanarPlantOptions& plant, const PlanarDirectMracOptions& controller,
                                       const BaseTrajectory& reference, const PlanarRunOptions& run) {
-  validate(run, "simulation");
-  const PlanarDirectMrac mrac(controller);
-  return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, reference, run.initial_state(), mrac.initial_state(),
-                             run.simulation.loop());
+  return run_planar<PlanarDirectMrac>(plant, controller, reference, run);
 }
 
 sim::RunResult planar_step_response(const PlanarPlantOptions& plant, const PlanarMracOptions& controller,

@@ -146,20 +146,26 @@ MOBMAN_CHAIN_INLINE Frame4 run(const ArmModel& model, const double* q, OnFrame&&
   return F;
 }
 
-// f(K{}) with the kernel for this model: unrolled for 7 joints (the LWA3) and
-// 6, any count up to kMaxDof otherwise.
+// f(K{}) with a kernel of placements about x or not (kAboutX) for this
+// model's joint count: unrolled for 7 joints (the LWA3) and 6, any count up
+// to kMaxDof otherwise.
+template <bool kAboutX, class F>
+inline decltype(auto) dispatch_joint_count(const ArmModel& model, F&& f) noexcept {
+  switch (model.dof()) {
+    case 7:
+      return f(Kernel<7, kAboutX>{});
+    case 6:
+      return f(Kernel<6, kAboutX>{});
+    default:
+      return f(Kernel<0, kAboutX>{});
+  }
+}
+
+// f(K{}) with the kernel for this model: for placements about x as
+// dispatch_joint_count; otherwise unrolled for 7 joints only.
 template <class F>
 inline decltype(auto) dispatch(const ArmModel& model, F&& f) noexcept {
-  if (model.placements_rotate_about_x()) {
-    switch (model.dof()) {
-      case 7:
-        return f(Kernel<7, true>{});
-      case 6:
-        return f(Kernel<6, true>{});
-      default:
-        return f(Kernel<0, true>{});
-    }
-  }
+  if (model.placements_rotate_about_x()) return dispatch_joint_count<true>(model, f);
   if (model.dof() == 7) return f(Kernel<7, false>{});
   return f(Kernel<0, false>{});
 }

@@ -42,19 +42,11 @@ ArmMeasurement ArmPlant::measure(const State& x) const noexcept {
 }
 
 void ArmPlant::channels(sim::Log& log) const {
-  log.add("q", 7);
-  log.add("qd", 7);
-  log.add("tau", 7);
-  log.add("tau_demand", 7);
-  log.add("ee_position", 3);
+  log.add({{"q", 7}, {"qd", 7}, {"tau", 7}, {"tau_demand", 7}, {"ee_position", 3}});
 }
 
 void ArmPlant::record(sim::LogRow& row, const State& x, const Input& u, double /*t*/) const noexcept {
-  row.put(x.head<7>());
-  row.put(x.tail<7>());
-  row.put(applied(u));
-  row.put(u);
-  row.put(forward_kinematics(model_, x.head<7>()).p);
+  row.put(x.head<7>(), x.tail<7>(), applied(u), u, forward_kinematics(model_, x.head<7>()).p);
 }
 
 }  // namespace mobman

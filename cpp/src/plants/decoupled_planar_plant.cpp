@@ -11,19 +11,11 @@ DecoupledPlanarPlant::DecoupledPlanarPlant(const PlanarPlantOptions& options)
 }
 
 void DecoupledPlanarPlant::channels(sim::Log& log) const {
-  log.add("pose", 3);
-  log.add("velocity", 3);
-  log.add("input", 3);
-  log.add("mass", 1);
-  log.add("yaw_inertia", 1);
+  log.add({{"pose", 3}, {"velocity", 3}, {"input", 3}, {"mass", 1}, {"yaw_inertia", 1}});
 }
 
 void DecoupledPlanarPlant::record(sim::LogRow& row, const State& x, const Input& u, double t) const noexcept {
-  row.put(x.head<3>());
-  row.put(x.tail<3>());
-  row.put(u);
-  row.put(mass_at(t));
-  row.put(yaw_inertia_at(t));
+  row.put(x.head<3>(), x.tail<3>(), u, mass_at(t), yaw_inertia_at(t));
 }
 
 }  // namespace mobman

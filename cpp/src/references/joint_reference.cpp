@@ -209,17 +209,11 @@ ArmReferenceSample JointReference::sample(double t) const noexcept {
 }
 
 void JointReference::channels(sim::Log& log) const {
-  log.add("q_d", 7);
-  log.add("qd_d", 7);
-  log.add("qdd_d", 7);
-  log.add("ee_desired", 3);
+  log.add({{"q_d", 7}, {"qd_d", 7}, {"qdd_d", 7}, {"ee_desired", 3}});
 }
 
 void JointReference::record(sim::LogRow& row, const Sample& r) const noexcept {
-  row.put(r.q);
-  row.put(r.qd);
-  row.put(r.qdd);
-  row.put(r.position);
+  row.put(r.q, r.qd, r.qdd, r.position);
 }
 
 FeasibilityReport check_feasibility(const ArmModel& model, const CartesianPath& path,

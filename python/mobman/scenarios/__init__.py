@@ -18,7 +18,7 @@ from pathlib import Path
 
 from mobman.config import load, modes
 
-_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking"]
+_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold"]
 
 
 @dataclass

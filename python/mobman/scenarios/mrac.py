@@ -168,7 +168,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
 
 
-# ---- modes consistent, consistent-payload (issue 7, docs/mrac.md) ----------------------------------------
+# ---- design "consistent" (docs/mrac.md) ---------------------------------------------------------------
 
 def _consistent_vehicle(config: dict):
     from mobman.base import SkidSteer
@@ -356,7 +356,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
 
 
-# ---- mode seed-direct (issue 7, docs/mrac.md "Direct form") ----------------------------------------------
+# ---- design "direct" (docs/mrac.md, "Direct form") -----------------------------------------------------
 
 def direct_settings(config: dict, parametrization: str) -> dict:
     d = {k: v for k, v in config["direct"].items() if k != "structured"}

@@ -62,7 +62,7 @@ inline Eigen::Matrix<double, 2, 4> wheel_contact_velocities(const BaseParams& p,
   return v;
 }
 
-// Turning model (3.62)-(3.63), corrected (errata 1): the radius of the turn
+// Turning model (3.62)-(3.63), corrected: the radius of the turn
 // r_d = (V_o + V_i)/(V_o - V_i) * d/2 and the speed v_d = (V_o + V_i)/2 from
 // the outer and inner side speeds [m/s]; d = 2c is the track. r_d = 0 is a
 // turn on the spot, r_d = inf a straight line.

@@ -30,40 +30,44 @@ Eigen::Matrix<double, N, N> matrix_exponential(const Eigen::Matrix<double, N, N>
   return E;
 }
 
+// What a filter and its discretisation share: the state update A x + b u
+// (dx/dt of the filter, x[k+1] of the discretisation) and the output
+// y = c x + d u.
 template <int N>
-struct LtiFilter {
+struct StateSpace {
   using State = Eigen::Matrix<double, N, 1>;
   Eigen::Matrix<double, N, N> A;
   State b;
   Eigen::Matrix<double, 1, N> c;
   double d = 0.0;
 
-  State derivative(const State& x, double u) const noexcept { return A * x + b * u; }
   double output(const State& x, double u) const noexcept { return c.dot(x) + d * u; }
 };
 
-// Exact ZOH discretisation: x[k+1] = Ad x[k] + bd u[k] for u held over dt.
 template <int N>
-struct DiscreteLtiFilter {
-  using State = Eigen::Matrix<double, N, 1>;
-  Eigen::Matrix<double, N, N> Ad;
-  State bd;
-  Eigen::Matrix<double, 1, N> c;
-  double d = 0.0;
+struct LtiFilter : StateSpace<N> {
+  using State = typename StateSpace<N>::State;
+  State derivative(const State& x, double u) const noexcept { return this->A * x + this->b * u; }
+};
 
-  State next(const State& x, double u) const noexcept { return Ad * x + bd * u; }
-  double output(const State& x, double u) const noexcept { return c.dot(x) + d * u; }
+// Exact ZOH discretisation of an LtiFilter: x[k+1] = A x[k] + b u[k] for u
+// held over dt, with A = exp(A_f dt), b = int_0^dt exp(A_f s) ds b_f of the
+// filter's A_f, b_f.
+template <int N>
+struct DiscreteLtiFilter : StateSpace<N> {
+  using State = typename StateSpace<N>::State;
+  State next(const State& x, double u) const noexcept { return this->A * x + this->b * u; }
 };
 
 template <int N>
 DiscreteLtiFilter<N> discretize(const LtiFilter<N>& f, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt)) throw ModelError("dt: must be finite and > 0 s, got " + std::to_string(dt));
-  // exp([[A, b], [0, 0]] dt) = [[Ad, bd], [0, 1]].
+  // exp([[A_f, b_f], [0, 0]] dt) = [[A, b], [0, 1]].
   Eigen::Matrix<double, N + 1, N + 1> M = Eigen::Matrix<double, N + 1, N + 1>::Zero();
   M.template topLeftCorner<N, N>() = f.A * dt;
   M.template topRightCorner<N, 1>() = f.b * dt;
   const Eigen::Matrix<double, N + 1, N + 1> E = matrix_exponential<N + 1>(M);
-  return {E.template topLeftCorner<N, N>(), E.template topRightCorner<N, 1>(), f.c, f.d};
+  return {{E.template topLeftCorner<N, N>(), E.template topRightCorner<N, 1>(), f.c, f.d}};
 }
 
 inline void require_positive_pole(double lambda) {

@@ -26,7 +26,7 @@ struct BaseParams {
   double half_track = 0;      // c [m] (Table 2.10: track 62 cm)
   double rear_axle = 0;       // a: CoM to rear axle [m]
   double front_axle = 0;      // b: CoM to front axle [m]
-  double gravity = 9.81;      // g [m/s^2]
+  double gravity = 0;         // g [m/s^2]
   // wheel-ground friction (3.95)-(3.99), per wheel, with the normal loads (3.94)
   double mu_lateral = 0;       // mu_lc: Coulomb coefficient of lateral skid [-]
   double mu_longitudinal = 0;  // mu_sc: rolling resistance coefficient [-]

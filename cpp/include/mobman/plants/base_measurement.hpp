@@ -21,25 +21,13 @@ struct BaseMeasurement {
 // current, wheel_speed), the input (voltage [V]), the side torques of the
 // currents (3.70) [N m] and the vehicle's mass [kg] and yaw_inertia [kg m^2].
 inline void base_channels(sim::Log& log) {
-  log.add("pose", 3);
-  log.add("body_velocity", 3);
-  log.add("current", 2);
-  log.add("wheel_speed", 2);
-  log.add("voltage", 2);
-  log.add("side_torque", 2);
-  log.add("mass", 1);
-  log.add("yaw_inertia", 1);
+  log.add({{"pose", 3}, {"body_velocity", 3}, {"current", 2}, {"wheel_speed", 2}});
+  log.add({{"voltage", 2}, {"side_torque", 2}, {"mass", 1}, {"yaw_inertia", 1}});
 }
 inline void record_base(sim::LogRow& row, const BaseMeasurement& y, const Eigen::Vector2d& voltage,
                         const BaseParams& p) noexcept {
-  row.put(y.pose);
-  row.put(y.body_velocity);
-  row.put(y.current);
-  row.put(y.wheel_speed);
-  row.put(voltage);
-  row.put(side_torques(p, y.current));
-  row.put(p.mass);
-  row.put(p.yaw_inertia);
+  row.put(y.pose, y.body_velocity, y.current, y.wheel_speed);
+  row.put(voltage, side_torques(p, y.current), p.mass, p.yaw_inertia);
 }
 
 }  // namespace mobman

@@ -19,12 +19,10 @@ struct BaseReferenceSample {
 // The channels of every base reference: reference_pose [X_d, Y_d, theta_d]
 // (world) and reference_eta [v_d, omega_d].
 inline void base_reference_channels(sim::Log& log) {
-  log.add("reference_pose", 3);
-  log.add("reference_eta", 2);
+  log.add({{"reference_pose", 3}, {"reference_eta", 2}});
 }
 inline void record_base_reference(sim::LogRow& row, const BaseReferenceSample& r) noexcept {
-  row.put(r.q);
-  row.put(r.eta);
+  row.put(r.q, r.eta);
 }
 
 }  // namespace mobman

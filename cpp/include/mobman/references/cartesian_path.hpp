@@ -20,7 +20,7 @@ struct CartesianPath {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();   // [m/s] drift
   Eigen::Vector3d amplitude = Eigen::Vector3d::Zero();  // [m]
   Eigen::Vector3d phase = Eigen::Vector3d::Zero();      // [rad]
-  double angular_frequency = 1.0;                       // w [rad/s]
+  double angular_frequency = 0.0;                       // w [rad/s]
   Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();  // flange orientation, base frame
 
   // The literal (3.59) with the given orientation.

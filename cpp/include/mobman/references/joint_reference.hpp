@@ -66,7 +66,7 @@ struct FeasibilityReport {
 
 struct JointReferenceOptions {
   double t0 = 0.0;
-  double dt = 1e-3;  // grid step [s] = the loop's control period
+  double dt = kUnset;  // grid step [s] = the loop's control period
   int steps = 1;     // samples t0 + k dt, k = 0 .. steps - 1
   Vector7d initial_guess = Vector7d::Zero();  // for ik_nearest at t0
   Vector7d weights = Vector7d::Ones();        // ik_nearest's joint weights

@@ -7,6 +7,7 @@
 // added (the components' record(), control/interface.hpp).
 #include <Eigen/Core>
 #include <cassert>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,6 +33,16 @@ class Log {
       if (c.name == name) throw std::invalid_argument("Log: duplicate channel '" + name + "'");
     channels_.push_back({name, width, std::vector<double>(static_cast<size_t>(rows_) * width, 0.0)});
     return static_cast<int>(channels_.size()) - 1;
+  }
+
+  // A channel's name and width, for adding a component's channels in one call.
+  struct Spec {
+    std::string name;
+    int width = 1;
+  };
+  // Adds the channels in order, each as add(name, width): add({{"q", 7}, {"qd", 7}}).
+  void add(std::initializer_list<Spec> specs) {
+    for (const Spec& s : specs) add(s.name, s.width);
   }
 
   int rows() const noexcept { return rows_; }
@@ -60,19 +71,26 @@ class Log {
 };
 
 // One sample (row k) of a log, written channel after channel from `first`:
-// each put() fills the next channel (its width of values). noexcept.
+// each value put() is given fills the next channel (its width of values), so
+// put(q, qd) is put(q) then put(qd). A value is a double, a bool (1 or 0) or
+// an Eigen vector. noexcept.
 class LogRow {
  public:
   LogRow(Log& log, int k, int first = 0) noexcept : log_(log), k_(k), channel_(first) {}
-  void put(double v) noexcept { log_.put(channel_++, k_, v); }
-  template <class Derived>
-  void put(const Eigen::MatrixBase<Derived>& v) noexcept {
-    log_.put(channel_++, k_, v);
+  template <class... Values>
+  void put(const Values&... values) noexcept {
+    (write(values), ...);
   }
-  void put(bool b) noexcept { put(b ? 1.0 : 0.0); }
   int next_channel() const noexcept { return channel_; }
 
  private:
+  void write(double v) noexcept { log_.put(channel_++, k_, v); }
+  template <class Derived>
+  void write(const Eigen::MatrixBase<Derived>& v) noexcept {
+    log_.put(channel_++, k_, v);
+  }
+  void write(bool b) noexcept { write(b ? 1.0 : 0.0); }
+
   Log& log_;
   int k_, channel_;
 };

@@ -133,23 +133,13 @@ Eigen::Vector2d VelocityMrac::step(const BaseMeasurement& y, const Eigen::Vector
 }
 
 void VelocityMrac::channels(sim::Log& log) const {
-  log.add("reference_input", 2);
-  log.add("model_velocity", 2);
-  log.add("estimates", 2);
-  log.add("regressor", 4);
-  log.add("adapting", 1);
-  log.add("torque_demand", 2);
+  log.add({{"reference_input", 2}, {"model_velocity", 2}, {"estimates", 2}, {"regressor", 4}, {"adapting", 1}});
   drive_.channels(log);
 }
 
 void VelocityMrac::record(sim::LogRow& row) const noexcept {
-  row.put(r_);
-  row.put(eta_m_);
-  row.put(estimates());
-  row.put(Eigen::Vector4d(phi_(0, 0), phi_(1, 0), phi_(0, 1), phi_(1, 1)));
-  row.put(adapting());
-  row.put(tau_);
-  drive_.record(row);
+  row.put(r_, eta_m_, estimates(), Eigen::Vector4d(phi_(0, 0), phi_(1, 0), phi_(0, 1), phi_(1, 1)), adapting());
+  drive_.record(row, tau_);
 }
 
 }  // namespace mobman

@@ -1,6 +1,6 @@
 #pragma once
 // Normalised gradient estimator with projection (Ioannou & Sun, Robust
-// Adaptive Control, 3.6 and 3.10; seed 4.27-4.29 corrected, DESIGN.md errata 4)
+// Adaptive Control, 3.6 and 3.10; seed 4.27-4.29 corrected, docs/seed-errata.md)
 // for the linear parametric model z = theta*^T phi:
 //   eps = (z - theta^T phi) / m_s^2,  m_s^2 = 1 + alpha phi^T phi,
 //   dtheta/dt = Proj( Gamma (eps phi - sigma (theta - theta_0)) ),

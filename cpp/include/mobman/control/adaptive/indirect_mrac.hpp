@@ -1,6 +1,6 @@
 #pragma once
 // Model reference adaptive control of the plant y = u / (m s^2) with unknown
-// m > 0 (seed 4.2-4.7 and 4.17-4.29, corrected: DESIGN.md errata 2-4).
+// m > 0 (seed 4.2-4.7 and 4.17-4.29, corrected: docs/seed-errata.md, chapter 4).
 //
 // Control law (4.2), with Lambda(s) = s + lambda:
 //   u = theta1/(s+lambda) u + theta2/(s+lambda) y + theta3 y + c0 r.

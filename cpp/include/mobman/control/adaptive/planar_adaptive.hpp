@@ -33,15 +33,11 @@ class PlanarAdaptiveAxes {
   // reference_input (3), estimates (3: the m of the x law, of the y law, the
   // I of the theta law), mass_estimates (2: those of the x and y axes).
   static void axis_channels(sim::Log& log) {
-    log.add("reference_input", 3);
-    log.add("estimates", 3);
-    log.add("mass_estimates", 2);
+    log.add({{"reference_input", 3}, {"estimates", 3}, {"mass_estimates", 2}});
   }
   void record_axes(sim::LogRow& row, const BaseReferenceSample& r, const Eigen::Vector3d& estimates,
                    const Eigen::Vector2d& mass_estimates) const noexcept {
-    row.put(reference_input(r));
-    row.put(estimates);
-    row.put(mass_estimates);
+    row.put(reference_input(r), estimates, mass_estimates);
   }
 
  private:

@@ -64,13 +64,11 @@ class PlanarDirectMrac : public PlanarAdaptiveAxes {
   // parameters (12: theta1, theta2, theta3, c0 of x, y, theta), model_output (y_m of x, y, theta).
   void channels(sim::Log& log) const {
     axis_channels(log);
-    log.add("parameters", 12);
-    log.add("model_output", 3);
+    log.add({{"parameters", 12}, {"model_output", 3}});
   }
   void record(sim::LogRow& row, const State& xc, const BaseReferenceSample& r) const noexcept {
     record_axes(row, r, estimates(xc), mass_estimates(xc));
-    row.put(parameters(xc));
-    row.put(model_output(xc));
+    row.put(parameters(xc), model_output(xc));
   }
 
  private:

@@ -3,7 +3,7 @@
 // decoupled planar model (4.11)-(4.13): one indirect MRAC per state x, y,
 // theta, the masses estimated from x and from y (m1, m2) and the yaw inertia
 // from theta, each by a normalised gradient estimator with projection
-// (corrected: DESIGN.md errata 2-4). A ContinuousController
+// (corrected: docs/seed-errata.md, chapter 4). A ContinuousController
 // (sim/closed_loop.hpp) for DecoupledPlanarPlant, tracking a
 // BaseTrajectory.
 //

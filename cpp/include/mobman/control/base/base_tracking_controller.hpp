@@ -51,13 +51,11 @@ class BaseTrackingController {
   VelocityLoop& velocity() noexcept { return velocity_; }
 
   void channels(sim::Log& log) const {
-    log.add("velocity_command", 2);
-    log.add("tracking_error", 3);
+    log.add({{"velocity_command", 2}, {"tracking_error", 3}});
     velocity_.channels(log);
   }
   void record(sim::LogRow& row) const noexcept {
-    row.put(eta_c_);
-    row.put(error_);
+    row.put(eta_c_, error_);
     velocity_.record(row);
   }
 

@@ -115,16 +115,14 @@ class DriveStage {
   // Whether the last step clamped a current reference.
   bool saturated() const noexcept { return saturated_; }
 
-  // current_reference [A], current_limit [A], saturated (1 while clamped).
+  // torque_demand [N m] (the last step's tau, before the limits), current_reference
+  // [A], current_limit [A], saturated (1 while clamped). The stage does not
+  // keep tau: its user (every velocity loop of the base) passes it to record().
   void channels(sim::Log& log) const {
-    log.add("current_reference", 2);
-    log.add("current_limit", 2);
-    log.add("saturated", 1);
+    log.add({{"torque_demand", 2}, {"current_reference", 2}, {"current_limit", 2}, {"saturated", 1}});
   }
-  void record(sim::LogRow& row) const noexcept {
-    row.put(i_ref_);
-    row.put(current_limit());
-    row.put(saturated_);
+  void record(sim::LogRow& row, const Eigen::Vector2d& torque_demand) const noexcept {
+    row.put(torque_demand, i_ref_, current_limit(), saturated_);
   }
 
  private:

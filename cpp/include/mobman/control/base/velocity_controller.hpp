@@ -77,15 +77,9 @@ class VelocityController {
     return u;
   }
 
-  // torque_demand (before the limits) [N m] and the drive stage's channels.
-  void channels(sim::Log& log) const {
-    log.add("torque_demand", 2);
-    drive_.channels(log);
-  }
-  void record(sim::LogRow& row) const noexcept {
-    row.put(tau_);
-    drive_.record(row);
-  }
+  // The drive stage's channels, torque_demand (before the limits) [N m] first.
+  void channels(sim::Log& log) const { drive_.channels(log); }
+  void record(sim::LogRow& row) const noexcept { drive_.record(row, tau_); }
 
   const Eigen::Vector2d& torque_demand() const noexcept { return tau_; }       // before limiting [N m]
   const Eigen::Vector2d& current_reference() const noexcept { return drive_.current_reference(); }  // [A]

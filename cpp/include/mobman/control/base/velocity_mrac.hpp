@@ -1,6 +1,6 @@
 #pragma once
 // Indirect model reference adaptive control of the skid-steer base on its
-// reduced dynamics (3.121) in eta = [v, omega] (DESIGN.md errata 5: the
+// reduced dynamics (3.121) in eta = [v, omega] (docs/seed-errata.md, (4.9)-(4.13): the
 // physically consistent form of the seed's chapter 4; docs/mrac.md).
 //
 // Plant, per channel first order (3.121)-(3.125), x_ICR constant:
@@ -126,7 +126,7 @@ class VelocityMrac {
   const Eigen::Vector2d& reference_input() const noexcept { return r_; }       // r of this step
   // reference_input r, model_velocity eta_m, estimates [m_hat, J_hat], regressor
   // [Phi_m,v, Phi_J,v, Phi_m,w, Phi_J,w], adapting (1 while the estimator runs),
-  // torque_demand [N m], and the drive stage's channels.
+  // and the drive stage's channels (torque_demand [N m] first).
   void channels(sim::Log& log) const;
   void record(sim::LogRow& row) const noexcept;
 
