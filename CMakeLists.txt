@@ -40,11 +40,26 @@ target_include_directories(mobman_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(mobman_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(mobman_core PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} PRIVATE ${urdfdom_LIBRARIES})
+# Public: Eigen and KDL (mobman/io/kdl_chain.hpp includes <kdl/chain.hpp>).
+# Private: urdfdom (only cpp/src/io/urdf.cpp includes it); the library is
+# static, so its imported target still reaches consumers' link lines.
+target_link_libraries(mobman_core PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} PRIVATE urdfdom::urdfdom_model)
+target_compile_features(mobman_core PUBLIC cxx_std_17)
 target_compile_options(mobman_core PRIVATE -Wall -Wextra)
+# Eigen's ABI across the library boundary: the alignment (and so the layout
+# of the structs holding them) of fixed-size Eigen objects such as Vector4d or
+# Matrix<double, 6, 6>, and how Eigen allocates and frees dynamic-size ones,
+# follow EIGEN_MAX_ALIGN_BYTES, whose default grows with the instruction set
+# (16 for SSE2/NEON, 32 with AVX, 64 with AVX-512). The library and every
+# program that passes Eigen objects to it must agree, so the value is pinned
+# PUBLIC (exported with mobman::core): a consumer compiled with -mavx2 or
+# -march=native keeps the ABI of the portable library. 16 is the default of
+# the generic x86-64 build, so the library's own code is unchanged by it, and
+# Debian's generically built KDL has it too.
+set(MOBMAN_EIGEN_MAX_ALIGN_BYTES 16)
+target_compile_definitions(mobman_core PUBLIC EIGEN_MAX_ALIGN_BYTES=${MOBMAN_EIGEN_MAX_ALIGN_BYTES})
 if(MOBMAN_NATIVE)
   target_compile_options(mobman_core PUBLIC -march=native)
-  target_compile_definitions(mobman_core PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
 endif()
 
 # ------------------------------------------------------------ Python extension
@@ -54,30 +69,37 @@ if(MOBMAN_BUILD_PYTHON)
   file(GLOB MOBMAN_BINDINGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/bindings/*.cpp)
   pybind11_add_module(_core ${MOBMAN_BINDINGS})
   target_link_libraries(_core PRIVATE mobman_core)
-  install(TARGETS _core DESTINATION mobman)
+  # pip install: the install prefix is the wheel's data tree (pyproject.toml,
+  # wheel.install-dir), so the extension goes into the package explicitly.
+  if(SKBUILD)
+    install(TARGETS _core DESTINATION ${SKBUILD_PLATLIB_DIR}/mobman)
+  else()
+    install(TARGETS _core DESTINATION mobman)
+  endif()
 endif()
 
 # ------------------------------------------------ install: mobman::core package
-if(SKBUILD)
-  # pip install: headers, library and CMake package go to the environment's
-  # prefix (e.g. .venv/include, .venv/lib/cmake/mobman).
-  set(MOBMAN_PREFIX ${SKBUILD_DATA_DIR}/)
-else()
-  set(MOBMAN_PREFIX "")  # relative: honours cmake --install --prefix
-endif()
+# Relative destinations only, so that the exported targets are relocatable:
+# mobmanTargets.cmake computes its prefix from its own location, and the
+# package works wherever its files land with the same layout. pip install
+# sets the install prefix to the wheel's data tree (pyproject.toml:
+# wheel.install-dir), which pip unpacks into the environment's prefix
+# (.venv/include/mobman, .venv/lib/cmake/mobman, .venv/share/mobman, ...);
+# cmake --install --prefix DIR puts the same tree under DIR.
 set(MOBMAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mobman)
 install(TARGETS mobman_core EXPORT mobmanTargets
-  ARCHIVE DESTINATION ${MOBMAN_PREFIX}${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY cpp/include/mobman DESTINATION ${MOBMAN_PREFIX}${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES python/mobman/data/lwa3.urdf DESTINATION ${MOBMAN_PREFIX}${CMAKE_INSTALL_DATADIR}/mobman)
-install(EXPORT mobmanTargets NAMESPACE mobman:: DESTINATION ${MOBMAN_PREFIX}${MOBMAN_CMAKE_DIR})
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY cpp/include/mobman DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES python/mobman/data/lwa3.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/mobman)
+install(EXPORT mobmanTargets NAMESPACE mobman:: DESTINATION ${MOBMAN_CMAKE_DIR})
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/mobmanConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/mobmanConfig.cmake INSTALL_DESTINATION ${MOBMAN_CMAKE_DIR})
+  ${PROJECT_BINARY_DIR}/mobmanConfig.cmake INSTALL_DESTINATION ${MOBMAN_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mobmanConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/mobmanConfig.cmake ${PROJECT_BINARY_DIR}/mobmanConfigVersion.cmake
-  DESTINATION ${MOBMAN_PREFIX}${MOBMAN_CMAKE_DIR})
+  DESTINATION ${MOBMAN_CMAKE_DIR})
 
 # ------------------------------------------------------------------ tests/bench
 if(MOBMAN_BUILD_TESTS)
