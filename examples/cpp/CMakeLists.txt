@@ -1,5 +1,8 @@
 # A program built against the installed mobman package:
-#   cmake -S examples/cpp -B build-example -DCMAKE_PREFIX_PATH=.venv && cmake --build build-example
+#   cmake -S examples/cpp -B build-example -DCMAKE_PREFIX_PATH=$PWD/.venv && cmake --build build-example
+#   build-example/lwa3_example .venv/share/mobman/lwa3.urdf
+# (an absolute prefix: CMake resolves a relative CMAKE_PREFIX_PATH against the
+# source folder, here examples/cpp).
 cmake_minimum_required(VERSION 3.20)
 project(mobman_example LANGUAGES CXX)
 find_package(mobman REQUIRED)
