@@ -5,8 +5,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-from mypy import api as mypy
-
 import mobman._core
 
 STUBS = Path(mobman._core.__file__).parent / "_core"
@@ -29,6 +27,19 @@ def test_stubs_are_those_of_the_module(tmp_path):
         assert (STUBS / generated.name).read_text() == generated.read_text(), generated.name
 
 
-def test_stubs_type_check():
-    out, err, status = mypy.run([str(STUBS), "--no-error-summary"])
-    assert status == 0, out + err
+def _mypy(tmp_path: Path, code: str) -> subprocess.CompletedProcess:
+    (tmp_path / "snippet.py").write_text(code)
+    return subprocess.run([sys.executable, "-m", "mypy", "--no-error-summary", "snippet.py"], cwd=tmp_path,
+                          capture_output=True, text=True)
+
+
+def test_a_type_checker_reads_the_api(tmp_path):
+    good = ("import mobman\nfrom mobman import control, sim\n"
+            "loop = sim.LoopSettings.for_duration(1.0, 1e-3)\nsteps: int = loop.steps + 1\n"
+            "gains = control.KinematicTrackingGains(k_x=2.0, k_y=50.0, k_theta=10.0)\nk: float = gains.k_x\n"
+            "arm = mobman.Arm.lwa3()\n")
+    result = _mypy(tmp_path, good)
+    assert result.returncode == 0, result.stdout + result.stderr
+    bad = "from mobman import sim\nloop = sim.LoopSettings.for_duration(1.0, 1e-3)\nname: str = loop.steps\n"
+    result = _mypy(tmp_path, bad)
+    assert result.returncode == 1 and 'Incompatible types in assignment (expression has type "int"' in result.stdout
