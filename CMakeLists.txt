@@ -84,12 +84,18 @@ if(MOBMAN_BUILD_PYTHON)
   option(MOBMAN_STUBS "Write the type stubs of mobman._core (needs pybind11-stubgen)" ON)
   if(MOBMAN_STUBS)
     set(MOBMAN_STUB_STAGE ${PROJECT_BINARY_DIR}/stub-stage)
+    # The build's own PYTHONPATH is kept: pip's isolated build environment,
+    # where pybind11-stubgen is installed, reaches the interpreter through it.
+    set(MOBMAN_STUB_PYTHONPATH ${MOBMAN_STUB_STAGE})
+    if(DEFINED ENV{PYTHONPATH})
+      string(APPEND MOBMAN_STUB_PYTHONPATH ":$ENV{PYTHONPATH}")
+    endif()
     add_custom_command(TARGET _core POST_BUILD
       COMMAND ${CMAKE_COMMAND} -E rm -rf ${MOBMAN_STUB_STAGE} ${PROJECT_BINARY_DIR}/stubs
       COMMAND ${CMAKE_COMMAND} -E make_directory ${MOBMAN_STUB_STAGE}/mobman
       COMMAND ${CMAKE_COMMAND} -E touch ${MOBMAN_STUB_STAGE}/mobman/__init__.py
       COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:_core> ${MOBMAN_STUB_STAGE}/mobman/
-      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${MOBMAN_STUB_STAGE}
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${MOBMAN_STUB_PYTHONPATH}
               ${Python_EXECUTABLE} -m pybind11_stubgen mobman._core -o ${PROJECT_BINARY_DIR}/stubs
       COMMENT "Type stubs of mobman._core"
       VERBATIM)

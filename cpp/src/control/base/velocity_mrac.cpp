@@ -139,7 +139,7 @@ void VelocityMrac::channels(sim::Log& log) const {
 
 void VelocityMrac::record(sim::LogRow& row) const noexcept {
   row.put(r_, eta_m_, estimates(), Eigen::Vector4d(phi_(0, 0), phi_(1, 0), phi_(0, 1), phi_(1, 1)), adapting());
-  drive_.record(row, tau_);
+  drive_.record(row);
 }
 
 }  // namespace mobman

@@ -102,6 +102,7 @@ class DriveStage {
   Eigen::Vector2d step(const Eigen::Vector2d& tau, const Eigen::Vector2d& current, const Eigen::Vector2d& wheel_speed,
                        double dt) noexcept {
     const Eigen::Vector2d limit = limiter_.limit();
+    demand_ = tau;
     const Eigen::Vector2d i_raw = tau / (2 * torque_per_amp_);
     i_ref_ = i_raw.cwiseMax(-limit).cwiseMin(limit);
     saturated_ = !(i_ref_ == i_raw);
@@ -115,21 +116,20 @@ class DriveStage {
   // Whether the last step clamped a current reference.
   bool saturated() const noexcept { return saturated_; }
 
-  // torque_demand [N m] (the last step's tau, before the limits), current_reference
-  // [A], current_limit [A], saturated (1 while clamped). The stage does not
-  // keep tau: its user (every velocity loop of the base) passes it to record().
+  const Eigen::Vector2d& torque_demand() const noexcept { return demand_; }    // the last tau [N m]
+
+  // torque_demand (before the limits) [N m], current_reference [A],
+  // current_limit [A], saturated (1 while clamped).
   void channels(sim::Log& log) const {
     log.add({{"torque_demand", 2}, {"current_reference", 2}, {"current_limit", 2}, {"saturated", 1}});
   }
-  void record(sim::LogRow& row, const Eigen::Vector2d& torque_demand) const noexcept {
-    row.put(torque_demand, i_ref_, current_limit(), saturated_);
-  }
+  void record(sim::LogRow& row) const noexcept { row.put(demand_, i_ref_, current_limit(), saturated_); }
 
  private:
   double torque_per_amp_ = 0;
   CurrentLimiter limiter_;
   CurrentController current_;
-  Eigen::Vector2d i_ref_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d demand_ = Eigen::Vector2d::Zero(), i_ref_ = Eigen::Vector2d::Zero();
   bool saturated_ = false;
 };
 

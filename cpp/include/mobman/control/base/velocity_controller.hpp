@@ -79,7 +79,7 @@ class VelocityController {
 
   // The drive stage's channels, torque_demand (before the limits) [N m] first.
   void channels(sim::Log& log) const { drive_.channels(log); }
-  void record(sim::LogRow& row) const noexcept { drive_.record(row, tau_); }
+  void record(sim::LogRow& row) const noexcept { drive_.record(row); }
 
   const Eigen::Vector2d& torque_demand() const noexcept { return tau_; }       // before limiting [N m]
   const Eigen::Vector2d& current_reference() const noexcept { return drive_.current_reference(); }  // [A]
