@@ -96,7 +96,7 @@ if(MOBMAN_BUILD_PYTHON)
       COMMAND ${CMAKE_COMMAND} -E touch ${MOBMAN_STUB_STAGE}/mobman/__init__.py
       COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:_core> ${MOBMAN_STUB_STAGE}/mobman/
       COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${MOBMAN_STUB_PYTHONPATH}
-              ${Python_EXECUTABLE} -m pybind11_stubgen mobman._core -o ${PROJECT_BINARY_DIR}/stubs
+              ${Python_EXECUTABLE} -m pybind11_stubgen --exit-code mobman._core -o ${PROJECT_BINARY_DIR}/stubs
       COMMENT "Type stubs of mobman._core"
       VERBATIM)
     install(DIRECTORY ${PROJECT_BINARY_DIR}/stubs/mobman/_core DESTINATION ${MOBMAN_PACKAGE_DIR})

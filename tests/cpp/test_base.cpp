@@ -478,7 +478,7 @@ TEST(BaseTracking, BadSettingsRefused) {
     run_base_tracking(rmp400(), rmp400(), short_ref, s);
     ADD_FAILURE() << "a simulation longer than its reference must be refused";
   } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("simulation.duration"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("duration: the reference ends"), std::string::npos);
   }
 }
 

@@ -158,7 +158,7 @@ def test_reference_from_file(tmp_path):
                    'initial_pose = [0.0, 0.0, 0.0]\n')
     scenarios.run("base-tracking", config=cfg, out=tmp_path)
     cfg.write_text('duration = 30.0\nreference = "file"\n' f'reference_file = "{ref}"\n')
-    with pytest.raises(ValueError, match="simulation.duration"):
+    with pytest.raises(ValueError, match="^duration: the reference ends"):
         scenarios.run("base-tracking", config=cfg, out=tmp_path)
 
 

@@ -33,12 +33,10 @@ struct BaseTrackingOptions {
   }
 };
 
-// The state of `kind` at a pose and body velocity (the constrained plant
-// keeps v_x and omega).
-FreeBodyPlant::State free_body_state(const Eigen::Vector3d& pose, const Eigen::Vector3d& body_velocity);
+// The constrained plant's state at a pose and a body velocity (it keeps v_x and omega).
 ConstrainedPlant::State constrained_state(const Eigen::Vector3d& pose, const Eigen::Vector3d& body_velocity);
 
-// Throws ModelError when the reference ends before the run.
+// Throws ModelError naming `duration` when the reference ends before the run.
 void require_reference_covers(const BaseTrajectory& reference, const sim::LoopSettings& loop);
 
 // `plant` is the true vehicle, `model` the controller's model of it. Throws
