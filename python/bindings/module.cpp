@@ -6,6 +6,10 @@
 
 namespace py = pybind11;
 
+namespace mobman::py_bind {
+void expose_options(py::module_& m);  // expose_options.cpp
+}
+
 PYBIND11_MODULE(_core, m) {
   using namespace mobman::py_bind;
   m.doc() = "mobman C++ core: models, kinematics and dynamics kernels, plants, controllers, references, the loop";
@@ -27,4 +31,6 @@ PYBIND11_MODULE(_core, m) {
   expose_sim(sim);
   py::module_ experiments = m.def_submodule("experiments", "The experiments of the scenarios (cpp/include/mobman/experiments).");
   expose_experiments(experiments);
+  py::module_ options = m.def_submodule("options", "The domain of a number, for keys read in Python (mobman/options.hpp).");
+  expose_options(options);
 }

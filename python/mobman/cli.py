@@ -1,10 +1,41 @@
-"""mobman command line: argparse only, no maths (docs/design.md, layers)."""
+"""mobman command line: argparse only, no maths (docs/design.md, layers).
+
+Every expected failure -- a bad value or file (ValueError, which includes
+malformed TOML or URDF and undecodable bytes), a path that cannot be read or
+written (OSError), a run too large for the memory (MemoryError) -- ends the
+command with one line `mobman: error: ...` on stderr and exit status 2.
+"""
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+from pathlib import Path
 
 from mobman import scenarios
+
+EXIT_ERROR = 2  # argparse's status for a usage error: every refusal of the command line
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse whose usage errors are one line, as every other error."""
+
+    def error(self, message: str):
+        self.exit(EXIT_ERROR, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _output_dir(path: str) -> Path:
+    """--out as a directory that exists and is writable (created if missing)."""
+    out = Path(path)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out: {path} exists and is not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise ValueError(f"--out: cannot create {path}: {e.strerror or e}") from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise ValueError(f"--out: {path} is not writable")
+    return out
 
 
 def _info(args: argparse.Namespace) -> int:
@@ -17,20 +48,34 @@ def _info(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    result = scenarios.run(args.name, config=args.config, out=args.out, mode=args.mode)
+    result = scenarios.run(args.name, config=args.config, out=_output_dir(args.out), mode=args.mode)
     print(result.summary_line())
     return 0
 
 
 def _demo(args: argparse.Namespace) -> int:
-    results = scenarios.run_all(out=args.out)
+    results = scenarios.run_all(out=_output_dir(args.out))
     print(scenarios.summary_table(results))
     print(f"figures and metrics.json in {args.out}/")
     return 0
 
 
+def _message(error: BaseException) -> str:
+    """The error as one line: what went wrong, never a traceback."""
+    if isinstance(error, UnicodeDecodeError):  # a text (file, error message) that is not UTF-8
+        text = (f"undecodable {error.encoding} input: byte 0x{error.object[error.start]:02x} at offset "
+                f"{error.start} ({error.reason})")
+    elif isinstance(error, MemoryError):
+        text = f"out of memory{': ' + str(error) if str(error) else ''} (reduce the size of the run)"
+    elif isinstance(error, OSError) and error.strerror:
+        text = f"{error.filename}: {error.strerror}" if error.filename else error.strerror
+    else:
+        text = str(error) or type(error).__name__
+    return "; ".join(line.strip() for line in text.splitlines() if line.strip())
+
+
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="mobman", description=__doc__)
+    parser = _Parser(prog="mobman", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("info", help="print the arm model: DH table, masses, limits, reach")
@@ -53,9 +98,12 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         return args.func(args)
-    except ValueError as e:
-        print(f"mobman: error: {e}", file=sys.stderr)
-        return 2
+    except (ValueError, OSError, MemoryError) as e:  # UnicodeDecodeError is a ValueError
+        print(f"mobman: error: {_message(e)}", file=sys.stderr)
+        return EXIT_ERROR
+    except KeyboardInterrupt:
+        print("mobman: error: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

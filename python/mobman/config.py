@@ -7,17 +7,29 @@ against the defaults: an unknown key or a value of the wrong type is refused
 with the key's path. The scenarios then build the typed options of the C++
 core from the merged tables (`Options.from_dict(table, where)` of the
 mobman._core classes, declared once in C++), which check every value against
-its declared domain and name the key in their errors.
+its declared domain and name the key in their errors. The keys a scenario
+reads itself are declared as Key (a kind and a mobman._core.options.Domain,
+the domains of the C++ options) and read with settings(), so that their
+check and message are those of the options. When the scenario puts values of
+several tables into one options struct, renamed() makes its errors name the
+table the user wrote.
+
+Overrides: load() records every key that a mode or the user's file set
+(given()); a scenario that would replace such a key with a value of its own
+refuses it instead (refuse_override()), so that nothing the user wrote is
+silently ignored.
 """
 from __future__ import annotations
 
 import copy
 import os
-import tomllib
+from contextlib import contextmanager
+from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
 
-from mobman.toml_file import read_toml
+from mobman._core.options import Domain
+from mobman.toml_file import parse_toml, read_toml
 
 DATA = resources.files("mobman") / "data"
 MODES = "modes"
@@ -25,8 +37,7 @@ MODES = "modes"
 
 @lru_cache(maxsize=None)
 def _parsed(name: str) -> dict:
-    with (DATA / name).open("rb") as f:
-        return tomllib.load(f)
+    return parse_toml((DATA / name).read_bytes(), f"mobman/data/{name}")
 
 
 def defaults(name: str) -> dict:
@@ -39,18 +50,44 @@ def modes(name: str) -> list[str]:
     return list(_parsed(name).get(MODES, {}))
 
 
-def load(name: str, user_file: str | os.PathLike | None = None, mode: str | None = None) -> dict:
+class Config(dict):
+    """A scenario's merged tables, which also know the keys a mode or the user set (given)."""
+
+    given: frozenset[str] = frozenset()
+
+
+def load(name: str, user_file: str | os.PathLike | None = None, mode: str | None = None) -> Config:
     """The defaults of `name`, with the variant `mode` and then the user's file applied."""
-    config = defaults(name)
+    config = Config(defaults(name))
     variants = config.pop(MODES, {})
+    given: set[str] = set()
     if mode is not None:
         if mode not in variants:
             raise ValueError(f"{name}: --mode must be one of {list(variants)}, got {mode!r}" if variants
                              else f"{name}: has no modes, got --mode {mode!r}")
         merge(config, variants[mode], f"{MODES}.{mode}.")
+        given |= set(_leaves(variants[mode]))
     if user_file is not None:
-        merge(config, read_toml(user_file), "")
+        user = read_toml(user_file)
+        merge(config, user, "")
+        given |= set(_leaves(user))
+    config.given = frozenset(given)
     return config
+
+
+def _leaves(table: dict, prefix: str = ""):
+    """The dotted paths of the values (not tables) of a table."""
+    for key, value in table.items():
+        if isinstance(value, dict):
+            yield from _leaves(value, f"{prefix}{key}.")
+        else:
+            yield f"{prefix}{key}"
+
+
+def refuse_override(config: dict, key: str, why: str) -> None:
+    """ValueError if a mode or the user set `key`, which the scenario replaces (`why`: by what)."""
+    if key in getattr(config, "given", ()):
+        raise ValueError(f"{key}: not used {why}; remove it (the scenario would ignore it)")
 
 
 def merge(base: dict, override: dict, prefix: str = "") -> None:
@@ -76,3 +113,55 @@ def _same_kind(default, value) -> bool:
         return isinstance(value, (int, float))
     return isinstance(value, type(default))
 
+
+
+@dataclass(frozen=True)
+class Key:
+    """A key a scenario reads itself: a number, an integer or a vector of `size` numbers, each in `domain`."""
+
+    domain: Domain
+    kind: str = "number"
+    size: int = 0
+
+    def read(self, value, key: str):
+        """value checked against the declaration; ValueError 'key: must be ...' (the options' wording)."""
+        if self.kind == "vector":
+            return self.domain.vector(value, key, self.size)
+        return getattr(self.domain, self.kind)(value, key)
+
+
+def number(domain: Domain) -> Key:
+    return Key(domain)
+
+
+def integer(domain: Domain) -> Key:
+    return Key(domain, "integer")
+
+
+def vector(size: int, domain: Domain | None = None) -> Key:
+    return Key(domain or Domain.finite(), "vector", size)
+
+
+def join(where: str, key: str) -> str:
+    return f"{where}.{key}" if where else key
+
+
+def settings(table: dict, declared: dict[str, Key], where: str = "") -> dict:
+    """The declared keys of `table` (at `where`), each read through its declaration."""
+    return {key: decl.read(table[key], join(where, key)) for key, decl in declared.items()}
+
+
+@contextmanager
+def renamed(sources: dict[str, str]):
+    """Errors of an options struct put together from several tables name the key the user wrote: a message
+    'path.key: ...' whose path starts with a key of `sources` (the struct's path) names its value (the TOML
+    path) instead; the longest match wins."""
+    try:
+        yield
+    except ValueError as e:
+        message = str(e)
+        key, sep, rest = message.partition(": ")
+        for prefix in sorted(sources, key=len, reverse=True):
+            if sep and (key == prefix or key.startswith(prefix + ".") or key.startswith(prefix + "[")):
+                raise ValueError(f"{sources[prefix]}{key[len(prefix):]}: {rest}") from None
+        raise

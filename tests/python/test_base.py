@@ -164,7 +164,7 @@ def test_reference_from_file(tmp_path):
 
 @pytest.mark.parametrize("text,message", [
     ("durration = 1.0\n", "unknown key 'durration'"),
-    ('reference = "spiral"\n', "'reference' must be one of"),
+    ('reference = "spiral"\n', "^reference: must be one of"),
     ("[controller]\nk_x = -1.0\n", "controller.k_x"),
     ("[model]\nmass_scale = 0.0\n", "model.mass_scale"),
     ("[references.circle]\nradius = -2.0\n", None),
@@ -172,5 +172,5 @@ def test_reference_from_file(tmp_path):
 def test_bad_configs_refused(tmp_path, text, message):
     cfg = tmp_path / "c.toml"
     cfg.write_text(('reference = "circle"\n' if message is None else "") + text)
-    with pytest.raises(ValueError, match=message or "reference.radius"):
+    with pytest.raises(ValueError, match=message or r"^references\.circle\.radius"):
         scenarios.run("base-tracking", config=cfg, out=tmp_path)

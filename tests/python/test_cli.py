@@ -1,5 +1,8 @@
 """Command line: mobman info, run, demo."""
 import json
+import os
+import resource
+import shutil
 import subprocess
 import sys
 
@@ -53,3 +56,98 @@ def test_demo_runs_every_scenario(tmp_path):
         for key in runs:  # one directory per scenario (and mode)
             assert key in proc.stdout
             assert _strict_json(tmp_path / key / "metrics.json") == combined[key]
+
+
+# ---- every expected failure of the installed command: one line on stderr, exit status 2, no traceback
+
+def _mobman(*args, cwd=None, **kwargs) -> subprocess.CompletedProcess:
+    exe = shutil.which("mobman", path=os.path.dirname(sys.executable)) or shutil.which("mobman")
+    assert exe, "the mobman command is not installed"
+    return subprocess.run([exe, *map(str, args)], capture_output=True, text=True, cwd=cwd, timeout=300, **kwargs)
+
+
+def _refused(proc: subprocess.CompletedProcess, *needles: str) -> str:
+    """The one error line of a refused command (checks the exit status and that nothing else was written)."""
+    assert proc.returncode == 2, (proc.returncode, proc.stderr)
+    assert "Traceback" not in proc.stderr
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1 and proc.stderr.endswith("\n"), proc.stderr
+    assert lines[0].startswith("mobman: error: "), lines[0]
+    for needle in needles:
+        assert needle in lines[0], (needle, lines[0])
+    return lines[0]
+
+
+@pytest.fixture
+def files(tmp_path):
+    """Bad inputs: a plain file, a non-UTF-8 TOML, a malformed TOML, a URDF that is not XML."""
+    (tmp_path / "plain").write_text("not a directory\n")
+    (tmp_path / "latin1.toml").write_bytes(b"# caf\xe9\nsamples = 20\n")
+    (tmp_path / "broken.toml").write_text("samples = [\n")
+    (tmp_path / "broken.urdf").write_text("<robot name='x'><link name=")
+    (tmp_path / "latin1.urdf").write_bytes(b"<robot name='caf\xe9'><link name='base_link'/></robot>")
+    return tmp_path
+
+
+def test_out_that_is_a_file_or_under_a_file(files):
+    _refused(_mobman("run", "kinematics", "--out", files / "plain"), "--out", "not a directory")
+    _refused(_mobman("run", "kinematics", "--out", files / "plain" / "sub"), "--out", "cannot create")
+    _refused(_mobman("demo", "--out", files / "plain"), "--out")
+
+
+def test_out_that_cannot_be_written(files):
+    """A read-only output directory (the figures cannot be written): root may write anywhere, so only unprivileged."""
+    if os.geteuid() == 0:
+        # root ignores permissions: a path in a read-only filesystem instead
+        _refused(_mobman("run", "kinematics", "--out", "/proc/mobman-out"), "--out", "/proc/mobman-out")
+        return
+    out = files / "ro"
+    out.mkdir(mode=0o500)
+    _refused(_mobman("run", "kinematics", "--out", out), "--out", "not writable")
+
+
+def test_config_files_that_cannot_be_read(files):
+    _refused(_mobman("run", "kinematics", "--config", files / "missing.toml", "--out", files / "o"),
+             "cannot read", "missing.toml")
+    _refused(_mobman("run", "kinematics", "--config", files, "--out", files / "o"), "cannot read", "directory")
+    _refused(_mobman("run", "kinematics", "--config", files / "broken.toml", "--out", files / "o"), "not valid TOML")
+
+
+def test_config_not_utf8_names_the_byte_offset(files):
+    _refused(_mobman("run", "kinematics", "--config", files / "latin1.toml", "--out", files / "o"),
+             "latin1.toml", "not UTF-8", "0xe9", "offset 5")
+
+
+@pytest.mark.parametrize("value, needle", [("inf", "expected an integer"), ("5.5", "expected an integer"),
+                                           ("1e300", "expected an integer"), ("3", "must be an integer in [10, "),
+                                           ("100000000000000", "out of the range")])
+def test_samples_refused_with_the_key(files, value, needle):
+    cfg = files / "c.toml"
+    cfg.write_text(f"samples = {value}\n")
+    line = _refused(_mobman("run", "kinematics", "--config", cfg, "--out", files / "o"), needle)
+    assert line.startswith("mobman: error: samples: ")
+
+
+def test_bad_urdf_paths_and_documents(files):
+    base = ("--base-link", "base_link", "--tip-link", "flange")
+    _refused(_mobman("info", "--urdf", files / "missing.urdf", *base), "missing.urdf")
+    _refused(_mobman("info", "--urdf", files, *base))
+    _refused(_mobman("info", "--urdf", files / "broken.urdf", *base))
+    _refused(_mobman("info", "--urdf", files / "latin1.urdf", *base))
+
+
+def test_usage_errors_are_one_line(files):
+    _refused(_mobman("run", "no-such-scenario"), "invalid choice")
+    _refused(_mobman("run", "mrac", "--mode", "nope", "--out", files / "o"), "--mode must be one of")
+    _refused(_mobman("frobnicate"), "invalid choice")
+
+
+def test_out_of_memory_is_one_line(files):
+    """A survey too large for the address space: a MemoryError, reported as one line."""
+    cfg = files / "c.toml"
+    cfg.write_text("samples = 1000000\n")
+    limit = 1_500_000_000
+
+    def cap():
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    _refused(_mobman("run", "kinematics", "--config", cfg, "--out", files / "o", preexec_fn=cap), "out of memory")

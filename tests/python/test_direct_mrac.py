@@ -96,7 +96,7 @@ def test_bad_direct_settings_are_refused():
         _simulate(cfg, _direct(cfg, spr_pole=20.0), duration=1.0)
     with pytest.raises(ValueError, match="parametrization"):
         _simulate(cfg, _direct(cfg, parametrization="both"), duration=1.0)
-    with pytest.raises(ValueError, match=r"direct\.mass\.gamma: needs 1 entry"):  # [direct] mass_gamma: the x, y law's
+    with pytest.raises(ValueError, match=r"^direct\.structured\.mass_gamma: needs 1 entry"):  # the structured form's gains
         _simulate(cfg, _direct(cfg, "structured", mass_gamma=[1.0, 1.0, 1.0, 1.0]), duration=1.0)
     with pytest.raises(ValueError, match="direct.gains: unknown key"):
         _simulate(cfg, _direct(cfg, gains=1.0), duration=1.0)

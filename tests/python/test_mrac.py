@@ -71,7 +71,7 @@ def test_metrics_file_and_figures(tmp_path):
     ("[controller]\nmass_estimation = 'median'\n", "mass_estimation: expected"),
     ("[controller]\nzeta = 'high'\n", "'controller.zeta' must be float"),
     ("[mass_estimator]\ngamma = -1.0\n", "gamma"),
-    ("[mass_estimator]\ninitial = 300.0\n", "initial: must lie inside"),
+    ("[mass_estimator]\ninitial = 300.0\n", "mass_estimator.initial: entry 0 must lie in [lower, upper]"),
     ("[plant]\nmass = 0.0\n", "plant.mass: must be > 0, got 0"),
     ("[simulation]\nduration = 0.0\n", "simulation.duration"),
     ("[simulaton]\nduration = 1.0\n", "unknown key 'simulaton'"),

@@ -10,6 +10,7 @@ void BaseMracOptions::check(const std::string& where) const {
   if (!(duration >= dt))
     throw ModelError(options::join(where, "duration") + ": must be >= dt = " + format_value(dt) + " s, got " +
                      format_value(duration));
+  controller.check_rate(dt, options::join(where, "controller"));
 }
 
 void StepOptions::check(const std::string& where) const {

@@ -16,7 +16,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mobman.config import load, modes
+from mobman._core.sim import SimulationOptions
+from mobman.config import Domain, load, modes
 
 _MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold"]
 
@@ -89,6 +90,20 @@ def require_ok(run, name: str, hint: str) -> None:
     """The one convention for a run that diverged (status 'non_finite'): a ValueError saying when, and what to change."""
     if run.status != "ok":
         raise ValueError(f"{name}: the simulation diverged (non-finite state) by t = {run.t_end:.3f} s; {hint}")
+
+
+def run_length(duration: float, dt: float, where: str) -> SimulationOptions:
+    """A run of `duration` at period dt whose errors name where.duration (dt is checked before, under its own key)."""
+    return SimulationOptions.from_dict({"duration": duration, "dt": dt}, where)
+
+
+def settle_time(config: dict) -> float:
+    """config's settle_time, in [0, duration): the metrics after settling need samples. (A duration that is
+    not > 0 is refused by the run's options, under its own key.)"""
+    duration = config["duration"]
+    valid = Domain.positive().contains(duration) if isinstance(duration, (int, float)) else False
+    domain = Domain(0.0, duration, upper_open=True) if valid else Domain.non_negative()
+    return domain.number(config["settle_time"], "settle_time")
 
 
 def summary_table(results: list[Result]) -> str:

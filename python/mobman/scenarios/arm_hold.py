@@ -11,15 +11,19 @@ import numpy as np
 
 from mobman import control, plants, plots, references, sim
 from mobman.arm import Arm
-from mobman.scenarios import Result, require_ok
+from mobman.config import Domain, number, renamed, settings, vector
+from mobman.scenarios import Result, require_ok, settle_time
 
 NAME = "arm-hold"
 DEFAULTS = "arm_hold.toml"
+SETTINGS = {"initial_error": vector(7)}
+HOLD = {"position": vector(3), "orientation_rpy": vector(3), "initial_guess": vector(7)}
+PLANT = {"friction_smoothing_velocity": number(Domain.positive())}
 
 
 def _reference(arm: Arm, config: dict, steps: int) -> references.JointReference:
     """The joint reference of the held pose: a path that does not move."""
-    hold = config["hold"]
+    hold = settings(config["hold"], HOLD, "hold")
     path = references.ArmPathOptions(centre=hold["position"], velocity=[0.0] * 3, amplitude=[0.0] * 3,
                                      phase=[0.0] * 3, angular_frequency=0.0, orientation_rpy=hold["orientation_rpy"],
                                      initial_guess=hold["initial_guess"], ik_weights=[1.0] * 7)
@@ -31,15 +35,18 @@ def _reference(arm: Arm, config: dict, steps: int) -> references.JointReference:
 
 def run(config: dict, out: Path, mode: str | None) -> Result:
     arm = Arm.lwa3()
-    loop = sim.LoopSettings.for_duration(config["duration"], config["dt"])
+    loop = sim.SimulationOptions.from_dict({k: config[k] for k in ("duration", "dt")}, "").loop()
+    settle = settle_time(config)
+    initial_error = settings(config, SETTINGS)["initial_error"]
     reference = _reference(arm, config, loop.steps)
     q_d = reference.sample(0.0)["q"]
     p, c = config["plant"], config["controller"]
-    truth = arm.with_friction_smoothing(p["friction_smoothing_velocity"])
-    disturbance = plants.ArmDisturbance(**{k: p[k] for k in plants.ArmDisturbance.keys()})
+    truth = arm.with_friction_smoothing(settings(p, PLANT, "plant")["friction_smoothing_velocity"])
+    disturbance = plants.ArmDisturbance.from_dict({k: p[k] for k in plants.ArmDisturbance.keys()}, "plant")
     plant = plants.ArmPlant(truth, disturbance)
-    controller = control.PdGravity(truth, c["natural_frequency"], c["damping"], q_d, c["friction_compensation"])
-    x0 = plants.ArmPlant.state(q_d - np.asarray(config["initial_error"]), np.zeros(7))
+    with renamed({"natural_frequency": "controller.natural_frequency", "damping": "controller.damping"}):
+        controller = control.PdGravity(truth, c["natural_frequency"], c["damping"], q_d, c["friction_compensation"])
+    x0 = plants.ArmPlant.state(q_d - initial_error, np.zeros(7))
     result = sim.run(plant, controller, reference, x0, loop)
     require_ok(result, NAME, "reduce dt or raise plant.friction_smoothing_velocity")
     log = result.log
@@ -47,7 +54,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     kp = np.diag(arm.mass_matrix(q_d)) * np.asarray(c["natural_frequency"]) ** 2
     predicted = -np.asarray(p["disturbance_bias"]) / kp
     e = log["q_d"] - log["q"]
-    late = log["t"] >= config["settle_time"]
+    late = log["t"] >= settle
     metrics = {
         "max_joint_error_rad": np.abs(e).max(axis=0).tolist(),
         "steady_joint_error_rad": e[-1].tolist(),

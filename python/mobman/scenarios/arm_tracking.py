@@ -25,7 +25,8 @@ import numpy as np
 
 from mobman import _core, plots
 from mobman.arm import Arm
-from mobman.scenarios import Result, require_ok
+from mobman.config import renamed
+from mobman.scenarios import Result, require_ok, run_length, settle_time
 
 NAME = "arm-tracking"
 DEFAULTS = "arm_tracking.toml"
@@ -41,9 +42,11 @@ _LITERAL_3_59 = {"centre": [1.0, 0.0, 2.0], "velocity": [0.0, 1.0, 0.0], "amplit
 def literal_3_59_report(arm: Arm, config: dict) -> dict:
     """Feasibility of the seed's literal (3.59), in metres, from t = 0."""
     lit = config["literal_3_59"]
+    length = run_length(lit["duration"], config["dt"], "literal_3_59")
     traj = dict(config["trajectory"], **_LITERAL_3_59, orientation_rpy=lit["orientation_rpy"])
-    return _core.experiments.arm_path_feasibility(arm, _core.references.ArmPathOptions.from_dict(traj, "trajectory"),
-                                                  float(lit["duration"]), float(config["dt"]))
+    with renamed({"trajectory.orientation_rpy": "literal_3_59.orientation_rpy"}):
+        path = _core.references.ArmPathOptions.from_dict(traj, "trajectory")
+    return _core.experiments.arm_path_feasibility(arm, path, length.duration, length.dt)
 
 
 def path_speed(trajectory: dict, duration: float, dt: float) -> float:
@@ -73,8 +76,6 @@ def metrics_of(log: dict, arm: Arm, settle_time: float) -> dict:
     """Tracking metrics of a simulate_arm_tracking log."""
     t = log["t"]
     late = t >= settle_time
-    if not late.any():
-        raise ValueError(f"config: 'settle_time' ({settle_time} s) must be shorter than the duration")
     e = log["q_d"] - log["q"]
     ee = np.linalg.norm(log["ee_position"] - log["ee_desired"], axis=1)
     peak = arm.torque_limits
@@ -98,6 +99,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     mode = mode or DEFAULT_MODE
     arm = Arm.lwa3()
     options = options_of(config)
+    settle = settle_time(config)
     literal = literal_3_59_report(arm, config)
     start = time.perf_counter()
     report, log, status = _simulate(arm, options)
@@ -125,7 +127,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         metrics["sim_time_s"] = 0.0
         headline = f"{mode}: not simulated, {report['summary'].splitlines()[0]}"
         return Result(f"{NAME}-{mode}", metrics, [], headline)
-    metrics.update(metrics_of(log, arm, float(config["settle_time"])))
+    metrics.update(metrics_of(log, arm, settle))
     exact_model = model["mass_scale"] == model["inertia_scale"] == model["friction_scale"] == 1.0
     title = ("computed torque, exact model" if controller["kind"] == "computed_torque" and exact_model
              else "PD + gravity compensation" if controller["kind"] == "pd_gravity"
@@ -141,7 +143,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
                                 model=dict(mass_scale=1.0, inertia_scale=1.0, friction_scale=1.0))
         base = _simulate(arm, exact)[1]
         be = np.linalg.norm(base["ee_position"] - base["ee_desired"], axis=1)
-        metrics["max_ee_position_error_exact_computed_torque_m"] = float(be[base["t"] >= config["settle_time"]].max())
+        metrics["max_ee_position_error_exact_computed_torque_m"] = float(be[base["t"] >= settle].max())
         figures.append(plots.arm_error_comparison({"computed torque, exact model": base, title: log},
                                                   out / "arm_error_comparison.png",
                                                   f"Flange position error: {title} vs exact computed torque"))

@@ -9,36 +9,38 @@ from pathlib import Path
 
 import numpy as np
 
-from mobman import plots
+from mobman import _core, plots
 from mobman.base import SkidSteer
-from mobman.scenarios import Result
+from mobman.config import Domain, number, settings
+from mobman.scenarios import Result, settle_time
 from mobman.toml_file import read_toml
 
 NAME = "base-tracking"
 DEFAULTS = "base_tracking.toml"
+# The controller's model relative to the true vehicle (friction too: the velocity loop divides by the model's).
+MODEL = {key: number(Domain.positive()) for key in ("mass_scale", "inertia_scale", "friction_scale")}
 
 
 def _vehicle(config: dict) -> SkidSteer:
     return SkidSteer.from_toml(config["vehicle"]) if config["vehicle"] else SkidSteer.rmp400()
 
 
-def _reference(config: dict) -> dict:
+def _reference(config: dict) -> tuple[dict, str]:
+    """The chosen reference table and its key (errors in it name that key)."""
     name = config["reference"]
     if name == "file":
         path = config["reference_file"]
         if not path:
-            raise ValueError("config: reference = 'file' needs 'reference_file'")
-        return read_toml(path, "config: reference_file")
+            raise ValueError("reference_file: needed by reference = 'file'")
+        return read_toml(path, "reference_file"), str(path)
     refs = config["references"]
     if name not in refs:
-        raise ValueError(f"config: 'reference' must be one of {sorted(refs) + ['file']}, got {name!r}")
-    return refs[name]
+        raise ValueError(f"reference: must be one of {sorted(refs) + ['file']}, got {name!r}")
+    return refs[name], f"references.{name}"
 
 
-def _model(vehicle: SkidSteer, scales: dict) -> SkidSteer:
-    for key, v in scales.items():
-        if not v > 0:
-            raise ValueError(f"config: 'model.{key}' must be > 0, got {v}")
+def _model(vehicle: SkidSteer, table: dict) -> SkidSteer:
+    scales = settings(table, MODEL, "model")
     p = vehicle.params
     return vehicle.with_params(mass=p["mass"] * scales["mass_scale"],
                                yaw_inertia=p["yaw_inertia"] * scales["inertia_scale"],
@@ -51,8 +53,6 @@ def metrics_of(log: dict, vehicle: SkidSteer, settle_time: float) -> dict:
     t, e = log["t"], log["tracking_error"]
     pos = np.hypot(e[:, 0], e[:, 1])
     late = t >= settle_time
-    if not late.any():
-        raise ValueError(f"config: 'settle_time' ({settle_time} s) must be shorter than the duration")
     slip = np.abs(log["lateral_slip"])
     w = log["body_velocity"][:, 2]
     turning = np.abs(w) > 0.05
@@ -94,16 +94,18 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         raise ValueError(f"base-tracking: has no modes, got --mode {mode!r}")
     vehicle = _vehicle(config)
     model = _model(vehicle, config["model"])
-    reference = _reference(config)
+    reference, where = _reference(config)
+    trajectory = _core.references.BaseTrajectory.from_dict(dict(reference), model.params["x_icr"], where)
+    settle = settle_time(config)
     start = time.perf_counter()
-    log = vehicle.simulate(reference, config["duration"], config["dt"], gains=config["controller"], model=model,
+    log = vehicle.simulate(trajectory, config["duration"], config["dt"], gains=config["controller"], model=model,
                            plant=config["plant"], integrator=config["integrator"], substeps=config["substeps"],
                            initial_pose=config["initial_pose"], initial_velocity=config["initial_velocity"])
     sim_wall = time.perf_counter() - start
     if log["status"] != "ok":
         raise ValueError(f"base-tracking: the simulation diverged (non-finite state) at t = {log['t'][-1]:.3f} s; "
                          "reduce dt or smooth_sign_gain, or raise substeps")
-    metrics = metrics_of(log, vehicle, float(config["settle_time"]))
+    metrics = metrics_of(log, vehicle, settle)
     metrics["reference"] = reference.get("type", "?")
     metrics["plant"] = config["plant"]
     metrics["simulation_wall_time_s"] = sim_wall
@@ -112,7 +114,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     figures = [
         plots.base_path(log, out / "base_path.png", title),
         plots.base_states(log, out / "base_states.png"),
-        plots.base_errors(log, out / "base_errors.png", float(config["settle_time"])),
+        plots.base_errors(log, out / "base_errors.png", settle),
         plots.base_torques(log, vehicle.peak_wheel_torque, vehicle.continuous_wheel_torque,
                            p["gear_ratio"] * p["torque_constant"], out / "base_torques.png"),
         plots.base_icr(log, p["rear_axle"], p["front_axle"], model.params["x_icr"], out / "base_icr.png"),

@@ -9,10 +9,14 @@ import numpy as np
 
 from mobman import plots
 from mobman.arm import Arm
+from mobman.config import Domain, integer, settings, vector
 from mobman.scenarios import Result
 
 NAME = "kinematics"
 DEFAULTS = "kinematics.toml"
+# The survey holds (samples, 7) configurations and their 4x4 poses and 6x7 Jacobians: ~1 kB each.
+SETTINGS = {"samples": integer(Domain.between(10, 1_000_000)), "seed": integer(Domain.non_negative()),
+            "pose_q": vector(7)}
 
 
 def _jacobian_fd_error(arm: Arm, Q: np.ndarray, h: float = 1e-6) -> float:
@@ -30,11 +34,10 @@ def _jacobian_fd_error(arm: Arm, Q: np.ndarray, h: float = 1e-6) -> float:
 def run(config: dict, out: Path, mode: str | None) -> Result:
     if mode is not None:
         raise ValueError(f"kinematics: has no modes, got --mode {mode!r}")
-    samples = int(config["samples"])
-    if samples < 10:
-        raise ValueError(f"config: 'samples' must be >= 10, got {samples}")
+    s = settings(config, SETTINGS)
+    samples = s["samples"]
     arm = Arm.lwa3()
-    rng = np.random.default_rng(int(config["seed"]))
+    rng = np.random.default_rng(s["seed"])
     lo, hi = arm.joint_limits
     Q = rng.uniform(np.maximum(lo, -np.pi), np.minimum(hi, np.pi), size=(samples, arm.dof))
     T = arm.fk(Q)
@@ -54,7 +57,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     }
     figures = [
         plots.workspace(T[:, :3, 3], manip, out / "workspace.png"),
-        plots.arm_frames(arm.frames(np.array(config["pose_q"], dtype=float)), out / "arm_pose.png"),
+        plots.arm_frames(arm.frames(s["pose_q"]), out / "arm_pose.png"),
     ]
     headline = (f"flange at q=0 z={metrics['flange_at_zero_m'][2]:.4f} m, mass {arm.mass:.3f} kg, "
                 f"J vs FD {metrics['jacobian_fd_max_error']:.1e}")

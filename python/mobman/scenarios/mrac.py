@@ -39,7 +39,8 @@ from pathlib import Path
 import numpy as np
 
 from mobman import _core, plots
-from mobman.scenarios import Result, require_ok
+from mobman.config import refuse_override, renamed
+from mobman.scenarios import Result, require_ok, run_length
 
 NAME = "mrac"
 DEFAULTS = "mrac.toml"
@@ -60,14 +61,16 @@ def logged(run, x_icr: float | None = None) -> dict:
 def planar_plant(config: dict, payload: bool):
     """The seed design's plant, with the payload of [payload] if `payload`."""
     table = dict(config["plant"], payload=config["payload"]) if payload else config["plant"]
-    return _core.plants.PlanarPlantOptions.from_dict(table, "plant")
+    with renamed({"plant.payload": "payload"}):
+        return _core.plants.PlanarPlantOptions.from_dict(table, "plant")
 
 
 def planar_controller(config: dict, controller: dict):
     estimator = _control.GradientEstimatorOptions.from_dict
-    return _control.PlanarMracOptions.from_dict(
-        dict(controller, mass=estimator(config["mass_estimator"], "mass_estimator"),
-             inertia=estimator(config["inertia_estimator"], "inertia_estimator")), "controller")
+    table = dict(controller, mass=estimator(config["mass_estimator"], "mass_estimator"),
+                 inertia=estimator(config["inertia_estimator"], "inertia_estimator"))
+    with renamed({"controller.mass": "mass_estimator", "controller.inertia": "inertia_estimator"}):
+        return _control.PlanarMracOptions.from_dict(table, "controller")
 
 
 def planar_run(config: dict):
@@ -98,8 +101,8 @@ def step_metrics(t: np.ndarray, y: np.ndarray, size: float, band: float = 0.02) 
 
 
 def run(config: dict, out: Path, mode: str | None) -> Result:
-    mode = mode or DEFAULT_MODE
     design = config["variant"]["design"]
+    mode = mode or (DEFAULT_MODE if design == "seed" else design)  # the label of the run: what ran
     if design == "consistent":
         return _run_consistent(config, out, mode)
     if design == "direct":
@@ -116,16 +119,17 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         return logged(_experiments.run_planar_mrac(plant, planar_controller(config, ctrl), reference,
                                                     planar_run(config)))
 
+    step = config["step"]
+    step_opts = step_options(step, planar_run(config).dt, "step")  # checked before the runs
     log = simulate(controller)
     t, est, truth = log["t"], log["estimates"], log["truth"]
     m_hat, I_hat = est[:, 0], est[:, 2]
     err = log["pose"] - log["reference_pose"]
-    step = config["step"]
     # Fig 5.5 on the vehicle as it is at the end (with the payload, if any).
     final_plant = _core.plants.PlanarPlantOptions(mass=float(truth[-1, 0]), yaw_inertia=float(truth[-1, 1]))
     step_log = logged(_experiments.planar_step_response(
         final_plant, planar_controller(config, controller), float(m_hat[-1]), float(I_hat[-1]),
-        _experiments.StepOptions.from_dict(step, "step"), sim["dt"]))
+        step_opts, sim["dt"]))
     metrics = {
         "mode": mode,
         "m_true": float(truth[-1, 0]), "m_hat_final": float(m_hat[-1]),
@@ -170,37 +174,71 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
 
 # ---- design "consistent" (docs/mrac.md) ---------------------------------------------------------------
 
+def _table(config: dict, key: str) -> dict:
+    """The table at a dotted path of the configuration."""
+    for part in key.split("."):
+        config = config[part]
+    return config
+
+
 def _consistent_vehicle(config: dict):
     from mobman.base import SkidSteer
     plant = config["plant"]
     return SkidSteer.rmp400().with_params(mass=plant["mass"], yaw_inertia=plant["yaw_inertia"])
 
 
+def step_options(step: dict, dt: float, where: str):
+    """A step response's options (its duration at the run's dt, checked under `where`)."""
+    run_length(step["duration"], dt, where)
+    return _experiments.StepOptions.from_dict(step, where)
+
+
 def _estimator(config: dict) -> dict:
-    """The estimator of the consistent design: the slalom path has its own adaptation gains."""
+    """The estimator of the consistent design: the slalom path has its own adaptation gains (so a gamma given
+    in [consistent.estimator] would be ignored: refused)."""
     c = config["consistent"]
-    return dict(c["estimator"], gamma=c["slalom"]["gamma"]) if config["variant"]["slalom"] else dict(c["estimator"])
+    if not config["variant"]["slalom"]:
+        return dict(c["estimator"])
+    refuse_override(config, "consistent.estimator.gamma",
+                    "with variant.slalom = true (the slalom's gains are consistent.slalom.gamma)")
+    return dict(c["estimator"], gamma=c["slalom"]["gamma"])
+
+
+def _estimator_sources(config: dict) -> dict:
+    """Where the consistent estimator's values come from (the slalom's gamma has its own key)."""
+    sources = {"consistent.estimator": "consistent.estimator"}
+    if config["variant"]["slalom"]:
+        sources["consistent.estimator.gamma"] = "consistent.slalom.gamma"
+    return sources
 
 
 def velocity_mrac(config: dict, estimator: dict, **changes):
     c = config["consistent"]
-    return _control.VelocityMracOptions.from_dict(
-        dict(c["controller"], **changes,
-             estimator=_control.GradientEstimatorOptions.from_dict(estimator, "consistent.estimator")),
-        "consistent.controller")
+    with renamed(_estimator_sources(config)):
+        e = _control.GradientEstimatorOptions.from_dict(estimator, "consistent.estimator")
+    with renamed({"consistent.controller.estimator": "consistent.estimator"}):
+        return _control.VelocityMracOptions.from_dict(dict(c["controller"], **changes, estimator=e),
+                                                      "consistent.controller")
 
 
-def _simulate_consistent(config: dict, vehicle, reference: dict, payload: dict | None, estimator: dict | None = None,
-                         plant_kind: str = "free_body", **changes) -> dict:
+def _simulate_consistent(config: dict, vehicle, reference_key: str, payload: dict | None,
+                         estimator: dict | None = None, plant_kind: str = "free_body",
+                         study: str = "consistent.saturation_study", **changes) -> dict:
+    """A run of the consistent design on the reference table at `reference_key` (a dotted path of config)."""
+    reference = _table(config, reference_key)
     c = config["consistent"]
     controller = {k: v for k, v in changes.items() if k in c["controller"]}
     options = {"duration": changes.get("duration", c["duration"]), "dt": c["dt"], "plant": plant_kind,
                "initial_pose": changes.get("initial_pose", c["initial_pose"]),
                "initial_velocity": c["initial_velocity"], "kinematic": c["kinematic"],
                "controller": velocity_mrac(config, estimator or c["estimator"], **controller), "payload": payload}
-    run = _experiments.run_base_mrac(vehicle, vehicle, vehicle.trajectory(reference),
-                                     _experiments.BaseMracOptions.from_dict(options, "consistent"))
-    return logged(run, vehicle.params["x_icr"])
+    sources = {"consistent.payload": "payload", "consistent.controller.estimator": "consistent.estimator"}
+    if "duration" in changes:  # a study of its own length and start
+        sources.update({"consistent.duration": f"{study}.duration", "consistent.initial_pose": f"{study}.initial_pose"})
+    with renamed(sources):
+        options = _experiments.BaseMracOptions.from_dict(options, "consistent")
+    trajectory = _references.BaseTrajectory.from_dict(dict(reference), vehicle.params["x_icr"], reference_key)
+    return logged(_experiments.run_base_mrac(vehicle, vehicle, trajectory, options), vehicle.params["x_icr"])
 
 
 def _excitation(log: dict, estimator: dict, t0: float = 10.0) -> dict:
@@ -230,7 +268,7 @@ def _saturation_study(config: dict, vehicle) -> dict:
     c, study = config["consistent"], config["consistent"]["saturation_study"]
     out = {}
     for freeze in (True, False):
-        log = _simulate_consistent(config, vehicle, c["reference"], None, freeze_when_saturated=freeze,
+        log = _simulate_consistent(config, vehicle, "consistent.reference", None, freeze_when_saturated=freeze,
                                    initial_pose=study["initial_pose"], duration=study["duration"])
         est, t = log["estimates"], log["t"]
         first = t < 1.0
@@ -257,8 +295,11 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     vehicle = _consistent_vehicle(config)
     x_icr = vehicle.params["x_icr"]
     slalom = config["variant"]["slalom"]
-    reference = c["slalom"]["reference"] if slalom else c["reference"]
+    reference = "consistent.slalom.reference" if slalom else "consistent.reference"
     estimator = _estimator(config)
+    step = c["step"]
+    dt = run_length(c["duration"], c["dt"], "consistent").dt  # checked before the step's duration at this dt
+    step_opts = step_options(step, dt, "consistent.step")  # before the runs
     log = _simulate_consistent(config, vehicle, reference, payload, estimator)
     t, est, truth = log["t"], log["estimates"], log["truth"]
     m_hat, J_hat = est[:, 0], est[:, 1]
@@ -267,15 +308,14 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     err[:, 2] = np.remainder(err[:, 2] + np.pi, 2 * np.pi) - np.pi
     # Step response of v on the vehicle as it is at the end, with the final estimates.
     final = vehicle.with_params(mass=float(m_true[-1]), yaw_inertia=float(I_true[-1]))
-    step = c["step"]
     step_log = logged(_experiments.base_mrac_step_response(
         final, final, velocity_mrac(config, estimator), [float(m_hat[-1]), float(J_hat[-1])],
-        _experiments.StepOptions.from_dict(step, "consistent.step"), c["dt"]))
+        step_opts, c["dt"]))
     # The excitation and saturation studies run with mode consistent only (the
     # payload does not change them); their straight line is also plotted. The
     # slalom modes compare with the constrained model's friction instead
     # (the same path, v_y = -x_ICR omega in the regressor and the law).
-    line = None if slalom else _simulate_consistent(config, vehicle, c["line"], None)
+    line = None if slalom else _simulate_consistent(config, vehicle, "consistent.line", None)
     constraint_model = _simulate_consistent(config, vehicle, reference, payload, estimator,
                                             measured_lateral_velocity=False)
     metrics = {
@@ -358,12 +398,32 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
 
 # ---- design "direct" (docs/mrac.md, "Direct form") -----------------------------------------------------
 
+_FORMS = ("full", "structured")  # the direct designs compared; [direct] parametrization is the headline
+
+
 def direct_settings(config: dict, parametrization: str) -> dict:
+    """[direct] for one of the compared forms: the structured form's gains are [direct.structured]'s."""
     d = {k: v for k, v in config["direct"].items() if k != "structured"}
     d["parametrization"] = parametrization
     if parametrization == "structured":
         d.update(config["direct"]["structured"])
     return d
+
+
+def _direct_sources(parametrization: str) -> dict:
+    """The TOML key of each field of PlanarDirectMracOptions put together by direct_controller."""
+    gains = "direct.structured." if parametrization == "structured" else "direct."
+    sources = {"direct.prefilter": "controller.prefilter"}
+    for axis, estimator in (("mass", "mass_estimator"), ("inertia", "inertia_estimator")):
+        at = f"direct.{axis}"
+        sources.update({f"{at}.{k}": f"controller.{k}" for k in ("wn", "zeta", "settling_time", "overshoot_pct",
+                                                               "lambda")})
+        sources.update({f"{at}.{k}": f"direct.{k}" for k in ("parametrization", "spr_pole", "box_margin", "sigma",
+                                                           "dead_zone")})
+        sources[f"{at}.gamma"] = f"{gains}{axis}_gamma"
+        sources.update({f"{at}.mass_{k}": f"{estimator}.{k}" for k in ("initial", "lower", "upper")})
+        sources[at] = f"direct.{axis}_gamma"  # a rule of the law as a whole
+    return sources
 
 
 def _form_summary(t, m_hat, I_hat, truth, err, step_log, size) -> dict:
@@ -395,9 +455,10 @@ def direct_controller(config: dict, direct: dict):
     def law(gamma: str, estimator: str) -> dict:
         e = config[estimator]
         return dict(axis, gamma=direct[gamma], mass_initial=e["initial"], mass_lower=e["lower"], mass_upper=e["upper"])
-    return _control.PlanarDirectMracOptions.from_dict(
-        {"mass": law("mass_gamma", "mass_estimator"), "inertia": law("inertia_gamma", "inertia_estimator"),
-         "prefilter": c["prefilter"]}, "direct")
+    with renamed(_direct_sources(direct["parametrization"])):
+        return _control.PlanarDirectMracOptions.from_dict(
+            {"mass": law("mass_gamma", "mass_estimator"), "inertia": law("inertia_gamma", "inertia_estimator"),
+             "prefilter": c["prefilter"]}, "direct")
 
 
 def _run_seed_direct(config: dict, out: Path) -> Result:
@@ -406,13 +467,17 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
     mass, inertia = config["mass_estimator"], config["inertia_estimator"]
     plant = planar_plant(config, False)
     reference = _references.BaseTrajectory.from_dict(config["reference"], 0.0)
-    step_options = _experiments.StepOptions.from_dict(step, "step")
+    run_options = planar_run(config)  # before the step: its duration is checked at this dt
+    step_opts = step_options(step, sim["dt"], "step")
     logs, steps, forms = {}, {}, {}
-    for form in ("full", "structured"):
+    headline_form = config["direct"]["parametrization"]
+    if headline_form not in _FORMS:
+        raise ValueError(f"direct.parametrization: expected one of {list(_FORMS)}, got {headline_form!r}")
+    for form in _FORMS:
         direct = direct_controller(config, direct_settings(config, form))
-        log = logged(_experiments.run_planar_direct_mrac(plant, direct, reference, planar_run(config)))
+        log = logged(_experiments.run_planar_direct_mrac(plant, direct, reference, run_options))
         steps[form] = logged(_experiments.planar_direct_step_response(plant, direct, log["parameters"][-1, :4],
-                                                                       step_options, sim["dt"]))
+                                                                       step_opts, sim["dt"]))
         logs[form] = log
         err = log["pose"] - log["reference_pose"]
         # m implied by the x law's parameters (the comparison's axis), I by the theta law's.
@@ -426,20 +491,20 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
             k: float(np.abs(log["input"][:, i]).max()) for i, k in enumerate(["u_x", "u_y", "u_theta"])}
     # The indirect form of mode seed, on the same plant, trajectory and step.
     ind = logged(_experiments.run_planar_mrac(plant, planar_controller(config, controller), reference,
-                                               planar_run(config)))
+                                               run_options))
     ind_m, ind_I = ind["estimates"][:, 0], ind["estimates"][:, 2]
     steps["indirect"] = logged(_experiments.planar_step_response(
-        plant, planar_controller(config, controller), float(ind_m[-1]), float(ind_I[-1]), step_options, sim["dt"]))
+        plant, planar_controller(config, controller), float(ind_m[-1]), float(ind_I[-1]), step_opts, sim["dt"]))
     forms["indirect"] = _form_summary(ind["t"], ind_m, ind_I, ind["truth"], ind["pose"] - ind["reference_pose"],
                                       steps["indirect"], step["size"])
     forms["indirect"]["m1_hat_final_x_axis"] = float(ind["mass_estimates"][-1, 0])
     forms["indirect"]["t_converge_1pct_m1_x_axis_s"] = convergence_time(ind["t"], ind["mass_estimates"][:, 0],
                                                                         ind["truth"][:, 0])
-    log, head = logs["full"], forms["direct_full"]
+    log, head = logs[headline_form], forms["direct_" + headline_form]
     truth = log["truth"]
     metrics = {
         "mode": "seed-direct",
-        "parametrization": "full",
+        "parametrization": headline_form,
         "axes": {"m": "x (implied by the x law's parameters)", "I": "theta (implied by the theta law's parameters)"},
         "m_true": float(truth[-1, 0]), "I_true": float(truth[-1, 1]),
         **{k: head[k] for k in ("m_hat_final", "I_hat_final", "m_error_pct", "I_error_pct", "t_converge_1pct_m_s",
@@ -456,15 +521,16 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
         plots.mrac_trajectory(log, out / "mrac_trajectory.png"),
         plots.mrac_states(log, out / "mrac_states.png"),
         plots.mrac_errors(log, out / "mrac_errors.png"),
-        plots.mrac_direct_parameters({"direct (full)": log, "direct (structured)": logs["structured"],
+        plots.mrac_direct_parameters({"direct (full)": logs["full"], "direct (structured)": logs["structured"],
                                       "indirect (seed)": ind}, bounds, out / "mrac_parameters.png"),
         plots.mrac_step({"direct (full)": steps["full"], "direct (structured)": steps["structured"],
                          "indirect (seed)": steps["indirect"]}, model, step["size"], out / "mrac_step.png",
                         "Step response of x with the final parameters"),
     ]
-    s = forms["direct_structured"]
-    headline = (f"seed-direct: full m_hat(x) {head['m_hat_final']:.2f}/{metrics['m_true']:g} kg, step "
-                f"{head['step_settling_time_s']:.2f} s / {head['step_overshoot_pct']:.1f} %; structured "
+    other = next(f for f in _FORMS if f != headline_form)
+    s = forms["direct_" + other]
+    headline = (f"seed-direct: {headline_form} m_hat(x) {head['m_hat_final']:.2f}/{metrics['m_true']:g} kg, step "
+                f"{head['step_settling_time_s']:.2f} s / {head['step_overshoot_pct']:.1f} %; {other} "
                 f"{s['m_hat_final']:.2f} kg (1 % {_at(s['t_converge_1pct_m_s'])}); indirect "
                 f"{forms['indirect']['m_hat_final']:.2f} kg (1 % {_at(forms['indirect']['t_converge_1pct_m_s'])})")
     return Result(f"{NAME}-seed-direct", metrics, [str(f) for f in figures], headline)

@@ -21,27 +21,6 @@ Parameters ideal_parameters(const ReferenceModel& model, const DirectMracOptions
   return Parameters(g.theta1, g.theta2, g.theta3, g.c0);
 }
 
-const DirectMracOptions& validated(const ReferenceModel& model, const DirectMracOptions& o) {
-  require_positive_pole(o.lambda);
-  const double limit = 2.0 * model.zeta() * model.wn();
-  // W_m(s)(s + p0) = wn^2 (s + p0)/(s^2 + 2 zeta wn s + wn^2): Re at s = jw is
-  // proportional to p0 wn^2 + (2 zeta wn - p0) w^2, positive for every w iff 0 < p0 < 2 zeta wn.
-  require(o.spr_pole > 0.0 && o.spr_pole < limit, "spr_pole",
-          "must lie in (0, 2 zeta wn) = (0, " + std::to_string(limit) + ") 1/s so that W_m(s)(s + p0) is strictly "
-          "positive real, got " + std::to_string(o.spr_pole));
-  require(std::isfinite(o.mass_lower) && std::isfinite(o.mass_upper) && o.mass_lower > 0.0 &&
-              o.mass_lower < o.mass_upper,
-          "mass_lower/mass_upper", "need 0 < mass_lower < mass_upper < inf, got [" + std::to_string(o.mass_lower) +
-                                       ", " + std::to_string(o.mass_upper) + "]");
-  require(o.mass_initial >= o.mass_lower && o.mass_initial <= o.mass_upper, "mass_initial",
-          "must lie in [mass_lower, mass_upper], got " + std::to_string(o.mass_initial));
-  const bool full = o.parametrization == DirectParametrization::kFull;
-  require(!full || (o.box_margin > 0.0 && std::isfinite(o.box_margin)), "box_margin",
-          "must be finite and > 0 for the full parametrisation (theta1* does not depend on m), got " +
-              std::to_string(o.box_margin));
-  return o;
-}
-
 // Bounding box of the segment {theta*(m): m in the priors}, widened by `margin`
 // times each component's largest magnitude on it (sign selects the bound).
 Parameters box_bound(const ReferenceModel& model, const DirectMracOptions& o, double margin, double sign) noexcept {
@@ -74,15 +53,30 @@ GradientEstimatorOptions estimator_options(const ReferenceModel& model, const Di
 }  // namespace
 
 void DirectMracOptions::check(const std::string& where) const {
+  const auto key = [&](const char* k) { return options::join(where, k); };
   const bool full = parametrization == DirectParametrization::kFull;
-  require(gamma.size() == (full ? 4 : 1), options::join(where, "gamma"),
+  require(gamma.size() == (full ? 4 : 1), key("gamma"),
           std::string("needs ") + (full ? "4 entries (full parametrisation)" : "1 entry (structured parametrisation)") +
               ", got " + std::to_string(gamma.size()));
+  const ReferenceModel w_m = model.model();  // checked before (its fields come first)
+  const double limit = 2.0 * w_m.zeta() * w_m.wn();
+  // W_m(s)(s + p0) = wn^2 (s + p0)/(s^2 + 2 zeta wn s + wn^2): Re at s = jw is
+  // proportional to p0 wn^2 + (2 zeta wn - p0) w^2, positive for every w iff 0 < p0 < 2 zeta wn.
+  require(spr_pole < limit, key("spr_pole"),
+          "must lie in (0, 2 zeta wn) = (0, " + format_value(limit) + ") 1/s so that W_m(s)(s + p0) is strictly "
+          "positive real, got " + format_value(spr_pole));
+  require(mass_lower < mass_upper, key("mass_lower"),
+          "must be < mass_upper = " + format_value(mass_upper) + ", got " + format_value(mass_lower));
+  require(mass_initial >= mass_lower && mass_initial <= mass_upper, key("mass_initial"),
+          "must lie in [mass_lower, mass_upper] = [" + format_value(mass_lower) + ", " + format_value(mass_upper) +
+              "], got " + format_value(mass_initial));
+  require(!full || box_margin > 0.0, key("box_margin"),
+          "must be > 0 for the full parametrisation (theta1* does not depend on m), got " + format_value(box_margin));
 }
 
 DirectMrac::DirectMrac(const DirectMracOptions& options)
     : model_((validate(options, "controller"), options.model.model())),
-      opt_(validated(model_, options)),
+      opt_(options),
       a_(ideal_parameters(model_, opt_, 0.0)),
       b_(ideal_parameters(model_, opt_, 1.0) - a_),
       lower_(box_bound(model_, opt_, opt_.parametrization == DirectParametrization::kFull ? opt_.box_margin : 0.0, -1.0)),

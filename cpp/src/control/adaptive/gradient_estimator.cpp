@@ -26,6 +26,9 @@ void GradientEstimatorOptions::check(const std::string& where) const {
             "entry " + std::to_string(i) + " must be < upper, got " + format_value(lower(i)) +
                 " >= " + format_value(upper(i)));
   if (ball_radius > 0.0) require(ball_center.size() == n, key("ball_center"), "must have as many entries as gamma");
+  for (int i = 0; i < initial.size(); ++i)
+    require((lower.size() == 0 || initial(i) >= lower(i)) && (upper.size() == 0 || initial(i) <= upper(i)),
+            key("initial"), "entry " + std::to_string(i) + " must lie in [lower, upper], got " + format_value(initial(i)));
 }
 
 GradientEstimator::GradientEstimator(GradientEstimatorOptions o) : opt_(std::move(o)) {

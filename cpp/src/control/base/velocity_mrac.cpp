@@ -23,13 +23,13 @@ void VelocityMracOptions::check(const std::string& where) const {
                      std::to_string(estimator.gamma.size()));
 }
 
-void VelocityMracOptions::check_rate(double dt) const {
-  require(dt > 0 && std::isfinite(dt), "simulation.dt", "must be > 0", dt);
-  for (const auto& [k, ts] : {std::pair<const char*, double>{"controller.settling_time_v", settling_time_v},
-                              {"controller.settling_time_w", settling_time_w}})
-    require(pole_from_settling(ts) * dt < 0.5, k, "must be > -ln(0.02) dt / 0.5 = " +
+void VelocityMracOptions::check_rate(double dt, const std::string& where) const {
+  require(dt > 0 && std::isfinite(dt), "dt", "must be > 0", dt);
+  for (const auto& [k, ts] : {std::pair<const char*, double>{"settling_time_v", settling_time_v},
+                              {"settling_time_w", settling_time_w}})
+    require(pole_from_settling(ts) * dt < 0.5, options::join(where, k), "must be > -ln(0.02) dt / 0.5 = " +
             std::to_string(-std::log(0.02) * dt / 0.5) + " s", ts);
-  require(current_bandwidth * dt < 1.0, "controller.current_bandwidth",
+  require(current_bandwidth * dt < 1.0, options::join(where, "current_bandwidth"),
           "must be in (0, 1/dt = " + std::to_string(1.0 / dt) + ") rad/s", current_bandwidth);
 }
 

@@ -92,8 +92,8 @@ struct VelocityMracOptions {
   // Two estimated parameters [m, J].
   void check(const std::string& where) const;
   // The sampled loops at period dt must be faster than the reference models;
-  // throws ModelError naming controller.<key>.
-  void check_rate(double dt) const;
+  // throws ModelError naming where.<key>.
+  void check_rate(double dt, const std::string& where = "controller") const;
 };
 
 class VelocityMrac {
