@@ -14,14 +14,15 @@ from pathlib import Path
 
 from mobman import scenarios
 
+PROG = "mobman"
 EXIT_ERROR = 2  # argparse's status for a usage error: every refusal of the command line
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse whose usage errors are one line, as every other error."""
+    """argparse whose usage errors (of the subcommands too) are one line, as every other error."""
 
     def error(self, message: str):
-        self.exit(EXIT_ERROR, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+        self.exit(EXIT_ERROR, f"{PROG}: error: {message} (see {self.prog} --help)\n")
 
 
 def _output_dir(path: str) -> Path:
@@ -63,7 +64,7 @@ def _demo(args: argparse.Namespace) -> int:
 def _message(error: BaseException) -> str:
     """The error as one line: what went wrong, never a traceback."""
     if isinstance(error, UnicodeDecodeError):  # a text (file, error message) that is not UTF-8
-        text = (f"undecodable {error.encoding} input: byte 0x{error.object[error.start]:02x} at offset "
+        text = (f"text that is not {error.encoding}: byte 0x{error.object[error.start]:02x} at offset "
                 f"{error.start} ({error.reason})")
     elif isinstance(error, MemoryError):
         text = f"out of memory{': ' + str(error) if str(error) else ''} (reduce the size of the run)"
@@ -75,7 +76,7 @@ def _message(error: BaseException) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = _Parser(prog="mobman", description=__doc__.splitlines()[0])
+    parser = _Parser(prog=PROG, description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("info", help="print the arm model: DH table, masses, limits, reach")

@@ -146,7 +146,7 @@ def test_out_of_memory_is_one_line(files):
     """A survey too large for the address space: a MemoryError, reported as one line."""
     cfg = files / "c.toml"
     cfg.write_text("samples = 1000000\n")
-    limit = 1_500_000_000
+    limit = 600_000_000  # the imports fit, the survey's arrays do not
 
     def cap():
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))

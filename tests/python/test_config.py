@@ -112,3 +112,10 @@ def test_declared_key_reads_through_the_options_domain():
         pose.read([1.0, float("nan"), 3.0], "p")
     with pytest.raises(ValueError, match=r"^p: needs 3 entries, got 2"):
         pose.read([1.0, 2.0], "p")
+
+
+def test_base_tracking_reference_errors_name_the_table(tmp_path):
+    user = tmp_path / "user.toml"
+    user.write_text('reference = "line"\n[references.line]\nspeed = nan\n')
+    with pytest.raises(ValueError, match=r"^references\.line\.speed: must be > 0"):
+        scenarios.run("base-tracking", config=user, out=tmp_path)

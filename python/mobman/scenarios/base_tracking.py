@@ -11,7 +11,7 @@ import numpy as np
 
 from mobman import _core, plots
 from mobman.base import SkidSteer
-from mobman.config import Domain, number, settings
+from mobman.config import Domain, number, renamed, settings
 from mobman.scenarios import Result, settle_time
 from mobman.toml_file import read_toml
 
@@ -95,7 +95,8 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     vehicle = _vehicle(config)
     model = _model(vehicle, config["model"])
     reference, where = _reference(config)
-    trajectory = _core.references.BaseTrajectory.from_dict(dict(reference), model.params["x_icr"], where)
+    with renamed({"reference": where}):  # the trajectories' own checks say "reference"
+        trajectory = _core.references.BaseTrajectory.from_dict(dict(reference), model.params["x_icr"], where)
     settle = settle_time(config)
     start = time.perf_counter()
     log = vehicle.simulate(trajectory, config["duration"], config["dt"], gains=config["controller"], model=model,

@@ -120,7 +120,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
                                                     planar_run(config)))
 
     step = config["step"]
-    step_opts = step_options(step, planar_run(config).dt, "step")  # checked before the runs
+    step_opts = step_options(step, planar_run(config).simulation.dt, "step")  # checked before the runs
     log = simulate(controller)
     t, est, truth = log["t"], log["estimates"], log["truth"]
     m_hat, I_hat = est[:, 0], est[:, 2]
@@ -183,8 +183,8 @@ def _table(config: dict, key: str) -> dict:
 
 def _consistent_vehicle(config: dict):
     from mobman.base import SkidSteer
-    plant = config["plant"]
-    return SkidSteer.rmp400().with_params(mass=plant["mass"], yaw_inertia=plant["yaw_inertia"])
+    plant = _core.plants.PlanarPlantOptions.from_dict(config["plant"], "plant")  # the declaration of [plant]
+    return SkidSteer.rmp400().with_params(mass=plant.mass, yaw_inertia=plant.yaw_inertia)
 
 
 def step_options(step: dict, dt: float, where: str):
@@ -237,7 +237,8 @@ def _simulate_consistent(config: dict, vehicle, reference_key: str, payload: dic
         sources.update({"consistent.duration": f"{study}.duration", "consistent.initial_pose": f"{study}.initial_pose"})
     with renamed(sources):
         options = _experiments.BaseMracOptions.from_dict(options, "consistent")
-    trajectory = _references.BaseTrajectory.from_dict(dict(reference), vehicle.params["x_icr"], reference_key)
+    with renamed({"reference": reference_key}):  # the trajectories' own checks say "reference"
+        trajectory = _references.BaseTrajectory.from_dict(dict(reference), vehicle.params["x_icr"], reference_key)
     return logged(_experiments.run_base_mrac(vehicle, vehicle, trajectory, options), vehicle.params["x_icr"])
 
 
