@@ -78,7 +78,7 @@ def test_literal_3_59_is_reported_infeasible_with_the_reason(runs):
 
 def test_the_literal_path_as_the_trajectory_is_not_simulated(tmp_path):
     cfg = tmp_path / "literal.toml"
-    cfg.write_text("duration = 2.0\n[trajectory]\ncentre = [1.0, 0.0, 2.0]\nvelocity = [0.0, 1.0, 0.0]\n"
+    cfg.write_text("duration = 2.0\nsettle_time = 1.0\n[trajectory]\ncentre = [1.0, 0.0, 2.0]\nvelocity = [0.0, 1.0, 0.0]\n"
                    "amplitude = [1.0, 0.0, 1.0]\nangular_frequency = 1.0\n")
     r = scenarios.run("arm-tracking", config=cfg, out=tmp_path)
     assert r.metrics["feasible"] is False and r.metrics["status"] == "not_simulated"

@@ -187,7 +187,7 @@ def test_consistent_true_parameters_give_the_reference_model():
 @pytest.mark.parametrize("toml, match", [
     ("[consistent.controller]\nsettling_time_v = -1.0\n", "controller.settling_time_v"),
     ("[consistent.controller]\nbandwidth = 1.0\n", "unknown key 'consistent.controller.bandwidth'"),
-    ("[consistent.estimator]\ninitial = [300.0, 5.0]\n", "initial: must lie inside"),
+    ("[consistent.estimator]\ninitial = [300.0, 5.0]\n", "consistent.estimator.initial: entry 0 must lie in [lower, upper]"),
     ("[consistent.estimator]\ngamma = [1.0, -1.0]\n", "consistent.estimator.gamma: entry 1 must be > 0"),
     ("[consistent.kinematic]\nk_x = 0.0\n", "k_x"),
     ("[consistent]\nduraton = 1.0\n", "unknown key 'consistent.duraton'"),

@@ -8,7 +8,7 @@ from pathlib import Path
 import mobman._core
 
 STUBS = Path(mobman._core.__file__).parent / "_core"
-SUBMODULES = ["control", "experiments", "plants", "references", "sim"]
+SUBMODULES = ["control", "experiments", "options", "plants", "references", "sim"]
 
 
 def test_stubs_are_installed_for_every_submodule():
