@@ -38,12 +38,26 @@ class Arm(_core.Arm):
 
     @classmethod
     def from_urdf(cls, path: str | os.PathLike, base_link: str, tip_link: str) -> "Arm":
-        """Chain between two links of a URDF file (revolute, continuous and fixed joints)."""
-        return cls(_core.Arm.from_urdf_file(os.fspath(path), base_link, tip_link))
+        """Chain between two links of a URDF file (revolute, continuous and fixed joints).
+
+        A path that cannot be read raises the OSError of the system (FileNotFoundError,
+        IsADirectoryError, PermissionError, naming the path); a file that is not a valid
+        model raises ValueError (mobman.ModelError) prefixed with the path, for bytes that
+        are not UTF-8 text with their offset.
+        """
+        with open(path, "rb") as f:
+            data = f.read()
+        try:
+            return cls(_core.Arm.from_urdf_string(data, base_link, tip_link))
+        except ValueError as e:
+            raise type(e)(f"{os.fsdecode(path)}: {e}") from None
 
     @classmethod
-    def from_urdf_string(cls, xml: str, base_link: str, tip_link: str) -> "Arm":
-        """Chain between two links of a URDF document given as text."""
+    def from_urdf_string(cls, xml: str | bytes, base_link: str, tip_link: str) -> "Arm":
+        """Chain between two links of a URDF document given as text (or its UTF-8 bytes)."""
+        if isinstance(xml, str):
+            # Lone surrogates pass into the bytes, for the loader to refuse with their offset.
+            xml = xml.encode("utf-8", "surrogatepass")
         return cls(_core.Arm.from_urdf_string(xml, base_link, tip_link))
 
     def scaled(self, scaling) -> "Arm":

@@ -16,6 +16,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mobman/fwd.hpp"
@@ -66,7 +67,8 @@ struct DHRow {
 
 class ArmModel {
  public:
-  // Validates every field; throws ModelError naming the first bad one.
+  // Validates every field (names unique and validate_name, numbers within
+  // model_domain.hpp); throws ModelError naming the first bad one.
   ArmModel(std::string name, std::string base_link, std::string tip_link, std::vector<Joint> joints,
            Pose tip_placement);
 
@@ -117,9 +119,23 @@ class ArmModel {
 
 // Physical validity of a rigid body's inertial parameters: finite, m > 0,
 // inertia symmetric positive definite satisfying the triangle inequalities
-// (I_xx + I_yy >= I_zz and permutations, on the principal moments).
+// (I_xx + I_yy >= I_zz and permutations, on the principal moments), and
+// within the model's domain (model_domain.hpp: mass, principal moments, com).
 // Throws ModelError naming `field`.
 void validate_inertial(const Inertial& in, const std::string& field);
+
+// Names of the model, its links and joints (URDF identifiers): non-empty
+// UTF-8 without control characters (so that every name can be written to
+// and read back from URDF). Throws ModelError naming `field`.
+void validate_name(const std::string& name, const std::string& field);
+
+// Throws ModelError naming `field` and the offset of the first byte of `s`
+// that is not well-formed UTF-8 (overlong forms and surrogates included).
+void require_utf8(std::string_view s, const std::string& field);
+
+// Each coordinate within +-model_domain::kLength; throws ModelError naming
+// `field`, the coordinate and the bound.
+void validate_position(const Eigen::Vector3d& p, const std::string& field);
 
 // Inertial of a solid cylinder of the given mass, diameter and length whose
 // axis is the local z axis, centred at `com`.
