@@ -1,7 +1,10 @@
 // ArmModel validation and the packaged LWA3 data.
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "mobman/kinematics/center_of_mass.hpp"
+#include "mobman/model/model_domain.hpp"
 #include "test_support.hpp"
 
 namespace mobman {
@@ -15,6 +18,14 @@ Joint valid_joint() {
   j.limits.lower = -1;
   j.limits.upper = 1;
   return j;
+}
+
+// Two valid joints with distinct names.
+std::vector<Joint> two_joints() {
+  std::vector<Joint> js{valid_joint(), valid_joint()};
+  js[1].name = "k";
+  js[1].link_name = "m";
+  return js;
 }
 
 std::string error_of(const std::vector<Joint>& joints) {
@@ -72,6 +83,59 @@ TEST(ArmModel, RefusesBadFields) {
   EXPECT_EQ(error_of({valid_joint()}), "");
 }
 
+// Every bound of model_domain.hpp: a value just inside is accepted, just
+// outside refused with a message stating the bound; +inf where "unknown" is allowed.
+TEST(ArmModel, RefusesValuesOutsideTheNumericDomain) {
+  namespace d = model_domain;
+  struct Case {
+    const char* field;
+    double bound;
+    std::function<void(Joint&, double)> set;
+    bool inf_ok;
+  };
+  const Case cases[] = {
+      {"placement", d::kLength, [](Joint& j, double v) { j.placement.p.y() = v; }, false},
+      {"link.com", d::kLength, [](Joint& j, double v) { j.link.com.z() = -v; }, false},
+      {"link.mass", d::kMassMax, [](Joint& j, double v) { j.link.mass = v, j.link.inertia *= v; }, false},
+      {"link.inertia", d::kInertiaMax, [](Joint& j, double v) { j.link.inertia = Eigen::Vector3d(v, v, v).asDiagonal(); },
+       false},
+      {"limits.upper", d::kPosition, [](Joint& j, double v) { j.limits.upper = v; }, true},
+      {"limits.lower", d::kPosition, [](Joint& j, double v) { j.limits.lower = -v; }, true},
+      {"limits.velocity", d::kVelocity, [](Joint& j, double v) { j.limits.velocity = v; }, true},
+      {"limits.acceleration", d::kAcceleration, [](Joint& j, double v) { j.limits.acceleration = v; }, true},
+      {"limits.torque_", d::kTorque, [](Joint& j, double v) { j.limits.torque_peak = j.limits.torque_nominal = v; }, true},
+      {"friction.viscous", d::kViscous, [](Joint& j, double v) { j.friction.viscous = v; }, false},
+      {"friction.coulomb", d::kTorque, [](Joint& j, double v) { j.friction.coulomb = j.friction.static_friction = v; },
+       false},
+      {"friction.stribeck_velocity", d::kVelocity, [](Joint& j, double v) { j.friction.stribeck_velocity = v; }, false},
+      {"friction.smoothing_velocity", d::kVelocity, [](Joint& j, double v) { j.friction.smoothing_velocity = v; },
+       false},
+  };
+  for (const Case& c : cases) {
+    for (double v : {c.bound, c.bound * (1 + 1e-9), 1e300, double(INFINITY)}) {
+      Joint j = valid_joint();
+      c.set(j, v);
+      const std::string e = error_of({j});
+      if (v == c.bound || (std::isinf(v) && c.inf_ok)) {
+        EXPECT_EQ(e, "") << c.field << " = " << v;
+      } else {
+        EXPECT_NE(e.find(c.field), std::string::npos) << e;
+        if (std::isfinite(v)) EXPECT_NE(e.find(format_value(c.bound)), std::string::npos) << e;
+      }
+    }
+  }
+  // The lower bounds: tiny masses and principal moments.
+  Joint j = valid_joint();
+  j.link.mass = d::kMassMin / 2;
+  EXPECT_NE(error_of({j}).find("link.mass: must be within [1e-06, 1000000] kg"), std::string::npos) << error_of({j});
+  j = valid_joint();
+  j.link.inertia = Eigen::Vector3d(1, 1, 1).asDiagonal() * (d::kInertiaMin / 2);
+  EXPECT_NE(error_of({j}).find("principal moments must be within [1e-12"), std::string::npos);
+  // DH rows.
+  for (const DHRow& row : {DHRow{2e3, 0, 0, 0}, DHRow{0, -2e3, 0, 0}, DHRow{0, 0, 1e300, 0}, DHRow{0, 0, 0, -2e3}})
+    EXPECT_THROW(ArmModel::from_dh("m", {row}, {valid_joint()}), ModelError);
+}
+
 TEST(ArmModel, DhTableNeedsOneRowPerJoint) {
   EXPECT_THROW(ArmModel::from_dh("m", {DHRow{}}, {valid_joint(), valid_joint()}), ModelError);
   EXPECT_THROW(ArmModel::from_dh("m", {DHRow{NAN, 0, 0, 0}}, {valid_joint()}), ModelError);
@@ -79,10 +143,8 @@ TEST(ArmModel, DhTableNeedsOneRowPerJoint) {
 
 TEST(ArmModel, DhThetaOffsetShiftsTheJoint) {
   const double off = 0.3;
-  const ArmModel a = ArmModel::from_dh("m", {DHRow{0.1, 0.2, 0.5, off}, DHRow{0.3, 0.1, -0.4, 0.0}},
-                                       {valid_joint(), valid_joint()});
-  const ArmModel b = ArmModel::from_dh("m", {DHRow{0.1, 0.2, 0.5, 0.0}, DHRow{0.3, 0.1, -0.4, 0.0}},
-                                       {valid_joint(), valid_joint()});
+  const ArmModel a = ArmModel::from_dh("m", {DHRow{0.1, 0.2, 0.5, off}, DHRow{0.3, 0.1, -0.4, 0.0}}, two_joints());
+  const ArmModel b = ArmModel::from_dh("m", {DHRow{0.1, 0.2, 0.5, 0.0}, DHRow{0.3, 0.1, -0.4, 0.0}}, two_joints());
   const Eigen::Vector2d q(0.7, -0.2);
   const Pose Ta = forward_kinematics(a, q), Tb = forward_kinematics(b, q + Eigen::Vector2d(off, 0));
   EXPECT_TRUE(Ta.R.isApprox(Tb.R, 1e-14));

@@ -203,7 +203,8 @@ TEST(UrdfHostile, DeepNestingIsRefusedBeforeParsing) {
 
 TEST(UrdfHostile, BytesThatAreNotUtf8TextAreRefusedWithTheirOffset) {
   const std::string xml = three_link();
-  for (const std::string bad : {"\xff", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82", std::string(1, '\0')}) {
+  const std::string bads[] = {"\xff", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80", "\xe2\x82", std::string(1, '\0')};
+  for (const std::string& bad : bads) {
     for (size_t at : {size_t{0}, size_t{7}, xml.size() / 2, xml.size()}) {
       const std::string text = xml.substr(0, at) + bad + xml.substr(at);
       expect_refused(text, "base", "tool", {"offset " + std::to_string(at)});
