@@ -163,19 +163,22 @@ TEST(UrdfHostile, CyclesOfEveryLengthAreRefusedNamingAJointAndALink) {
 }
 
 TEST(UrdfHostile, DeepFixedChainsAreMergedWithoutRecursion) {
-  // 30,000 fixed links hanging off a moving link, and as many on the path to the tip.
-  constexpr int kDeep = 30000;
+  // 30,000 fixed links hanging off a moving link (a recursion overflows the
+  // stack), and 5,000 on the path to the tip (a quadratic walk takes minutes).
+  constexpr int kDeep = 30000, kPath = 5000;
   const std::string I = R"(ixx="1e-6" iyy="1e-6" izz="1e-6" ixy="0" ixz="0" iyz="0")";
   std::string body = link("base", false) + link("a") + joint("j", "revolute", "base", "a");
   for (int i = 0; i < kDeep; ++i) {
     body += inertial_link("s" + std::to_string(i), "0.001", I);
     body += fixed("fs" + std::to_string(i), i ? "s" + std::to_string(i - 1) : "a", "s" + std::to_string(i));
+  }
+  for (int i = 0; i < kPath; ++i) {
     body += "<link name=\"p" + std::to_string(i) + "\"/>";
     body += fixed("fp" + std::to_string(i), i ? "p" + std::to_string(i - 1) : "a", "p" + std::to_string(i), "0 0 0.01");
   }
-  const ArmModel m = load_urdf_string(robot(body), "base", "p" + std::to_string(kDeep - 1));
+  const ArmModel m = load_urdf_string(robot(body), "base", "p" + std::to_string(kPath - 1));
   EXPECT_NEAR(m.total_mass(), 1.5 + kDeep * 0.001, 1e-9);
-  EXPECT_NEAR(m.tip_placement().p.norm(), 0.01 * kDeep, 1e-6);
+  EXPECT_NEAR(m.tip_placement().p.norm(), 0.01 * kPath, 1e-9);
 }
 
 TEST(UrdfHostile, DeepNestingIsRefusedBeforeParsing) {

@@ -168,22 +168,24 @@ BAD_INERTIALS = [
 ]
 
 
+def _set(xml, assignment):
+    """xml with the attribute values of `assignment` ('ixx="1" iyy="2"') replaced."""
+    for part in assignment.split(" "):
+        key = part.split("=")[0]
+        start = xml.index(key + "=")
+        xml = xml[:start] + part + xml[xml.index('"', start + len(key) + 2) + 1:]
+    return xml
+
+
 @pytest.mark.parametrize("change, match", BAD_INERTIALS)
 def test_bad_inertials_of_fixed_children_are_refused(change, match):
-    bad = LINK.format("cam")
-    key = change.split("=")[0]
-    for part in change.split(" "):
-        k = part.split("=")[0]
-        start = bad.index(k + "=")
-        bad = bad[:start] + part + bad[bad.index('"', start + len(k) + 2) + 1:]
     fixed = '<joint name="f" type="fixed"><parent link="b"/><child link="cam"/></joint>'
-    xml = THREE.replace("</robot>", bad + fixed + "</robot>")
+    xml = THREE.replace("</robot>", _set(LINK.format("cam"), change) + fixed + "</robot>")
     if match is None:  # the unchanged value: accepted
         assert mobman.Arm.from_urdf_string(xml, "a", "b").mass == pytest.approx(2)
         return
     with pytest.raises(ValueError, match=f"link 'cam' <inertial>.*{match}"):
         mobman.Arm.from_urdf_string(xml, "a", "b")
-    assert key
 
 
 @pytest.mark.parametrize("xyz", ["1e300 0 0", "0 -1e300 0", "0 0 1001", "1e4 1e4 1e4"])
@@ -195,10 +197,7 @@ def test_huge_origins_are_refused_naming_the_joint_and_the_bound(xyz):
 
 @pytest.mark.parametrize("limit", ['upper="1e300"', 'velocity="1e300"', 'effort="1e300"'])
 def test_huge_limits_are_refused_stating_the_domain(limit):
-    key = limit.split("=")[0]
-    start = JOINT.index(key + "=")
-    joint = JOINT[:start] + limit + JOINT[JOINT.index('"', start + len(key) + 2) + 1:]
-    xml = _robot(LINK.format("a") + LINK.format("b") + joint.format("j", "revolute", "a", "b"))
+    xml = _robot(LINK.format("a") + LINK.format("b") + _set(JOINT, limit).format("j", "revolute", "a", "b"))
     with pytest.raises(ValueError, match="the model's domain"):
         mobman.Arm.from_urdf_string(xml, "a", "b")
 
