@@ -147,7 +147,8 @@ def test_a_fixed_side_chain_30000_deep_is_merged():
         body.append(LINK.format(f"s{i}").replace('value="1"', 'value="0.001"'))
         body.append(f'<joint name="f{i}" type="fixed"><parent link="{parent}"/><child link="s{i}"/>'
                     '<origin xyz="0.001 0 0"/></joint>')
-    arm = mobman.Arm.from_urdf_string(_robot("".join(body)), "base", "a")
+    body.append('<link name="t"/><joint name="ft" type="fixed"><parent link="a"/><child link="t"/></joint>')
+    arm = mobman.Arm.from_urdf_string(_robot("".join(body)), "base", "t")
     assert arm.mass == pytest.approx(1 + n * 0.001, abs=1e-9)
 
 
@@ -179,13 +180,14 @@ def _set(xml, assignment):
 
 @pytest.mark.parametrize("change, match", BAD_INERTIALS)
 def test_bad_inertials_of_fixed_children_are_refused(change, match):
-    fixed = '<joint name="f" type="fixed"><parent link="b"/><child link="cam"/></joint>'
+    fixed = ('<joint name="f" type="fixed"><parent link="b"/><child link="cam"/></joint>'
+             '<link name="t"/><joint name="ft" type="fixed"><parent link="b"/><child link="t"/></joint>')
     xml = THREE.replace("</robot>", _set(LINK.format("cam"), change) + fixed + "</robot>")
-    if match is None:  # the unchanged value: accepted
-        assert mobman.Arm.from_urdf_string(xml, "a", "b").mass == pytest.approx(2)
+    if match is None:  # the unchanged value: accepted, and merged
+        assert mobman.Arm.from_urdf_string(xml, "a", "t").mass == pytest.approx(2)
         return
     with pytest.raises(ValueError, match=f"link 'cam' <inertial>.*{match}"):
-        mobman.Arm.from_urdf_string(xml, "a", "b")
+        mobman.Arm.from_urdf_string(xml, "a", "t")
 
 
 @pytest.mark.parametrize("xyz", ["1e300 0 0", "0 -1e300 0", "0 0 1001", "1e4 1e4 1e4"])
