@@ -12,6 +12,15 @@
 // without an <inertial>, and malformed XML. What hangs below tip_link is not
 // part of the model.
 //
+// Hostile text is refused before it can hang or crash the parser: bytes that
+// are not UTF-8 and NUL (with their offset), tags that cannot be delimited,
+// elements nested deeper than 100; after parsing, a link that is the child of
+// two joints and cycles of joints (naming a joint and a link). Every
+// <inertial> that is loaded or merged is validated (validate_inertial) and
+// every <origin> bounded (model/model_domain.hpp), naming the URDF element.
+// load_urdf_file refuses directories and unreadable paths naming the path,
+// and prefixes every other error with it.
+//
 // URDF carries one effort limit (used as both peak and nominal torque) and no
 // acceleration limit (+inf); a velocity or effort of 0 (urdfdom's value when
 // the attribute is absent) means "unknown" (+inf). Joint friction: URDF's
@@ -29,7 +38,9 @@ ArmModel load_urdf_file(const std::string& path, const std::string& base_link, c
 ArmModel load_urdf_string(const std::string& xml, const std::string& base_link, const std::string& tip_link);
 
 // URDF text of the model: one link per body (frames as in ArmModel, axes z),
-// doubles written with 17 significant digits so that loading gives the model back.
+// doubles written with 17 significant digits so that loading gives the model
+// back; names escaped for XML. A tip that is the last joint's link is written
+// as that link's frame (the last joint's axis and inertial expressed in it).
 std::string to_urdf(const ArmModel& model);
 
 }  // namespace mobman
