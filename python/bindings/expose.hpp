@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <array>
+#include <string>
 #include <utility>
 
 #include "arrays.hpp"
@@ -46,16 +47,23 @@ Eigen::Matrix<double, N, 1> vecN(py::handle v, const std::string& name) {
 }
 
 // Applies f(q, out) to every q of a batch (q: (..., dof)), writing an output
-// of trailing shape `out_shape` per configuration.
+// of trailing shape `out_shape` per configuration, without the GIL for a
+// large batch (f must not touch Python); a non-finite output is a ValueError
+// stating the kernel's numeric `domain`.
 template <class F>
-Array map_configurations(const ArmModel& model, py::handle q, const char* name, ShapeRef out_shape, F&& f) {
+Array map_configurations(const ArmModel& model, py::handle q, const char* name, ShapeRef out_shape,
+                         const char* domain, F&& f) {
   const Batch b = as_batch(q, name, {model.dof()});
   Array out = new_output(b.batch_shape, out_shape);
   py::ssize_t out_size = 1;
   for (size_t i = 0; i < out_shape.size; ++i) out_size *= out_shape.data[i];
   double* o = out.mutable_data();
-  for (py::ssize_t k = 0; k < b.count; ++k)
-    f(Eigen::Map<const Eigen::VectorXd>(b.item(k, model.dof()), model.dof()), o + k * out_size);
+  {
+    const ReleaseGilFor unlocked(b.count);
+    for (py::ssize_t k = 0; k < b.count; ++k)
+      f(Eigen::Map<const Eigen::VectorXd>(b.item(k, model.dof()), model.dof()), o + k * out_size);
+  }
+  check_finite_output(out, name, domain);
   return out;
 }
 
@@ -95,18 +103,31 @@ StateBatch<K> as_states(const ArmModel& model, const std::array<std::pair<py::ha
   return s;
 }
 
+// The names of K inputs as one string for errors: "q, qd, qdd".
+template <size_t K>
+std::string input_names(const std::array<std::pair<py::handle, const char*>, K>& in) {
+  std::string s;
+  for (const auto& [_, name] : in) s += (s.empty() ? "" : ", ") + std::string(name);
+  return s;
+}
+
 // Applies f(x_0, ..., x_{K-1}, out) to every state of K inputs (as_states),
-// writing an output of trailing shape `out_shape` per state.
+// writing an output of trailing shape `out_shape` per state, as
+// map_configurations does (GIL, finiteness).
 template <size_t K, class F>
 Array map_states(const ArmModel& model, const std::array<std::pair<py::handle, const char*>, K>& in,
-                 const std::vector<py::ssize_t>& out_shape, F&& f) {
+                 const std::vector<py::ssize_t>& out_shape, const char* domain, F&& f) {
   const StateBatch<K> s = as_states(model, in);
   Array out = new_output(s.batch_shape(), out_shape);
   py::ssize_t out_size = 1;
   for (auto d : out_shape) out_size *= d;
   double* o = out.mutable_data();
-  for (py::ssize_t k = 0; k < s.count(); ++k)
-    detail::call_with_items(s, k, o + k * out_size, f, std::make_index_sequence<K>{});
+  {
+    const ReleaseGilFor unlocked(s.count());
+    for (py::ssize_t k = 0; k < s.count(); ++k)
+      detail::call_with_items(s, k, o + k * out_size, f, std::make_index_sequence<K>{});
+  }
+  check_finite_output(out, input_names(in).c_str(), domain);
   return out;
 }
 

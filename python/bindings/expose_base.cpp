@@ -29,15 +29,22 @@ py::dict params_to_dict(const BaseParams& p) {
   return d;
 }
 
-// ---- batched map of (..., n_in) -> (..., n_out)
+// Batched map (..., NIn) -> (..., NOut), without the GIL for a large batch (f
+// must not touch Python); non-finite outputs are a ValueError unless the
+// function documents them (`may_be_non_finite`).
 template <int NIn, int NOut, class F>
-Array map_rows(py::handle x, const char* name, F&& f) {
+Array map_rows(py::handle x, const char* name, F&& f, bool may_be_non_finite = false) {
   const Batch b = as_batch(x, name, {NIn});
   Array out = new_output(b.batch_shape, {NOut});
-  for (py::ssize_t k = 0; k < b.count; ++k) {
-    const Eigen::Matrix<double, NOut, 1> y = f(Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(b.item(k, NIn)));
-    std::copy(y.data(), y.data() + NOut, out.mutable_data() + k * NOut);
+  double* o = out.mutable_data();
+  {
+    const ReleaseGilFor unlocked(b.count);
+    for (py::ssize_t k = 0; k < b.count; ++k) {
+      const Eigen::Matrix<double, NOut, 1> y = f(Eigen::Map<const Eigen::Matrix<double, NIn, 1>>(b.item(k, NIn)));
+      std::copy(y.data(), y.data() + NOut, o + k * NOut);
+    }
   }
+  if (!may_be_non_finite) check_finite_output(out, name, kBaseDomain);
   return out;
 }
 
@@ -67,13 +74,15 @@ void expose_base(py::module_& m) {
         return a;
       }, "Static normal loads of wheels 1-4 (3.94) [N].")
       .def("_wheel_speeds", [](const BaseParams& p, py::handle eta) {
-        return map_rows<2, 2>(eta, "eta", [&](const auto& e) -> Eigen::Vector2d { return wheel_speeds(p, e(0), e(1)); });
+        return map_rows<2, 2>(eta, "v, w", [&](const auto& e) -> Eigen::Vector2d { return wheel_speeds(p, e(0), e(1)); });
       })
       .def("_body_velocity", [](const BaseParams& p, py::handle w) {
-        return map_rows<2, 2>(w, "wheel_speeds", [&](const auto& s) -> Eigen::Vector2d { return body_velocity(p, s(0), s(1)); });
+        return map_rows<2, 2>(w, "w_left, w_right", [&](const auto& s) -> Eigen::Vector2d { return body_velocity(p, s(0), s(1)); });
       })
       .def_static("_icr", [](py::handle v) {
-        return map_rows<3, 2>(v, "body_velocity", [](const auto& b) -> Eigen::Vector2d { return icr(b(0), b(1), b(2)); });
+        return map_rows<3, 2>(
+            v, "v_x, v_y, omega", [](const auto& b) -> Eigen::Vector2d { return icr(b(0), b(1), b(2)); },
+            /*may_be_non_finite=*/true);
       })
       .def("_lateral_slip", [](const BaseParams& p, py::handle v) {
         return map_rows<3, 4>(v, "body_velocity", [&](const auto& b) -> Eigen::Vector4d {
@@ -91,7 +100,10 @@ void expose_base(py::module_& m) {
         const FreeBodyPlant plant(p);
         return map_rows<8, 1>(x, "state", [&](const auto& s) { return Eigen::Matrix<double, 1, 1>(plant.energy(s)); });
       }, py::arg("state"), "Kinetic + magnetic energy of free-body plant states (..., 8) -> (..., 1) [J].");
-  m.def("turning_radius", [](double vo, double vi, double track) { return turning_radius(vo, vi, track); },
+  m.def("turning_radius",
+        [](const RealArg& vo, const RealArg& vi, const RealArg& track) {
+          return turning_radius(real(vo, "v_outer"), real(vi, "v_inner"), real(track, "track"));
+        },
         py::arg("v_outer"), py::arg("v_inner"), py::arg("track"),
         "Turning radius (3.62, corrected: (V_o+V_i)/(V_o-V_i) d/2) [m]; inf for a straight line.");
 }

@@ -28,6 +28,14 @@ ParameterVector parameter_vector(py::handle h, const char* name) {
   return v;
 }
 
+// parameter_vector of exactly n entries (the estimator's size).
+ParameterVector sized_vector(py::handle h, const char* name, py::ssize_t n) {
+  ParameterVector v = parameter_vector(h, name);
+  if (v.size() != n) throw py::value_error(std::string(name) + ": expected " + std::to_string(n) + " entries, got " +
+                                           std::to_string(v.size()));
+  return v;
+}
+
 ParameterVector optional_vector(const py::object& h, const char* name, py::ssize_t n, double fill) {
   if (h.is_none()) return ParameterVector::Constant(n, fill);
   ParameterVector v = parameter_vector(h, name);
@@ -70,10 +78,10 @@ void bind_controllers(py::module_& m) {
   py::class_<ComputedTorque>(m, "ComputedTorque",
                              "Computed torque (3.60)-(3.61) corrected on the controller's model "
                              "(control/arm/computed_torque.hpp).")
-      .def(py::init([](const ArmModel& model, py::handle w, py::handle zeta, bool friction, double hold) {
+      .def(py::init([](const ArmModel& model, py::handle w, py::handle zeta, bool friction, const RealArg& hold) {
              return ComputedTorque(model, JointGains::from_frequency(vecN<7>(w, "natural_frequency"),
                                                                      vecN<7>(zeta, "damping")),
-                                   friction, hold);
+                                   friction, real(hold, "hold_interval"));
            }),
            py::arg("model"), py::arg("natural_frequency"), py::arg("damping"), py::arg("friction_compensation") = true,
            py::arg("hold_interval") = 0.0,
@@ -90,17 +98,19 @@ void bind_controllers(py::module_& m) {
   py::class_<PiBaseTracking>(m, "BaseTrackingController",
                              "Fig 3.23: Kanayama's law and the PI velocity loop through the drive stage "
                              "(control/base/base_tracking_controller.hpp).")
-      .def(py::init<const BaseParams&, const KinematicTrackingGains&, const VelocityControllerGains&, double>(),
+      .def(py::init([](const BaseParams& model, const KinematicTrackingGains& k, const VelocityControllerGains& v,
+                       const RealArg& dt) { return PiBaseTracking(model, k, v, real(dt, "dt")); }),
            py::arg("model"), py::arg("kinematic"), py::arg("velocity"), py::arg("dt"));
   py::class_<MracBaseTracking> mrac(m, "BaseMracController",
                                     "Fig 3.23 with the adaptive velocity loop (control/base/velocity_mrac.hpp).");
-  mrac.def(py::init<const BaseParams&, const KinematicTrackingGains&, const VelocityMracOptions&, double>(),
+  mrac.def(py::init([](const BaseParams& model, const KinematicTrackingGains& k, const VelocityMracOptions& o,
+                       const RealArg& dt) { return MracBaseTracking(model, k, o, real(dt, "dt")); }),
            py::arg("model"), py::arg("kinematic"), py::arg("mrac"), py::arg("dt"));
   add_mrac_handles<MracBaseTracking>(mrac);
   py::class_<MracVelocityStep> step(m, "MracVelocityStep",
                                     "The adaptive velocity loop commanded with a constant eta_c (step responses).");
-  step.def(py::init([](const BaseParams& model, const VelocityMracOptions& o, double dt, py::handle eta_c) {
-             return MracVelocityStep(model, o, dt, vecN<2>(eta_c, "eta_c"));
+  step.def(py::init([](const BaseParams& model, const VelocityMracOptions& o, const RealArg& dt, py::handle eta_c) {
+             return MracVelocityStep(model, o, real(dt, "dt"), vecN<2>(eta_c, "eta_c"));
            }),
            py::arg("model"), py::arg("mrac"), py::arg("dt"), py::arg("eta_c"));
   add_mrac_handles<MracVelocityStep>(step);
@@ -116,29 +126,58 @@ void bind_controllers(py::module_& m) {
 void expose_control(py::module_& m) {
   py::class_<ReferenceModel>(m, "ReferenceModel",
                              "Second-order reference model W_m = wn^2/(s^2 + 2 zeta wn s + wn^2) (seed 4.1).")
-      .def(py::init<double, double>(), py::arg("wn"), py::arg("zeta"))
-      .def_static("from_specs", &ReferenceModel::from_specs, py::arg("settling_time"), py::arg("overshoot_pct"),
-                  py::arg("band") = 0.02, "Exact wn, zeta for a settling time [s] (2 % band) and percent overshoot.")
+      .def(py::init([](const RealArg& wn, const RealArg& zeta) { return ReferenceModel(real(wn, "wn"), real(zeta, "zeta")); }),
+           py::arg("wn"), py::arg("zeta"))
+      .def_static(
+          "from_specs",
+          [](const RealArg& ts, const RealArg& overshoot, const RealArg& band) {
+            return ReferenceModel::from_specs(real(ts, "settling_time"), real(overshoot, "overshoot_pct"),
+                                              real(band, "band"));
+          },
+          py::arg("settling_time"), py::arg("overshoot_pct"), py::arg("band") = 0.02,
+          "Exact wn, zeta for a settling time [s] (2 % band) and percent overshoot.")
       .def_property_readonly("wn", &ReferenceModel::wn)
       .def_property_readonly("zeta", &ReferenceModel::zeta)
       .def("step_response",
            [](const ReferenceModel& r, py::handle t) {
              const Batch b = as_batch(t, "t", {});
              Array out = new_output(b.batch_shape, {});
-             for (py::ssize_t k = 0; k < b.count; ++k) out.mutable_data()[k] = r.step_response(b.array.data()[k]);
+             double* o = out.mutable_data();
+             {
+               const ReleaseGilFor unlocked(b.count);
+               for (py::ssize_t k = 0; k < b.count; ++k) o[k] = r.step_response(b.array.data()[k]);
+             }
+             check_finite_output(out, "t", kSignalDomain);
              return out;
            },
            py::arg("t"), "Unit step response at times t [s] (exact).")
-      .def("settling_time", &ReferenceModel::settling_time, py::arg("band") = 0.02)
+      .def(
+          "settling_time", [](const ReferenceModel& r, const RealArg& band) { return r.settling_time(real(band, "band")); },
+          py::arg("band") = 0.02)
       .def_property_readonly("overshoot_pct", &ReferenceModel::overshoot_pct)
-      .def("inverse", &ReferenceModel::inverse<double>, py::arg("yd"), py::arg("yd_dot"), py::arg("yd_ddot"),
+      .def(
+          "inverse",
+          [](const ReferenceModel& r, const RealArg& yd, const RealArg& yd_dot, const RealArg& yd_ddot) {
+            const double u = r.inverse(real(yd, "yd"), real(yd_dot, "yd_dot"), real(yd_ddot, "yd_ddot"));
+            check_finite_output(&u, 1, "yd, yd_dot, yd_ddot", kSignalDomain);
+            return u;
+          },
+          py::arg("yd"), py::arg("yd_dot"), py::arg("yd_ddot"),
            "r = W_m^-1 y_d: the input that makes the model output follow y_d.")
       .def("__repr__", [](const ReferenceModel& r) {
         return "ReferenceModel(wn=" + std::to_string(r.wn()) + ", zeta=" + std::to_string(r.zeta()) + ")";
       });
 
   py::class_<MrcGains>(m, "MrcGains", "Model-reference gains for the plant 1/(m s^2) (seed 4.2-4.5, docs/seed-errata.md).")
-      .def_static("matching", &MrcGains::matching, py::arg("model"), py::arg("lambda_"), py::arg("m"))
+      .def_static(
+          "matching",
+          [](const ReferenceModel& model, const RealArg& lambda, const RealArg& m) {
+            const MrcGains g = MrcGains::matching(model, real(lambda, "lambda_"), real(m, "m"));
+            const double values[] = {g.theta1, g.theta2, g.theta3, g.c0};
+            check_finite_output(values, 4, "lambda_, m", kSignalDomain);
+            return g;
+          },
+          py::arg("model"), py::arg("lambda_"), py::arg("m"))
       .def_readonly("theta1", &MrcGains::theta1)
       .def_readonly("theta2", &MrcGains::theta2)
       .def_readonly("theta3", &MrcGains::theta3)
@@ -148,7 +187,8 @@ void expose_control(py::module_& m) {
                                 "Normalised gradient estimator with projection for z = theta^T phi "
                                 "(seed 4.27-4.29 corrected).")
       .def(py::init([](py::handle gamma, py::handle initial, py::object lower, py::object upper,
-                       py::object ball_center, double ball_radius, double alpha, double sigma, double dead_zone) {
+                       py::object ball_center, const RealArg& ball_radius, const RealArg& alpha, const RealArg& sigma,
+                       const RealArg& dead_zone) {
              GradientEstimatorOptions o;
              o.initial = parameter_vector(initial, "initial");
              const auto n = o.initial.size();
@@ -156,10 +196,10 @@ void expose_control(py::module_& m) {
              o.lower = optional_vector(lower, "lower", n, -std::numeric_limits<double>::infinity());
              o.upper = optional_vector(upper, "upper", n, std::numeric_limits<double>::infinity());
              if (!ball_center.is_none()) o.ball_center = parameter_vector(ball_center, "ball_center");
-             o.ball_radius = ball_radius;
-             o.alpha = alpha;
-             o.sigma = sigma;
-             o.dead_zone = dead_zone;
+             o.ball_radius = real(ball_radius, "ball_radius");
+             o.alpha = real(alpha, "alpha");
+             o.sigma = real(sigma, "sigma");
+             o.dead_zone = real(dead_zone, "dead_zone");
              return GradientEstimator(o);
            }),
            py::arg("gamma"), py::arg("initial"), py::arg("lower") = py::none(), py::arg("upper") = py::none(),
@@ -167,15 +207,15 @@ void expose_control(py::module_& m) {
            py::arg("sigma") = 0.0, py::arg("dead_zone") = 0.0)
       .def_property_readonly("estimate", [](const GradientEstimator& e) { return Eigen::VectorXd(e.estimate()); })
       .def("update",
-           [](GradientEstimator& e, double z, py::handle phi, double dt) {
-             const ParameterVector p = parameter_vector(phi, "phi");
-             if (p.size() != e.size()) throw py::value_error("phi: expected " + std::to_string(e.size()) + " entries");
-             if (!std::isfinite(z)) throw py::value_error("z: must be finite");
-             if (!(dt > 0.0) || !std::isfinite(dt)) throw py::value_error("dt: must be finite and > 0");
-             e.update(z, p, dt);
+           [](GradientEstimator& e, const RealArg& z, py::handle phi, const RealArg& dt) {
+             const ParameterVector p = sized_vector(phi, "phi", e.size());
+             const double zv = real(z, "z"), step = real(dt, "dt");
+             if (!(step > 0.0)) throw py::value_error("dt: must be finite and > 0");
+             e.update(zv, p, step);
            },
            py::arg("z"), py::arg("phi"), py::arg("dt"))
-      .def("contains", [](const GradientEstimator& e, py::handle t) { return e.contains(parameter_vector(t, "theta")); })
+      .def("contains", [](const GradientEstimator& e, py::handle t) { return e.contains(sized_vector(t, "theta", e.size())); },
+           py::arg("theta"))
       .def_property("frozen", &GradientEstimator::frozen, &GradientEstimator::set_frozen);
   bind_controllers(m);
 }

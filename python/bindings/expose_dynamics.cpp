@@ -50,6 +50,11 @@ void write_row_major(const Mat& M, double* o) {
 
 void write_vector(const VectorJ& v, double* o) { std::memcpy(o, v.data(), sizeof(double) * static_cast<size_t>(v.size())); }
 
+// The finiteness check of outputs computed together (map_states' for several outputs).
+void check_outputs(std::initializer_list<Array> outputs, const char* inputs) {
+  for (const Array& o : outputs) check_finite_output(o, inputs, kDynamicsDomain);
+}
+
 FrictionModel friction_model(bool smooth) { return smooth ? FrictionModel::kSmooth : FrictionModel::kExact; }
 
 const char* kEnvDoc =
@@ -67,7 +72,7 @@ void expose_dynamics(PyArm& arm) {
          [](const ArmModel& a, py::handle q, py::handle qd, py::handle qdd, py::handle g, py::handle bv,
             py::handle ba) {
            const Environment env = environment(g, bv, ba);
-           return map_states<3>(a, {{{q, "q"}, {qd, "qd"}, {qdd, "qdd"}}}, {a.dof()},
+           return map_states<3>(a, {{{q, "q"}, {qd, "qd"}, {qdd, "qdd"}}}, {a.dof()}, kDynamicsDomain,
                                 [&](const auto& x, const auto& v, const auto& acc, double* o) {
                                   VectorJ tau;
                                   rnea(a, x, v, acc, tau, env);
@@ -82,7 +87,7 @@ void expose_dynamics(PyArm& arm) {
       .def(
           "mass_matrix",
           [](const ArmModel& a, py::handle q) {
-            return map_configurations(a, q, "q", {a.dof(), a.dof()}, [&](const auto& x, double* o) {
+            return map_configurations(a, q, "q", {a.dof(), a.dof()}, kDynamicsDomain, [&](const auto& x, double* o) {
               MatrixJ M;
               mass_matrix(a, x, M);
               write_row_major(M, o);
@@ -92,7 +97,7 @@ void expose_dynamics(PyArm& arm) {
       .def(
           "coriolis_matrix",
           [](const ArmModel& a, py::handle q, py::handle qd) {
-            return map_states<2>(a, {{{q, "q"}, {qd, "qd"}}}, {a.dof(), a.dof()},
+            return map_states<2>(a, {{{q, "q"}, {qd, "qd"}}}, {a.dof(), a.dof()}, kDynamicsDomain,
                                  [&](const auto& x, const auto& v, double* o) {
                                    MatrixJ C;
                                    coriolis_matrix(a, x, v, C);
@@ -106,7 +111,7 @@ void expose_dynamics(PyArm& arm) {
           "gravity",
           [](const ArmModel& a, py::handle q, py::handle g) {
             const Eigen::Vector3d gv = fixed_vector<3>(g, "gravity", kStandardGravity);
-            return map_configurations(a, q, "q", {a.dof()}, [&](const auto& x, double* o) {
+            return map_configurations(a, q, "q", {a.dof()}, kDynamicsDomain, [&](const auto& x, double* o) {
               VectorJ t;
               gravity(a, x, t, gv);
               write_vector(t, o);
@@ -119,7 +124,7 @@ void expose_dynamics(PyArm& arm) {
           "nonlinear_effects",
           [](const ArmModel& a, py::handle q, py::handle qd, py::handle g, py::handle bv, py::handle ba) {
             const Environment env = environment(g, bv, ba);
-            return map_states<2>(a, {{{q, "q"}, {qd, "qd"}}}, {a.dof()}, [&](const auto& x, const auto& v, double* o) {
+            return map_states<2>(a, {{{q, "q"}, {qd, "qd"}}}, {a.dof()}, kDynamicsDomain, [&](const auto& x, const auto& v, double* o) {
               VectorJ h;
               nonlinear_effects(a, x, v, h, env);
               write_vector(h, o);
@@ -132,7 +137,7 @@ void expose_dynamics(PyArm& arm) {
           "friction",
           [](const ArmModel& a, py::handle qd, bool smooth) {
             const FrictionModel fm = friction_model(smooth);
-            return map_configurations(a, qd, "qd", {a.dof()}, [&](const auto& v, double* o) {
+            return map_configurations(a, qd, "qd", {a.dof()}, kDynamicsDomain, [&](const auto& v, double* o) {
               VectorJ F;
               friction(a, v, F, fm);
               write_vector(F, o);
@@ -149,7 +154,7 @@ void expose_dynamics(PyArm& arm) {
             if (method != "aba" && method != "cholesky" && method != "default")
               throw py::value_error("method: expected 'default', 'aba' or 'cholesky', got '" + method + "'");
             const bool chol = method == "cholesky";
-            return map_states<3>(a, {{{q, "q"}, {qd, "qd"}, {tau, "tau"}}}, {a.dof()},
+            return map_states<3>(a, {{{q, "q"}, {qd, "qd"}, {tau, "tau"}}}, {a.dof()}, kDynamicsDomain,
                                  [&](const auto& x, const auto& v, const auto& t, double* o) {
                                    VectorJ qdd;
                                    if (chol)
@@ -175,10 +180,14 @@ void expose_dynamics(PyArm& arm) {
             const StateBatch<2> s = as_states<2>(a, {{{q, "q"}, {qd, "qd"}}});
             Array T = new_output(s.batch_shape(), {}), P = new_output(s.batch_shape(), {});
             double *t = T.mutable_data(), *p = P.mutable_data();
-            for (py::ssize_t k = 0; k < s.count(); ++k) {
-              t[k] = kinetic_energy(a, s.item(0, k), s.item(1, k), env.base);
-              p[k] = potential_energy(a, s.item(0, k), env.gravity);
+            {
+              const ReleaseGilFor unlocked(s.count());
+              for (py::ssize_t k = 0; k < s.count(); ++k) {
+                t[k] = kinetic_energy(a, s.item(0, k), s.item(1, k), env.base);
+                p[k] = potential_energy(a, s.item(0, k), env.gravity);
+              }
             }
+            check_outputs({T, P}, "q, qd");
             return py::make_tuple(T, P);
           },
           py::arg("q"), py::arg("qd"), py::kw_only(), py::arg("gravity") = py::none(),
@@ -194,12 +203,17 @@ void expose_dynamics(PyArm& arm) {
             const StateBatch<3> s = as_states<3>(a, {{{q, "q"}, {qd, "qd"}, {qdd, "qdd"}}});
             const int n = a.dof();
             Array Dq = new_output(s.batch_shape(), {n, n}), Dv = new_output(s.batch_shape(), {n, n});
-            for (py::ssize_t k = 0; k < s.count(); ++k) {
-              MatrixJ dq, dv, M;
-              rnea_derivatives(a, s.item(0, k), s.item(1, k), s.item(2, k), dq, dv, M, env);
-              write_row_major(dq, Dq.mutable_data() + k * n * n);
-              write_row_major(dv, Dv.mutable_data() + k * n * n);
+            double *dq_out = Dq.mutable_data(), *dv_out = Dv.mutable_data();
+            {
+              const ReleaseGilFor unlocked(s.count());
+              for (py::ssize_t k = 0; k < s.count(); ++k) {
+                MatrixJ dq, dv, M;
+                rnea_derivatives(a, s.item(0, k), s.item(1, k), s.item(2, k), dq, dv, M, env);
+                write_row_major(dq, dq_out + k * n * n);
+                write_row_major(dv, dv_out + k * n * n);
+              }
             }
+            check_outputs({Dq, Dv}, "q, qd, qdd");
             return py::make_tuple(Dq, Dv);
           },
           py::arg("q"), py::arg("qd"), py::arg("qdd"), py::kw_only(), py::arg("gravity") = py::none(),
@@ -222,13 +236,18 @@ void expose_dynamics(PyArm& arm) {
             const StateBatch<3> s = as_states<3>(a, {{{q, "q"}, {qd, "qd"}, {qdd, "qdd"}}});
             const int n = a.dof();
             Array A = new_output(s.batch_shape(), {2 * n, 2 * n}), B = new_output(s.batch_shape(), {2 * n, n});
-            for (py::ssize_t k = 0; k < s.count(); ++k) {
-              StateMatrix Ak;
-              InputMatrix Bk;
-              linearize(a, s.item(0, k), s.item(1, k), s.item(2, k), Ak, Bk, env, fm);
-              write_row_major(Ak, A.mutable_data() + k * 4 * n * n);
-              write_row_major(Bk, B.mutable_data() + k * 2 * n * n);
+            double *a_out = A.mutable_data(), *b_out = B.mutable_data();
+            {
+              const ReleaseGilFor unlocked(s.count());
+              for (py::ssize_t k = 0; k < s.count(); ++k) {
+                StateMatrix Ak;
+                InputMatrix Bk;
+                linearize(a, s.item(0, k), s.item(1, k), s.item(2, k), Ak, Bk, env, fm);
+                write_row_major(Ak, a_out + k * 4 * n * n);
+                write_row_major(Bk, b_out + k * 2 * n * n);
+              }
             }
+            check_outputs({A, B}, "q, qd, qdd");
             return py::make_tuple(A, B);
           },
           py::arg("q"), py::arg("qd"), py::arg("qdd"), py::kw_only(), py::arg("friction") = py::none(),
@@ -245,7 +264,7 @@ void expose_dynamics(PyArm& arm) {
             const Environment env = environment(g, bv, ba);
             const FrictionModel fm = friction_model(smooth);
             const int n = a.dof();
-            return map_states<3>(a, {{{q, "q"}, {qd, "qd"}, {qdd, "qdd"}}}, {n, kParametersPerJoint * n},
+            return map_states<3>(a, {{{q, "q"}, {qd, "qd"}, {qdd, "qdd"}}}, {n, kParametersPerJoint * n}, kDynamicsDomain,
                                  [&](const auto& x, const auto& v, const auto& acc, double* o) {
                                    RegressorMatrix Y;
                                    regressor(a, x, v, acc, Y, env, fm);

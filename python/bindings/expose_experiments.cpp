@@ -37,10 +37,11 @@ void expose_experiments(py::module_& m) {
       "reference (out of reach).");
   m.def(
       "arm_path_feasibility",
-      [](const ArmModel& arm, const ArmPathOptions& path, double duration, double dt) {
+      [](const ArmModel& arm, const ArmPathOptions& path, const RealArg& duration, const RealArg& dt) {
+        const double d = real(duration, "duration"), h = real(dt, "dt");
         const FeasibilityReport r = [&] {
           py::gil_scoped_release unlocked;
-          return arm_path_feasibility(arm, path, duration, dt);
+          return arm_path_feasibility(arm, path, d, h);
         }();
         return report_to_dict(r);
       },
@@ -50,18 +51,41 @@ void expose_experiments(py::module_& m) {
         py::arg("options"), release, "`plant`: the true vehicle, `model`: the controller's.");
   m.def("run_base_mrac", &run_base_mrac, py::arg("plant"), py::arg("model"), py::arg("reference"), py::arg("options"),
         release);
-  m.def("base_mrac_step_response", &base_mrac_step_response, py::arg("plant"), py::arg("model"),
-        py::arg("controller"), py::arg("theta"), py::arg("step"), py::arg("dt"), release,
+  m.def(
+      "base_mrac_step_response",
+      [](const BaseParams& plant, const BaseParams& model, const VelocityMracOptions& controller, py::handle theta,
+         const StepOptions& step, const RealArg& dt) {
+        const Eigen::Vector2d th = vecN<2>(theta, "theta");
+        const double h = real(dt, "dt");
+        py::gil_scoped_release unlocked;
+        return base_mrac_step_response(plant, model, controller, th, step, h);
+      },
+      py::arg("plant"), py::arg("model"), py::arg("controller"), py::arg("theta"), py::arg("step"), py::arg("dt"),
         "Step of v from rest with the estimates frozen at theta = [m_hat, J_hat].");
   m.def("run_planar_mrac", &run_planar_mrac, py::arg("plant"), py::arg("controller"), py::arg("reference"),
         py::arg("run"), release);
   m.def("run_planar_direct_mrac", &run_planar_direct_mrac, py::arg("plant"), py::arg("controller"),
         py::arg("reference"), py::arg("run"), release);
-  m.def("planar_step_response", &planar_step_response, py::arg("plant"), py::arg("controller"), py::arg("m_hat"),
-        py::arg("I_hat"), py::arg("step"), py::arg("dt"), release,
+  m.def(
+      "planar_step_response",
+      [](const PlanarPlantOptions& plant, const PlanarMracOptions& controller, const RealArg& m_hat,
+         const RealArg& I_hat, const StepOptions& step, const RealArg& dt) {
+        const double m_v = real(m_hat, "m_hat"), i_v = real(I_hat, "I_hat"), h = real(dt, "dt");
+        py::gil_scoped_release unlocked;
+        return planar_step_response(plant, controller, m_v, i_v, step, h);
+      },
+      py::arg("plant"), py::arg("controller"), py::arg("m_hat"), py::arg("I_hat"), py::arg("step"), py::arg("dt"),
         "Step of x_d with the estimators frozen at (m_hat, I_hat) (Fig 5.5).");
-  m.def("planar_direct_step_response", &planar_direct_step_response, py::arg("plant"), py::arg("controller"),
-        py::arg("theta_x"), py::arg("step"), py::arg("dt"), release,
+  m.def(
+      "planar_direct_step_response",
+      [](const PlanarPlantOptions& plant, const PlanarDirectMracOptions& controller, py::handle theta_x,
+         const StepOptions& step, const RealArg& dt) {
+        const Eigen::Vector4d th = vecN<4>(theta_x, "theta_x");
+        const double h = real(dt, "dt");
+        py::gil_scoped_release unlocked;
+        return planar_direct_step_response(plant, controller, th, step, h);
+      },
+      py::arg("plant"), py::arg("controller"), py::arg("theta_x"), py::arg("step"), py::arg("dt"),
         "Step of x_d with the x law's parameters frozen at theta_x.");
 }
 

@@ -84,13 +84,6 @@ Pose pose_arg(py::handle h, const char* name) {
   return P;
 }
 
-double angle_arg(py::handle h, const char* name) {
-  if (py::isinstance<py::bool_>(h)) throw py::value_error(std::string(name) + ": expected a number, got a bool");
-  const Batch b = as_batch(h, name, {});
-  if (!b.batch_shape.empty()) throw py::value_error(std::string(name) + ": expected a scalar angle [rad]");
-  return b.array.data()[0];
-}
-
 Vector7d vector7_arg(py::handle h, const char* name) {
   const Batch b = as_batch(h, name, {7});
   if (!b.batch_shape.empty()) throw py::value_error(std::string(name) + ": expected shape (7,), got " + shape_str(b.array));
@@ -109,10 +102,10 @@ Vector7d vector7_arg(py::handle h, const char* name) {
 void expose_ik(PyArm& arm) {
   arm.def(
          "ik",
-         [](const ArmModel& a, py::handle T, py::handle psi) {
+         [](const ArmModel& a, py::handle T, const RealArg& psi) {
            const SrsIk& s = solver_for(a);
            const Pose P = pose_arg(T, "T");
-           const double ps = angle_arg(psi, "psi");
+           const double ps = real(psi, "psi");
            SrsIkResult r;
            s.ik(P, ps, r);
            if (r.status != IkStatus::kOk) fail(r.status, r.out_of_reach);
@@ -162,7 +155,7 @@ void expose_ik(PyArm& arm) {
           [](const ArmModel& a, py::handle q) {
             const SrsIk& s = solver_for(a);
             Array out =
-                map_configurations(a, q, "q", {}, [&](const auto& qk, double* o) { *o = s.arm_angle(qk); });
+                map_configurations(a, q, "q", {}, kKinematicsDomain, [&](const auto& qk, double* o) { *o = s.arm_angle(qk); });
             if (out.ndim() == 0) return py::object(py::float_(out.data()[0]));
             return py::object(std::move(out));
           },

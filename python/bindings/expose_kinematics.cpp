@@ -29,7 +29,7 @@ void expose_kinematics(PyArm& arm) {
   arm.def(
          "fk",
          [](const ArmModel& a, py::handle q) {
-           return map_configurations(a, q, "q", {4, 4}, [&](const auto& qk, double* o) {
+           return map_configurations(a, q, "q", {4, 4}, kKinematicsDomain, [&](const auto& qk, double* o) {
              write_pose(forward_kinematics(a, qk), o);
            });
          },
@@ -39,7 +39,7 @@ void expose_kinematics(PyArm& arm) {
           "frames",
           [](const ArmModel& a, py::handle q) {
             const int n = a.dof();
-            return map_configurations(a, q, "q", {n + 1, 4, 4}, [&](const auto& qk, double* o) {
+            return map_configurations(a, q, "q", {n + 1, 4, 4}, kKinematicsDomain, [&](const auto& qk, double* o) {
               FrameArray F;
               joint_frames(a, qk, F);
               for (int i = 0; i <= n; ++i) write_pose(F[static_cast<size_t>(i)], o + 16 * i);
@@ -53,7 +53,7 @@ void expose_kinematics(PyArm& arm) {
           [](const ArmModel& a, py::handle q, const std::string& frame) {
             const JacobianFrame f = parse_frame(frame);
             const int n = a.dof();
-            return map_configurations(a, q, "q", {6, n}, [&](const auto& qk, double* o) {
+            return map_configurations(a, q, "q", {6, n}, kKinematicsDomain, [&](const auto& qk, double* o) {
               Jacobian J;
               jacobian(a, qk, J, f);
               Eigen::Map<Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>>(o, 6, n) = J;
@@ -65,7 +65,7 @@ void expose_kinematics(PyArm& arm) {
       .def(
           "com",
           [](const ArmModel& a, py::handle q) {
-            return map_configurations(a, q, "q", {3}, [&](const auto& qk, double* o) {
+            return map_configurations(a, q, "q", {3}, kKinematicsDomain, [&](const auto& qk, double* o) {
               const Eigen::Vector3d c = center_of_mass(a, qk);
               std::memcpy(o, c.data(), 3 * sizeof(double));
             });

@@ -132,8 +132,8 @@ void expose_model(py::module_& m, PyArm& arm) {
       .def("to_urdf", &to_urdf, "URDF text of this model (17 significant digits: loading it gives the model back).")
       .def("_scaled", [](const ArmModel& a, const ModelScaling& s) { return scaled_model(a, s, "scaling"); },
            py::arg("scaling"))
-      .def("_with_friction_smoothing", [](const ArmModel& a, double delta) {
-        return with_friction_smoothing(a, delta, "friction");
+      .def("_with_friction_smoothing", [](const ArmModel& a, const RealArg& delta) {
+        return with_friction_smoothing(a, real(delta, "smoothing_velocity"), "friction");
       }, py::arg("smoothing_velocity"))
       .def_property_readonly("name", &ArmModel::name)
       .def_property_readonly("base_link", &ArmModel::base_link)
@@ -203,16 +203,20 @@ void expose_model(py::module_& m, PyArm& arm) {
           "Per joint friction parameters of (3.57): viscous [N m s/rad], coulomb, static_friction [N m], "
           "stribeck_velocity, smoothing_velocity [rad/s].");
   m.def("solid_cylinder_inertia",
-        [](double mass, double diameter, double length) {
+        [](const RealArg& mass_arg, const RealArg& diameter_arg, const RealArg& length_arg) {
+          const double mass = real(mass_arg, "mass"), diameter = real(diameter_arg, "diameter"),
+                       length = real(length_arg, "length");
           for (double v : {mass, diameter, length})
-            if (!(v > 0.0) || !std::isfinite(v)) throw py::value_error("solid_cylinder_inertia: mass, diameter and length must be finite and > 0");
-          return Eigen::Matrix3d(solid_cylinder(mass, diameter, length, Eigen::Vector3d::Zero()).inertia);
+            if (!(v > 0.0)) throw py::value_error("solid_cylinder_inertia: mass, diameter and length must be finite and > 0");
+          const Eigen::Matrix3d I = solid_cylinder(mass, diameter, length, Eigen::Vector3d::Zero()).inertia;
+          check_finite_output(I.data(), 9, "mass, diameter, length", kKinematicsDomain);
+          return I;
         },
         py::arg("mass"), py::arg("diameter"), py::arg("length"),
         "Inertia (3,3) [kg m^2] about the centre of a solid cylinder whose axis is z.");
-  m.def("validate_inertia", [](double mass, py::handle com, py::handle inertia) {
+  m.def("validate_inertia", [](const RealArg& mass, py::handle com, py::handle inertia) {
     Inertial in;
-    in.mass = mass;
+    in.mass = real(mass, "mass");
     in.com = vector3(com, "com");
     in.inertia = matrix3(inertia, "inertia");
     validate_inertial(in, "inertial");

@@ -20,8 +20,10 @@ void add_dynamics(Class& cls) {
       .def_property_readonly_static("input_size", [](py::object) { return m; })
       .def(
           "derivative",
-          [](const Plant& p, py::handle x, py::handle u, double t) {
-            return Eigen::VectorXd(p.derivative(vecN<n>(x, "state"), vecN<m>(u, "input"), t));
+          [](const Plant& p, py::handle x, py::handle u, const RealArg& t) {
+            const Eigen::VectorXd dx = p.derivative(vecN<n>(x, "state"), vecN<m>(u, "input"), real(t, "t"));
+            check_finite_output(dx.data(), dx.size(), "state, input, t", kPlantDomain);
+            return dx;
           },
           py::arg("state"), py::arg("input"), py::arg("t") = 0.0, "dx/dt of the state for the input at time t.");
 }

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "mobman/references/base_steps.hpp"
@@ -112,22 +113,40 @@ py::dict report_to_dict(const FeasibilityReport& r) {
 
 namespace {
 
-py::dict samples_at(const BaseTrajectory& ref, py::handle t_h) {
+// The dict of named outputs of a batch of times: f(t_k, pointers) writes item k of each.
+template <size_t N, class F>
+py::dict sample_times(py::handle t_h, const std::array<std::pair<const char*, py::ssize_t>, N>& outputs, F&& f) {
   const Batch t = as_batch(t_h, "t", {});
-  Array q = new_output(t.batch_shape, {3}), qd = new_output(t.batch_shape, {3}), qdd = new_output(t.batch_shape, {3}),
-        eta = new_output(t.batch_shape, {2}), etad = new_output(t.batch_shape, {2});
-  for (py::ssize_t k = 0; k < t.count; ++k) {
-    const BaseReferenceSample s = ref.sample(t.array.data()[k]);
-    for (int i = 0; i < 3; ++i) {
-      q.mutable_data()[3 * k + i] = s.q(i);
-      qd.mutable_data()[3 * k + i] = s.q_dot(i);
-      qdd.mutable_data()[3 * k + i] = s.q_ddot(i);
-    }
-    for (int i = 0; i < 2; ++i) eta.mutable_data()[2 * k + i] = s.eta(i), etad.mutable_data()[2 * k + i] = s.eta_dot(i);
+  std::array<Array, N> arrays;
+  std::array<double*, N> data;
+  for (size_t i = 0; i < N; ++i) {
+    arrays[i] = new_output(t.batch_shape, {outputs[i].second});
+    data[i] = arrays[i].mutable_data();
+  }
+  {
+    const ReleaseGilFor unlocked(t.count);
+    for (py::ssize_t k = 0; k < t.count; ++k) f(t.array.data()[k], k, data);
   }
   py::dict out;
-  out["q"] = q, out["q_dot"] = qd, out["q_ddot"] = qdd, out["eta"] = eta, out["eta_dot"] = etad;
+  for (size_t i = 0; i < N; ++i) {
+    check_finite_output(arrays[i], "t", kSignalDomain);
+    out[outputs[i].first] = arrays[i];
+  }
   return out;
+}
+
+template <class V>
+void put(const V& v, double* o, py::ssize_t k) {
+  std::copy(v.data(), v.data() + v.size(), o + k * v.size());
+}
+
+py::dict samples_at(const BaseTrajectory& ref, py::handle t_h) {
+  return sample_times<5>(t_h, {{{"q", 3}, {"q_dot", 3}, {"q_ddot", 3}, {"eta", 2}, {"eta_dot", 2}}},
+                         [&](double t, py::ssize_t k, const auto& o) {
+                           const BaseReferenceSample s = ref.sample(t);
+                           put(s.q, o[0], k), put(s.q_dot, o[1], k), put(s.q_ddot, o[2], k);
+                           put(s.eta, o[3], k), put(s.eta_dot, o[4], k);
+                         });
 }
 
 }  // namespace
@@ -143,7 +162,12 @@ void expose_references(py::module_& m) {
   py::class_<BaseTrajectory>(m, "BaseTrajectory",
                              "A base reference with analytic derivatives (references/base_trajectory.hpp): the guide "
                              "point's path, its heading and eta_d = [v_d, omega_d]; world frame, SI units.")
-      .def_static("from_dict", &reference_from_dict, py::arg("table"), py::arg("x_icr") = 0.0,
+      .def_static(
+          "from_dict",
+          [](const py::dict& table, const RealArg& x_icr, const std::string& where) {
+            return reference_from_dict(table, real(x_icr, "x_icr"), where);
+          },
+          py::arg("table"), py::arg("x_icr") = 0.0,
                   py::arg("where") = "reference",
                   "From a table: type = 'line' (start, heading, speed), 'circle' (centre, radius, speed, phase, ccw), "
                   "'figure_eight' (centre, amplitude, period), 'sine' (start, speed, amplitude, wavenumber) or "
@@ -152,10 +176,7 @@ void expose_references(py::module_& m) {
       .def("sample", &samples_at, py::arg("t"),
            "Samples at times t (any shape): dict q, q_dot, q_ddot (CoM pose, world), eta, eta_dot.");
   py::class_<PoseStep>(m, "PoseStep", "q_d = (size, 0, 0) at rest: a step of X_d [m] (references/base_steps.hpp).")
-      .def(py::init([](double size) {
-             if (!std::isfinite(size)) throw py::value_error("size: must be finite");
-             return PoseStep{size};
-           }),
+      .def(py::init([](const RealArg& size) { return PoseStep{real(size, "size")}; }),
            py::arg("size"))
       .def_readonly("size", &PoseStep::size);
   py::class_<NoBaseMotion>(m, "NoBaseMotion", "Every sample zero: a velocity loop commanded directly.")
@@ -164,11 +185,12 @@ void expose_references(py::module_& m) {
                              "The arm's joint reference of a flange path on the loop's time grid, at a constant arm "
                              "angle and IK branch (references/joint_reference.hpp). Check `report` before running: "
                              "an incomplete reference (out of reach) cannot be run.")
-      .def(py::init([](const ArmModel& arm, const ArmPathOptions& path, double t0, double dt, int steps) {
+      .def(py::init([](const ArmModel& arm, const ArmPathOptions& path, const RealArg& t0, const RealArg& dt, int steps) {
              const CartesianPath p = path.path.path();
              p.validate("trajectory");
+             const auto grid = path.on_grid(real(t0, "t0"), real(dt, "dt"), steps);
              py::gil_scoped_release release;
-             return JointReference(arm, p, path.on_grid(t0, dt, steps));
+             return JointReference(arm, p, grid);
            }),
            py::arg("arm"), py::arg("trajectory"), py::arg("t0"), py::arg("dt"), py::arg("steps"))
       .def_property_readonly("report", [](const JointReference& r) { return report_to_dict(r.report()); },
@@ -177,19 +199,12 @@ void expose_references(py::module_& m) {
       .def(
           "sample",
           [](const JointReference& ref, py::handle t_h) {
-            const Batch t = as_batch(t_h, "t", {});
-            Array q = new_output(t.batch_shape, {7}), qd = new_output(t.batch_shape, {7}),
-                  qdd = new_output(t.batch_shape, {7}), p = new_output(t.batch_shape, {3});
-            for (py::ssize_t k = 0; k < t.count; ++k) {
-              const ArmReferenceSample s = ref.sample(t.array.data()[k]);
-              std::copy(s.q.data(), s.q.data() + 7, q.mutable_data() + 7 * k);
-              std::copy(s.qd.data(), s.qd.data() + 7, qd.mutable_data() + 7 * k);
-              std::copy(s.qdd.data(), s.qdd.data() + 7, qdd.mutable_data() + 7 * k);
-              std::copy(s.position.data(), s.position.data() + 3, p.mutable_data() + 3 * k);
-            }
-            py::dict out;
-            out["q"] = q, out["qd"] = qd, out["qdd"] = qdd, out["position"] = p;
-            return out;
+            return sample_times<4>(t_h, {{{"q", 7}, {"qd", 7}, {"qdd", 7}, {"position", 3}}},
+                                   [&](double t, py::ssize_t k, const auto& o) {
+                                     const ArmReferenceSample s = ref.sample(t);
+                                     put(s.q, o[0], k), put(s.qd, o[1], k), put(s.qdd, o[2], k);
+                                     put(s.position, o[3], k);
+                                   });
           },
           py::arg("t"),
           "The grid samples nearest to t (any shape): dict q, qd, qdd [rad, rad/s, rad/s^2], position (the "

@@ -89,9 +89,10 @@ void expose_sim(py::module_& m) {
   bind_options<sim::LoopSettings>(m, "LoopSettings", "The loop's time grid and integration (sim/loop.hpp).")
       .def_static(
           "for_duration",
-          [](double duration, double dt, int substeps, const std::string& integrator) {
+          [](const RealArg& duration, const RealArg& dt, int substeps, const std::string& integrator) {
             py::dict d;
-            d["duration"] = duration, d["dt"] = dt, d["substeps"] = substeps, d["integrator"] = integrator;
+            d["duration"] = real(duration, "duration"), d["dt"] = real(dt, "dt"), d["substeps"] = substeps,
+            d["integrator"] = integrator;
             return detail::from_dict<sim::SimulationOptions>(d, "simulation").loop();
           },
           py::arg("duration"), py::arg("dt"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",

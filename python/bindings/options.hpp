@@ -43,11 +43,11 @@ inline bool is_number(py::handle v) {
 inline Array vector_of(py::handle v, const std::string& key, const std::string& expected) {
   if (py::isinstance<py::str>(v) || py::isinstance<py::dict>(v) || is_bool(v)) wrong_type(key, expected, v);
   try {
-    const py::array a = py::array::ensure(v);
-    if (!a || (a.dtype().kind() != 'f' && a.dtype().kind() != 'i' && a.dtype().kind() != 'u'))
-      wrong_type(key, expected, v);
-    return Array::ensure(a);
-  } catch (py::error_already_set&) {
+    return as_float_array(v, key.c_str());  // the boundary's conversion (arrays.hpp)
+  } catch (py::type_error&) {
+    wrong_type(key, expected, v);
+  } catch (py::error_already_set& e) {
+    if (e.matches(PyExc_MemoryError)) throw;
     wrong_type(key, expected, v);
   }
 }

@@ -1,0 +1,480 @@
+"""The sweep of test_array_boundary.py, run in a subprocess (a crash fails the test instead of killing pytest):
+every bound function and method of mobman._core and its submodules, and the public methods of mobman.Arm and
+mobman.SkidSteer, is found by enumeration and called from an example call (EXAMPLES) with each of its numeric
+arguments replaced by every variant of _variants: every NumPy dtype, layout, shape, list and scalar form, non-finite
+and huge values. Allowed outcomes: TypeError, ValueError or MemoryError, or a finite result; a dtype that converts
+to float64 must give what the float64 array gives, a refused dtype a TypeError. Prints a JSON summary (the problems,
+the functions found without an example, the count of inputs tried)."""
+from __future__ import annotations
+
+import inspect
+import json
+import math
+import resource
+import sys
+import warnings
+from types import SimpleNamespace
+
+import numpy as np
+
+import mobman
+from mobman import _core, config
+from mobman.scenarios import mrac
+
+SUBMODULES = ["control", "plants", "references", "sim", "experiments"]
+OK_ERRORS = (TypeError, ValueError, MemoryError)
+HUGE_BYTES = 2**34  # a broadcast view whose float64 copy (16 GiB) is beyond the address-space limit set below
+# Outputs that are documented to be non-finite for some finite inputs.
+NON_FINITE_OK = {"SkidSteer._icr", "mobman.SkidSteer.icr", "turning_radius", "mobman.SkidSteer.simulate"}
+
+
+class _Object(dict):
+    """The summary of an object: its properties (model data, which may be inf: not checked for finiteness)."""
+
+
+# ---- what there is to call ---------------------------------------------------------------------------------
+def _is_options(cls) -> bool:
+    return hasattr(cls, "from_dict") and hasattr(cls, "keys") and hasattr(cls, "replace")
+
+
+def callables() -> list[str]:
+    """Qualified names of every function, method, static method and constructor found (options classes, whose
+    values python/bindings/options.hpp converts, are the classes of their own sweep: "Options:<name>")."""
+    found = []
+    modules = [("", _core)] + [(f"{m}.", getattr(_core, m)) for m in SUBMODULES]
+    for prefix, mod in modules:
+        for name, obj in vars(mod).items():
+            if name.startswith("__") or name == "ModelError":
+                continue
+            if isinstance(obj, type):
+                if _is_options(obj):
+                    found.append(f"Options:{prefix}{name}")
+                    continue
+                found += [f"{prefix}{name}.{m}" for m in _class_callables(obj)]
+            elif callable(obj):
+                found.append(f"{prefix}{name}")
+    for cls in (mobman.Arm, mobman.SkidSteer):
+        found += [f"mobman.{cls.__name__}.{m}" for m in _class_callables(cls) if not m.startswith("_") and m != "__init__"]
+    return sorted(set(found))
+
+
+def _class_callables(cls) -> list[str]:
+    out = []
+    for name, obj in vars(cls).items():
+        if name.startswith("__") and name != "__init__":
+            continue
+        if name == "_pybind11_conduit_v1_" or isinstance(obj, property) and obj.fset is None:
+            continue
+        out.append(name)
+    return out
+
+
+# ---- example calls: (callable, args, kwargs) whose numeric arguments the sweep varies --------------------------
+def context() -> SimpleNamespace:
+    c = SimpleNamespace()
+    c.arm = mobman.Arm.lwa3()
+    c.q = np.array([0.1, 0.5, -0.2, 1.2, 0.3, 0.8, -0.4])
+    c.qd = np.array([0.2, -0.1, 0.3, 0.1, -0.2, 0.4, 0.1])
+    c.T = c.arm.fk(c.q)
+    c.base = mobman.SkidSteer.rmp400()
+    c.line = {"type": "line", "start": [0.0, 0.0], "heading": 0.0, "speed": 0.5}
+    c.trajectory = c.base.trajectory(c.line)
+    btc = config.defaults("base_tracking.toml")
+    c.gains = _core.control.BaseTrackingGains.from_dict(btc["controller"], "controller")
+    c.base_options = _core.experiments.BaseTrackingOptions.from_dict(
+        dict({k: btc[k] for k in _core.experiments.BaseTrackingOptions.keys()}, duration=0.01), "")
+    m = config.load(mrac.DEFAULTS)
+    c.mrac = m
+    c.planar_plant = mrac.planar_plant(m, False)
+    c.planar_controller = mrac.planar_controller(m, m["controller"])
+    c.direct_controller = mrac.direct_controller(m, {k: v for k, v in m["direct"].items() if k != "structured"})
+    c.planar_run = mrac.planar_run(dict(m, simulation=dict(m["simulation"], duration=0.01)))
+    c.velocity_mrac = mrac.velocity_mrac(m, m["consistent"]["estimator"])
+    cs = m["consistent"]
+    c.base_mrac = _core.experiments.BaseMracOptions.from_dict(
+        {"duration": 0.01, "dt": cs["dt"], "plant": "free_body", "initial_pose": cs["initial_pose"],
+         "initial_velocity": cs["initial_velocity"], "kinematic": cs["kinematic"], "controller": c.velocity_mrac,
+         "payload": None}, "consistent")
+    c.step = _core.experiments.StepOptions(size=0.5, duration=0.01)
+    c.path = _core.references.ArmPathOptions(
+        centre=[0.42, -0.1, 0.25], velocity=[0, 0, 0], amplitude=[0.0, 0.05, 0.0], phase=[0, 0, 0],
+        angular_frequency=1.0, orientation_rpy=[0.0, np.pi, 0.0], initial_guess=[0.0, 0.5, 0.0, 1.2, 0.0, 1.2, 0.0],
+        ik_weights=[1.0] * 7)
+    c.joint_reference = _core.references.JointReference(c.arm, c.path, 0.0, 0.01, 5)
+    at = config.load("arm_tracking.toml")
+    from mobman.scenarios import arm_tracking
+    c.arm_tracking = arm_tracking.options_of(at).replace(duration=0.01)
+    c.loop = _core.sim.LoopSettings.for_duration(0.01, 1e-3)
+    c.estimator = _core.control.GradientEstimator(np.array([1.0, 2.0]), np.array([1.0, 1.0]))
+    c.reference_model = _core.control.ReferenceModel(10.0, 0.7)
+    c.pi_tracking = _core.control.BaseTrackingController(c.base, c.gains.kinematic, c.gains.velocity, 1e-3)
+    c.mrac_tracking = _core.control.BaseMracController(c.base, c.gains.kinematic, c.velocity_mrac, 1e-3)
+    c.mrac_step = _core.control.MracVelocityStep(c.base, c.velocity_mrac, 1e-3, np.array([0.5, 0.0]))
+    c.dh = c.arm.dh
+    c.joints = [dict(name=n, link=l, mass=li["mass"], com=li["com"], inertia=li["inertia"])
+                for n, l, li in zip(c.arm.joint_names, c.arm.link_names, c.arm.link_inertials)]
+    return c
+
+
+_ARM = ["fk", "frames", "com", "mass_matrix", "arm_angle"]
+E = {f"Arm.{m}": (lambda m: lambda c: (getattr(c.arm, m), [c.q], {}))(m) for m in _ARM}
+E.update({
+    "Arm.__init__": lambda c: (_core.Arm, [c.arm], {}),
+    "Arm.jacobian": lambda c: (c.arm.jacobian, [c.q], {"frame": "ee"}),
+    "Arm.ik": lambda c: (c.arm.ik, [c.T, 0.3], {}),
+    "Arm.ik_nearest": lambda c: (c.arm.ik_nearest, [c.T, c.q], {"weights": np.ones(7)}),
+    "Arm.arm_angle_intervals": lambda c: (c.arm.arm_angle_intervals, [c.T], {}),
+    "Arm.rnea": lambda c: (c.arm.rnea, [c.q, c.qd, c.qd], {"gravity": np.array([0.0, 0.0, -9.81]),
+                                                          "base_velocity": np.zeros(6),
+                                                          "base_acceleration": np.full(6, 0.1)}),
+    "Arm.coriolis_matrix": lambda c: (c.arm.coriolis_matrix, [c.q, c.qd], {}),
+    "Arm.gravity": lambda c: (c.arm.gravity, [c.q], {"gravity": np.array([0.0, 0.0, -9.81])}),
+    "Arm.nonlinear_effects": lambda c: (c.arm.nonlinear_effects, [c.q, c.qd], {"base_velocity": np.full(6, 0.1)}),
+    "Arm.friction": lambda c: (c.arm.friction, [c.qd], {"smooth": True}),
+    "Arm.forward_dynamics": lambda c: (c.arm.forward_dynamics, [c.q, c.qd, c.qd], {"method": "aba"}),
+    "Arm.energy": lambda c: (c.arm.energy, [c.q, c.qd], {"gravity": np.array([0.0, 0.0, -9.81])}),
+    "Arm.rnea_derivatives": lambda c: (c.arm.rnea_derivatives, [c.q, c.qd, c.qd], {}),
+    "Arm.linearize": lambda c: (c.arm.linearize, [c.q, c.qd, c.qd], {"friction": "smooth"}),
+    "Arm.regressor": lambda c: (c.arm.regressor, [c.q, c.qd, c.qd], {}),
+    "Arm.dynamic_parameters": lambda c: (c.arm.dynamic_parameters, [], {}),
+    "Arm.inertial_parameters": lambda c: (c.arm.inertial_parameters, [], {}),
+    "Arm.from_dh_table": lambda c: (_core.Arm.from_dh_table, ["x", c.dh, c.joints], {}),
+    "Arm.from_urdf_file": lambda c: (_core.Arm.from_urdf_file, [str(mobman.arm.DATA / "lwa3.urdf"), "base_link",
+                                                                 "flange"], {}),
+    "Arm.from_urdf_string": lambda c: (_core.Arm.from_urdf_string, [c.arm.to_urdf(), c.arm.base_link,
+                                                                     c.arm.tip_link], {}),
+    "Arm.to_urdf": lambda c: (c.arm.to_urdf, [], {}),
+    "Arm._scaled": lambda c: (c.arm._scaled, [_core.ModelScaling(mass_scale=1.1, inertia_scale=0.9, friction_scale=1.0)], {}),
+    "Arm._with_friction_smoothing": lambda c: (c.arm._with_friction_smoothing, [0.05], {}),
+    "SkidSteer.__init__": lambda c: (_core.SkidSteer, [c.base], {}),
+    "SkidSteer.keys": lambda c: (_core.SkidSteer.keys, [], {}),
+    "SkidSteer._wheel_speeds": lambda c: (c.base._wheel_speeds, [np.array([0.5, 0.2])], {}),
+    "SkidSteer._body_velocity": lambda c: (c.base._body_velocity, [np.array([3.0, 2.0])], {}),
+    "SkidSteer._icr": lambda c: (_core.SkidSteer._icr, [np.array([0.5, 0.01, 0.2])], {}),
+    "SkidSteer._lateral_slip": lambda c: (c.base._lateral_slip, [np.array([0.5, 0.01, 0.2])], {}),
+    "SkidSteer.free_body_derivative": lambda c: (c.base.free_body_derivative,
+                                                 [np.array([0, 0, 0.1, 0.5, 0, 0.2, 1.0, 1.0]), np.array([5.0, 6.0])],
+                                                 {}),
+    "SkidSteer.free_body_energy": lambda c: (c.base.free_body_energy, [np.array([0, 0, 0.1, 0.5, 0, 0.2, 1.0, 1.0])],
+                                             {}),
+    "solid_cylinder_inertia": lambda c: (_core.solid_cylinder_inertia, [2.0, 0.1, 0.1], {}),
+    "turning_radius": lambda c: (_core.turning_radius, [1.0, 0.5, 0.6], {}),
+    "validate_inertia": lambda c: (_core.validate_inertia, [2.0, np.array([0.0, 0.0, 0.1]), np.eye(3) * 0.01], {}),
+    # control
+    "control.ReferenceModel.__init__": lambda c: (_core.control.ReferenceModel, [10.0, 0.7], {}),
+    "control.ReferenceModel.from_specs": lambda c: (_core.control.ReferenceModel.from_specs, [2.0, 5.0],
+                                                    {"band": 0.02}),
+    "control.ReferenceModel.step_response": lambda c: (c.reference_model.step_response, [np.array([0.0, 0.1, 1.0])],
+                                                       {}),
+    "control.ReferenceModel.settling_time": lambda c: (c.reference_model.settling_time, [0.05], {}),
+    "control.ReferenceModel.inverse": lambda c: (c.reference_model.inverse, [1.0, 0.5, 0.2], {}),
+    "control.MrcGains.matching": lambda c: (_core.control.MrcGains.matching, [c.reference_model, 1.0, 150.0], {}),
+    "control.MrcGains.__init__": lambda c: (_core.control.MrcGains.matching, [c.reference_model, 1.0, 150.0], {}),
+    "control.GradientEstimator.__init__": lambda c: (
+        _core.control.GradientEstimator, [np.array([1.0, 2.0]), np.array([1.0, 1.0])],
+        {"lower": np.array([0.0, 0.0]), "upper": np.array([5.0, 5.0]), "ball_center": np.array([1.0, 1.0]),
+         "ball_radius": 3.0, "alpha": 1.0, "sigma": 0.01, "dead_zone": 0.001}),
+    "control.GradientEstimator.update": lambda c: (
+        _core.control.GradientEstimator(np.array([1.0, 2.0]), np.array([1.0, 1.0])).update,
+        [0.5, np.array([0.3, 0.2]), 1e-3], {}),
+    "control.GradientEstimator.contains": lambda c: (c.estimator.contains, [np.array([0.5, 0.5])], {}),
+    "control.GradientEstimator.frozen": lambda c: (lambda v: setattr(c.estimator, "frozen", v), [True], {}),
+    "control.ComputedTorque.__init__": lambda c: (_core.control.ComputedTorque,
+                                                  [c.arm, np.full(7, 20.0), np.ones(7)], {"hold_interval": 1e-3}),
+    "control.PdGravity.__init__": lambda c: (_core.control.PdGravity, [c.arm, np.full(7, 20.0), np.ones(7), c.q], {}),
+    "control.BaseTrackingController.__init__": lambda c: (
+        _core.control.BaseTrackingController, [c.base, c.gains.kinematic, c.gains.velocity, 1e-3], {}),
+    "control.BaseMracController.__init__": lambda c: (
+        _core.control.BaseMracController, [c.base, c.gains.kinematic, c.velocity_mrac, 1e-3], {}),
+    "control.MracVelocityStep.__init__": lambda c: (
+        _core.control.MracVelocityStep, [c.base, c.velocity_mrac, 1e-3, np.array([0.5, 0.0])], {}),
+    "control.PlanarMrac.__init__": lambda c: (_core.control.PlanarMrac, [c.planar_controller], {}),
+    "control.PlanarMrac.set_frozen": lambda c: (_core.control.PlanarMrac(c.planar_controller).set_frozen, [True], {}),
+    "control.PlanarDirectMrac.__init__": lambda c: (_core.control.PlanarDirectMrac, [c.direct_controller], {}),
+    "control.PlanarDirectMrac.set_frozen": lambda c: (_core.control.PlanarDirectMrac(c.direct_controller).set_frozen,
+                                                      [True], {}),
+    **{f"control.{cls}.{m}": (lambda cls, m, arg: lambda c: (getattr(getattr(c, cls), m), [arg], {}))(
+        {"BaseMracController": "mrac_tracking", "MracVelocityStep": "mrac_step"}[cls], m, arg)
+       for cls in ("BaseMracController", "MracVelocityStep")
+       for m, arg in (("reset_model", np.array([0.3, 0.1])), ("set_estimates", np.array([150.0, 4.25])),
+                      ("set_frozen", True))},
+    # plants
+    "plants.ArmPlant.__init__": lambda c: (_core.plants.ArmPlant, [c.arm], {}),
+    "plants.ArmPlant.state": lambda c: (_core.plants.ArmPlant.state, [c.q, c.qd], {}),
+    "plants.ArmPlant.derivative": lambda c: (_core.plants.ArmPlant(c.arm).derivative,
+                                             [np.concatenate([c.q, c.qd]), np.ones(7)], {"t": 0.5}),
+    "plants.FreeBodyPlant.__init__": lambda c: (_core.plants.FreeBodyPlant, [c.base], {}),
+    "plants.FreeBodyPlant.state": lambda c: (_core.plants.FreeBodyPlant.state, [np.array([1.0, 2.0, 0.3]),
+                                                                                np.array([0.5, 0.0, 0.1])], {}),
+    "plants.FreeBodyPlant.derivative": lambda c: (_core.plants.FreeBodyPlant(c.base).derivative,
+                                                  [np.array([0, 0, 0.1, 0.5, 0, 0.2, 1.0, 1.0]), np.array([5.0, 6.0])],
+                                                  {"t": 0.5}),
+    "plants.ConstrainedPlant.__init__": lambda c: (_core.plants.ConstrainedPlant, [c.base], {}),
+    "plants.ConstrainedPlant.state": lambda c: (_core.plants.ConstrainedPlant.state,
+                                                [np.array([1.0, 2.0, 0.3]), np.array([0.5, 0.1])], {}),
+    "plants.ConstrainedPlant.derivative": lambda c: (_core.plants.ConstrainedPlant(c.base).derivative,
+                                                     [np.array([0, 0, 0.1, 0.5, 0.2, 1.0, 1.0]), np.array([5.0, 6.0])],
+                                                     {"t": 0.5}),
+    "plants.DecoupledPlanarPlant.__init__": lambda c: (_core.plants.DecoupledPlanarPlant, [c.planar_plant], {}),
+    "plants.DecoupledPlanarPlant.derivative": lambda c: (_core.plants.DecoupledPlanarPlant(c.planar_plant).derivative,
+                                                         [np.array([0, 0, 0.1, 0.5, 0.2, 0.1]), np.ones(3)],
+                                                         {"t": 0.5}),
+    # references
+    "references.BaseTrajectory.from_dict": lambda c: (_core.references.BaseTrajectory.from_dict,
+                                                      [{"type": "sine", "start": [0.0, 0.0], "speed": 0.1,
+                                                        "amplitude": 1.0, "wavenumber": 1.0}], {"x_icr": 0.1}),
+    "references.BaseTrajectory.sample": lambda c: (c.trajectory.sample, [np.array([0.0, 0.5, 2.0])], {}),
+    "references.BaseTrajectory.__init__": lambda c: (_core.references.BaseTrajectory.from_dict, [c.line], {}),
+    "references.JointReference.__init__": lambda c: (_core.references.JointReference, [c.arm, c.path, 0.0, 0.01, 5],
+                                                     {}),
+    "references.JointReference.sample": lambda c: (c.joint_reference.sample, [np.array([0.0, 0.02])], {}),
+    "references.PoseStep.__init__": lambda c: (_core.references.PoseStep, [0.5], {}),
+    "references.NoBaseMotion.__init__": lambda c: (_core.references.NoBaseMotion, [], {}),
+    # sim
+    "sim.run": lambda c: (_core.sim.run, [_core.plants.FreeBodyPlant(c.base), c.pi_tracking, c.trajectory,
+                                          np.zeros(8), c.loop], {}),
+    "sim.RunResult.__init__": lambda c: (_core.sim.run, [_core.plants.DecoupledPlanarPlant(c.planar_plant),
+                                                         _core.control.PlanarMrac(c.planar_controller), c.trajectory,
+                                                         np.zeros(6), c.loop], {}),
+    # experiments
+    "experiments.run_arm_tracking": lambda c: (_core.experiments.run_arm_tracking, [c.arm, c.arm_tracking], {}),
+    "experiments.arm_path_feasibility": lambda c: (_core.experiments.arm_path_feasibility, [c.arm, c.path, 0.05, 0.01],
+                                                   {}),
+    "experiments.run_base_tracking": lambda c: (_core.experiments.run_base_tracking,
+                                                [c.base, c.base, c.trajectory, c.base_options], {}),
+    "experiments.run_base_mrac": lambda c: (_core.experiments.run_base_mrac, [c.base, c.base, c.trajectory, c.base_mrac],
+                                            {}),
+    "experiments.base_mrac_step_response": lambda c: (_core.experiments.base_mrac_step_response,
+                                                      [c.base, c.base, c.velocity_mrac, np.array([150.0, 4.25]), c.step,
+                                                       1e-3], {}),
+    "experiments.run_planar_mrac": lambda c: (_core.experiments.run_planar_mrac,
+                                              [c.planar_plant, c.planar_controller, c.trajectory, c.planar_run], {}),
+    "experiments.run_planar_direct_mrac": lambda c: (_core.experiments.run_planar_direct_mrac,
+                                                     [c.planar_plant, c.direct_controller, c.trajectory, c.planar_run],
+                                                     {}),
+    "experiments.planar_step_response": lambda c: (_core.experiments.planar_step_response,
+                                                   [c.planar_plant, c.planar_controller, 150.0, 4.25, c.step, 1e-3],
+                                                   {}),
+    "experiments.planar_direct_step_response": lambda c: (_core.experiments.planar_direct_step_response,
+                                                          [c.planar_plant, c.direct_controller, np.array([1.0, 2, 3, 4]),
+                                                           c.step, 1e-3], {}),
+    # the Python classes
+    "mobman.Arm.lwa3": lambda c: (mobman.Arm.lwa3, [], {}),
+    "mobman.Arm.from_dh_config": lambda c: (mobman.Arm.from_dh_config, [config.defaults("lwa3.toml")], {}),
+    "mobman.Arm.from_urdf": lambda c: (mobman.Arm.from_urdf, [mobman.arm.DATA / "lwa3.urdf", "base_link",
+                                                              "flange"], {}),
+    "mobman.Arm.from_urdf_string": lambda c: (mobman.Arm.from_urdf_string, [c.arm.to_urdf(), c.arm.base_link,
+                                                                            c.arm.tip_link], {}),
+    "mobman.Arm.scaled": lambda c: (c.arm.scaled, [_core.ModelScaling(mass_scale=1.1, inertia_scale=0.9, friction_scale=1.0)], {}),
+    "mobman.Arm.with_friction_smoothing": lambda c: (c.arm.with_friction_smoothing, [0.05], {}),
+    "mobman.SkidSteer.rmp400": lambda c: (mobman.SkidSteer.rmp400, [], {}),
+    "mobman.SkidSteer.from_toml": lambda c: (mobman.SkidSteer.from_toml, [mobman.arm.DATA / "rmp400.toml"], {}),
+    "mobman.SkidSteer.from_config": lambda c: (mobman.SkidSteer.from_config, [config.defaults("rmp400.toml")], {}),
+    "mobman.SkidSteer.with_params": lambda c: (c.base.with_params, [], {"mass": 120.0}),
+    "mobman.SkidSteer.wheel_speeds": lambda c: (c.base.wheel_speeds, [np.array([0.5, 0.1]), 0.2], {}),
+    "mobman.SkidSteer.body_velocity": lambda c: (c.base.body_velocity, [3.0, np.array([2.0, 2.5])], {}),
+    "mobman.SkidSteer.icr": lambda c: (mobman.SkidSteer.icr, [0.5, 0.01, np.array([0.2, 0.3])], {}),
+    "mobman.SkidSteer.lateral_slip": lambda c: (c.base.lateral_slip, [np.array([0.5, 0.01, 0.2])], {}),
+    "mobman.SkidSteer.reference": lambda c: (c.base.reference, [c.line, np.array([0.0, 1.0])], {}),
+    "mobman.SkidSteer.trajectory": lambda c: (c.base.trajectory, [c.line], {}),
+    "mobman.SkidSteer.simulate": lambda c: (c.base.simulate, [c.line, 0.01, 1e-3], {}),
+})
+EXAMPLES = E
+
+
+# ---- the inputs ---------------------------------------------------------------------------------------------
+def _is_numeric(v) -> bool:
+    return (isinstance(v, (float, np.floating)) or
+            isinstance(v, np.ndarray) and v.dtype == np.float64)
+
+
+def _unaligned(a: np.ndarray) -> np.ndarray:
+    raw = np.zeros(a.nbytes + 1, dtype=np.uint8)
+    u = raw[1:].view(np.float64).reshape(a.shape) if a.ndim else raw[1:].view(np.float64)[:1].reshape(())
+    u[...] = a
+    return u
+
+
+def _variants(v):
+    """(label, value, kind): kind "same" (must give what np.array(value, float64) gives), "type" (TypeError),
+    "value" (ValueError) or "any" (an allowed error or a finite result)."""
+    a = np.array(v, dtype=np.float64)
+    out = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for dt in (np.float16, np.float32, np.longdouble, np.int8, np.int16, np.int32, np.int64, np.uint8, np.uint16,
+                   np.uint32, np.uint64):
+            out.append((f"dtype {np.dtype(dt).name}", a.astype(dt), "same"))
+            if a.ndim == 0:
+                out.append((f"scalar {np.dtype(dt).name}", dt(a), "same"))
+        out.append(("object of floats", a.astype(object), "same"))
+        out.append(("object of Python ints", np.vectorize(int, otypes=[object])(a) if a.size else a.astype(object),
+                    "same"))
+    for dt in ("bool", "complex64", "complex128", "clongdouble", "datetime64[s]", "timedelta64[s]", "U8", "S8", "V8"):
+        out.append((f"dtype {dt}", np.zeros(a.shape, dtype=dt), "type"))
+    out.append(("structured", np.zeros(a.shape, dtype=[("x", "f8"), ("y", "i4")]), "type"))
+    out.append(("object of None", np.full(a.shape, None, dtype=object), "type"))
+    out.append(("object of str", np.full(a.shape, "1.0", dtype=object), "type"))
+    out.append(("object of bool", np.full(a.shape, True, dtype=object), "type"))
+    out.append(("object of complex", np.full(a.shape, 1 + 1j, dtype=object), "type"))
+    out.append(("object of int 2**2000", np.full(a.shape, 2**2000, dtype=object), "value" if a.size else "any"))
+    ro = a.copy()
+    ro.flags.writeable = False
+    out += [("read-only", ro, "same"), ("big-endian", a.astype(">f8"), "same"), ("unaligned", _unaligned(a), "same"),
+            ("empty batch", np.empty((0,) + a.shape), "same"), ("batch of 2", np.stack([a, a]), "same"),
+            ("broadcast view", np.broadcast_to(a, (3,) + a.shape), "same"),
+            ("0-d", np.array(a.flat[0] if a.size else 0.0), "same"),
+            ("list", a.tolist(), "same"), ("nested list of 1", [a.tolist()], "same"),
+            ("huge broadcast float64", np.broadcast_to(a, (HUGE_BYTES // (8 * max(a.size, 1)),) + a.shape), "any"),
+            ("huge broadcast longdouble", np.broadcast_to(a.astype(np.longdouble),
+                                                          (HUGE_BYTES // (8 * max(a.size, 1)),) + a.shape), "any")]
+    if a.ndim:
+        out += [("Fortran order", np.asfortranarray(np.stack([a, a])), "same"),
+                ("non-contiguous", np.repeat(a, 2, axis=-1)[..., ::2], "same"),
+                ("negative stride", np.ascontiguousarray(a[..., ::-1])[..., ::-1], "same")]
+    else:
+        out += [("Python float", float(a), "same"), ("Python int", int(a), "same"), ("Python bool", True, "type"),
+                ("Python complex", complex(a), "type"), ("str", "1.0", "type"), ("bytes", b"1", "type"),
+                ("None", None, "type"), ("dict", {}, "type")]
+    if a.size:
+        for label, x in (("NaN", np.nan), ("inf", np.inf), ("-inf", -np.inf)):
+            b = a.copy()
+            b.flat[-1] = x
+            out.append((label, b, "value"))
+    out += [("x 1e154", a * 1e154 + 1e154, "any"), ("1e300", np.full(a.shape, 1e300), "any"),
+            ("-1e300", np.full(a.shape, -1e300), "any"), ("1e-300", np.full(a.shape, 1e-300), "any"),
+            ("max float", np.full(a.shape, np.finfo(float).max), "any")]
+    return out
+
+
+# ---- outcomes -----------------------------------------------------------------------------------------------
+def _summary(x, depth=0):
+    """A comparable, finiteness-checkable picture of a result."""
+    if isinstance(x, np.ndarray):
+        return x
+    if isinstance(x, (bool, int, float, str, type(None), np.generic)):
+        return x
+    if isinstance(x, dict):
+        return {k: _summary(v, depth + 1) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_summary(v, depth + 1) for v in x]
+    if depth > 2:
+        return type(x).__name__
+    if hasattr(x, "to_dict"):
+        return _summary(x.to_dict(), depth + 1)
+    props = {}
+    for cls in type(x).__mro__:
+        for name, p in vars(cls).items():
+            if isinstance(p, property) and name not in props:
+                try:
+                    props[name] = _summary(getattr(x, name), depth + 1)
+                except Exception as e:  # noqa: BLE001 - a property that refuses is part of the picture
+                    props[name] = f"raises {type(e).__name__}"
+    return _Object(type=type(x).__name__, **props)
+
+
+def _equal(a, b) -> bool:
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_equal(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(_equal(x, y) for x, y in zip(a, b))
+    if isinstance(a, (np.ndarray, float, np.floating)) or isinstance(b, (np.ndarray, float, np.floating)):
+        try:
+            return bool(np.array_equal(a, b, equal_nan=True))
+        except TypeError:
+            return False
+    return a == b
+
+
+def _finite(x) -> bool:
+    """Every float directly returned is finite (objects' properties are model data, which may be inf)."""
+    if isinstance(x, np.ndarray):
+        return x.dtype.kind != "f" or bool(np.isfinite(x).all())
+    if isinstance(x, (float, np.floating)):
+        return math.isfinite(x)
+    if isinstance(x, _Object):
+        return True
+    if isinstance(x, dict):
+        return all(_finite(v) for v in x.values())
+    if isinstance(x, (list, tuple)):
+        return all(_finite(v) for v in x)
+    return True
+
+
+def _outcome(fn, args, kwargs):
+    try:
+        return "ok", fn(*args, **kwargs)
+    except OK_ERRORS as e:
+        return type(e).__name__, str(e)
+    except Exception as e:  # noqa: BLE001 - any other exception is a finding
+        return "other", f"{type(e).__name__}: {e}"
+
+
+def sweep_one(name, example, c, problems) -> int:
+    fn, args, kwargs = example(c)
+    slots = [("arg", i) for i, v in enumerate(args) if _is_numeric(v)] + \
+            [("kw", k) for k, v in kwargs.items() if _is_numeric(v)]
+    kind, base = _outcome(fn, args, kwargs)
+    tried = 1
+    if kind != "ok":
+        problems.append(f"{name}: the example call fails: {base}")
+        return tried
+
+    def with_value(slot, value):
+        a, k = list(args), dict(kwargs)
+        if slot[0] == "arg":
+            a[slot[1]] = value
+        else:
+            k[slot[1]] = value
+        return a, k
+
+    for slot in slots:
+        original = args[slot[1]] if slot[0] == "arg" else kwargs[slot[1]]
+        for label, value, expect in _variants(original):
+            tried += 1
+            where = f"{name} ({slot[1]} = {label})"
+            kind, result = _outcome(fn, *with_value(slot, value))
+            if kind == "other":
+                problems.append(f"{where}: {result}")
+                continue
+            if expect == "type" and kind != "TypeError":
+                problems.append(f"{where}: expected TypeError, got {kind} {str(result)[:100]}")
+            elif expect == "value" and kind != "ValueError":
+                problems.append(f"{where}: expected ValueError, got {kind} {str(result)[:100]}")
+            elif kind == "ok" and name not in NON_FINITE_OK and not _finite(_summary(result)):
+                problems.append(f"{where}: non-finite result for finite input")
+            elif expect == "same":
+                ref_kind, ref = _outcome(fn, *with_value(slot, np.array(value, dtype=np.float64)))
+                if ref_kind != kind:
+                    problems.append(f"{where}: {kind} but float64 gives {ref_kind} ({str(result)[:80]})")
+                elif kind == "ok" and not _equal(_summary(result), _summary(ref)):
+                    problems.append(f"{where}: differs from the float64 call")
+    return tried
+
+
+def _limit_memory(extra_bytes=2**31):
+    """Address space: what is mapped now plus 2 GiB, so that a huge conversion fails at once (MemoryError)."""
+    with open("/proc/self/statm") as f:
+        pages = int(f.read().split()[0])
+    limit = pages * resource.getpagesize() + extra_bytes
+    resource.setrlimit(resource.RLIMIT_AS, (limit, resource.getrlimit(resource.RLIMIT_AS)[1]))
+
+
+def main() -> None:
+    c = context()
+    _limit_memory()
+    found = callables()
+    covered = set(EXAMPLES)
+    missing = [n for n in found if n not in covered and not n.startswith("Options:")]
+    problems: list[str] = []
+    tried = 0
+    for name in found:
+        if name in EXAMPLES:
+            print(name, file=sys.stderr, flush=True)  # the last name printed is the culprit of a crash
+            tried += sweep_one(name, EXAMPLES[name], c, problems)
+    print(json.dumps({"functions": len([n for n in found if n in covered]), "inputs": tried, "missing": missing,
+                      "problems": problems, "options_classes": [n for n in found if n.startswith("Options:")]}))
+
+
+if __name__ == "__main__":
+    main()
