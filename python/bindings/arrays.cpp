@@ -40,7 +40,7 @@ std::string dtype_str(const py::array& a) { return py::str(a.dtype()).cast<std::
 // chained to it; MemoryError and what is not an Exception (KeyboardInterrupt)
 // pass through unchanged.
 [[noreturn]] void rethrow_named(py::error_already_set& e, PyObject* type, const std::string& message) {
-  if (e.matches(PyExc_MemoryError) || !e.matches(PyExc_Exception)) throw;
+  if (e.matches(PyExc_MemoryError) || !e.matches(PyExc_Exception)) throw e;
   py::raise_from(e, type, message.c_str());
   throw py::error_already_set();
 }
@@ -137,6 +137,12 @@ double as_scalar(py::handle obj, const char* name) {
   if (!b.batch_shape.empty())
     throw py::value_error(std::string(name) + ": expected one number, got shape " + shape_str(b.array));
   return b.array.data()[0];
+}
+
+double as_number(py::handle obj, const std::string& name) {
+  const Array a = as_float_array(obj, name.c_str());
+  if (a.ndim() != 0) throw py::value_error(name + ": expected a number, got shape " + shape_str(a));
+  return a.data()[0];
 }
 
 Array new_output(ShapeRef batch_shape, ShapeRef trailing) {

@@ -50,6 +50,9 @@ Batch as_batch(py::handle obj, const char* name, ShapeRef trailing);
 
 // One finite real number (a Python or NumPy scalar, or a 0-d array).
 double as_scalar(py::handle obj, const char* name);
+// One real number that may be NaN or inf: a table's value whose domain the
+// caller's validation states (e.g. a joint limit of inf: unknown).
+double as_number(py::handle obj, const std::string& name);
 
 // A Python argument that is one real number, converted by real(); any object
 // is accepted by the dispatch, so that the error comes from as_scalar and

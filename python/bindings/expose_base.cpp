@@ -15,10 +15,7 @@ BaseParams params_from_dict(const py::dict& d) {
   std::map<std::string, double> values;
   for (const auto& [k, v] : d) {
     const std::string key = py::str(k);
-    if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
-      throw py::value_error("base parameter '" + key + "': expected a number, got " +
-                            py::repr(v).cast<std::string>());
-    values[key] = v.cast<double>();
+    values[key] = as_number(v, "base parameter '" + key + "'");
   }
   return BaseParams::from_values(values);
 }

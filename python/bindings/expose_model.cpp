@@ -39,10 +39,7 @@ Eigen::Vector3d vector3(py::handle h, const std::string& name) {
 
 double number(const py::dict& d, const char* key, const std::string& where, double fallback) {
   if (!d.contains(key)) return fallback;
-  const py::handle v = d[key];
-  if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
-    throw py::value_error(where + "." + key + ": expected a number");
-  return v.cast<double>();
+  return as_number(d[key], where + "." + key);
 }
 
 // A joint from a dict with keys name, link, mass, com (3,), inertia (3,3) and

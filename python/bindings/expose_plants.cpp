@@ -33,7 +33,11 @@ template <class Plant, int A, int B, class Class>
 void add_state(Class& cls, const char* a, const char* b, const char* doc = nullptr) {
   cls.def_static(
       "state",
-      [a, b](py::handle x, py::handle y) { return Eigen::VectorXd(Plant::state(vecN<A>(x, a), vecN<B>(y, b))); },
+      [a, b](py::handle x, py::handle y) {
+        const Eigen::VectorXd s = Plant::state(vecN<A>(x, a), vecN<B>(y, b));
+        check_finite_output(s.data(), s.size(), (std::string(a) + ", " + b).c_str(), kPlantDomain);
+        return s;
+      },
       py::arg(a), py::arg(b), doc);
 }
 

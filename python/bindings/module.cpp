@@ -11,6 +11,10 @@ PYBIND11_MODULE(_core, m) {
   m.doc() = "mobman C++ core: models, kinematics and dynamics kernels, plants, controllers, references, the loop";
   py::register_exception<mobman::ModelError>(m, "ModelError", PyExc_ValueError);
   m.attr("MAX_DOF") = mobman::kMaxDof;
+  m.def("_real_array", [](py::handle a, const std::string& name) { return as_batch(a, name.c_str(), {}).array; },
+        py::arg("a"), py::arg("name"),
+        "a as a float64 array through the boundary's conversion (TypeError, ValueError naming `name`): for "
+        "Python code that combines arguments before passing them on.");
   PyArm arm(m, "Arm", "Serial chain of revolute joints (constant model).");
   expose_model(m, arm);
   expose_kinematics(arm);

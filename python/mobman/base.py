@@ -140,16 +140,18 @@ class SkidSteer(_core.SkidSteer):
 
 
 def _stack(a, b, names: str) -> np.ndarray:
-    try:
-        x, y = np.broadcast_arrays(np.asarray(a), np.asarray(b))
-    except ValueError:
-        raise ValueError(f"{names}: shapes do not broadcast: {np.shape(a)} and {np.shape(b)}") from None
-    return np.stack([x, y], axis=-1)
+    return _stack_named([a, b], names.split(", "))
 
 
 def _stack3(a, b, c) -> np.ndarray:
+    return _stack_named([a, b, c], ["v_x", "v_y", "omega"])
+
+
+def _stack_named(values: list, names: list[str]) -> np.ndarray:
+    """The arguments (each checked by the C++ boundary under its name) broadcast and stacked along a last axis."""
+    arrays = [_core._real_array(v, n) for v, n in zip(values, names)]
     try:
-        x, y, z = np.broadcast_arrays(np.asarray(a), np.asarray(b), np.asarray(c))
+        return np.stack(np.broadcast_arrays(*arrays), axis=-1)
     except ValueError:
-        raise ValueError(f"v_x, v_y, omega: shapes do not broadcast: {np.shape(a)}, {np.shape(b)}, {np.shape(c)}") from None
-    return np.stack([x, y, z], axis=-1)
+        shapes = ", ".join(str(a.shape) for a in arrays)
+        raise ValueError(f"{', '.join(names)}: shapes do not broadcast: {shapes}") from None

@@ -28,6 +28,11 @@ HUGE_BYTES = 2**34  # a broadcast view whose float64 copy (16 GiB) is beyond the
 NON_FINITE_OK = {"SkidSteer._icr", "mobman.SkidSteer.icr", "turning_radius", "mobman.SkidSteer.simulate"}
 
 
+# Wrappers whose numbers go into an options table: the options' conversion (python/bindings/options.hpp) refuses
+# a wrong type with a ValueError naming the key.
+OPTION_VALUES = {"mobman.SkidSteer.simulate"}
+
+
 class _Object(dict):
     """The summary of an object: its properties (model data, which may be inf: not checked for finiteness)."""
 
@@ -107,9 +112,10 @@ def context() -> SimpleNamespace:
     c.loop = _core.sim.LoopSettings.for_duration(0.01, 1e-3)
     c.estimator = _core.control.GradientEstimator(np.array([1.0, 2.0]), np.array([1.0, 1.0]))
     c.reference_model = _core.control.ReferenceModel(10.0, 0.7)
-    c.pi_tracking = _core.control.BaseTrackingController(c.base, c.gains.kinematic, c.gains.velocity, 1e-3)
     c.mrac_tracking = _core.control.BaseMracController(c.base, c.gains.kinematic, c.velocity_mrac, 1e-3)
     c.mrac_step = _core.control.MracVelocityStep(c.base, c.velocity_mrac, 1e-3, np.array([0.5, 0.0]))
+    c.scaling = _core.ModelScaling(mass_scale=1.1, inertia_scale=0.9, friction_scale=1.0)
+    c.payload = mrac.planar_plant(m, True).payload
     c.dh = c.arm.dh
     c.joints = [dict(name=n, link=l, mass=li["mass"], com=li["com"], inertia=li["inertia"])
                 for n, l, li in zip(c.arm.joint_names, c.arm.link_names, c.arm.link_inertials)]
@@ -157,6 +163,7 @@ E.update({
                                                  {}),
     "SkidSteer.free_body_energy": lambda c: (c.base.free_body_energy, [np.array([0, 0, 0.1, 0.5, 0, 0.2, 1.0, 1.0])],
                                              {}),
+    "_real_array": lambda c: (_core._real_array, [np.array([1.0, 2.0]), "x"], {}),
     "solid_cylinder_inertia": lambda c: (_core.solid_cylinder_inertia, [2.0, 0.1, 0.1], {}),
     "turning_radius": lambda c: (_core.turning_radius, [1.0, 0.5, 0.6], {}),
     "validate_inertia": lambda c: (_core.validate_inertia, [2.0, np.array([0.0, 0.0, 0.1]), np.eye(3) * 0.01], {}),
@@ -231,11 +238,14 @@ E.update({
     "references.PoseStep.__init__": lambda c: (_core.references.PoseStep, [0.5], {}),
     "references.NoBaseMotion.__init__": lambda c: (_core.references.NoBaseMotion, [], {}),
     # sim
-    "sim.run": lambda c: (_core.sim.run, [_core.plants.FreeBodyPlant(c.base), c.pi_tracking, c.trajectory,
-                                          np.zeros(8), c.loop], {}),
-    "sim.RunResult.__init__": lambda c: (_core.sim.run, [_core.plants.DecoupledPlanarPlant(c.planar_plant),
-                                                         _core.control.PlanarMrac(c.planar_controller), c.trajectory,
-                                                         np.zeros(6), c.loop], {}),
+    # a new controller per call: a controller keeps its state after a run
+    "sim.run": lambda c: (lambda x0: _core.sim.run(
+        _core.plants.FreeBodyPlant(c.base),
+        _core.control.BaseTrackingController(c.base, c.gains.kinematic, c.gains.velocity, 1e-3), c.trajectory, x0,
+        c.loop), [np.zeros(8)], {}),
+    "sim.RunResult.__init__": lambda c: (lambda x0: _core.sim.run(
+        _core.plants.DecoupledPlanarPlant(c.planar_plant), _core.control.PlanarMrac(c.planar_controller),
+        c.trajectory, x0, c.loop), [np.zeros(6)], {}),
     # experiments
     "experiments.run_arm_tracking": lambda c: (_core.experiments.run_arm_tracking, [c.arm, c.arm_tracking], {}),
     "experiments.arm_path_feasibility": lambda c: (_core.experiments.arm_path_feasibility, [c.arm, c.path, 0.05, 0.01],
@@ -313,10 +323,11 @@ def _variants(v):
     for dt in ("bool", "complex64", "complex128", "clongdouble", "datetime64[s]", "timedelta64[s]", "U8", "S8", "V8"):
         out.append((f"dtype {dt}", np.zeros(a.shape, dtype=dt), "type"))
     out.append(("structured", np.zeros(a.shape, dtype=[("x", "f8"), ("y", "i4")]), "type"))
-    out.append(("object of None", np.full(a.shape, None, dtype=object), "type"))
-    out.append(("object of str", np.full(a.shape, "1.0", dtype=object), "type"))
-    out.append(("object of bool", np.full(a.shape, True, dtype=object), "type"))
-    out.append(("object of complex", np.full(a.shape, 1 + 1j, dtype=object), "type"))
+    bad_objects = "type" if a.size else "same"  # an empty object array holds nothing that is not a number
+    out.append(("object of None", np.full(a.shape, None, dtype=object), bad_objects))
+    out.append(("object of str", np.full(a.shape, "1.0", dtype=object), bad_objects))
+    out.append(("object of bool", np.full(a.shape, True, dtype=object), bad_objects))
+    out.append(("object of complex", np.full(a.shape, 1 + 1j, dtype=object), bad_objects))
     out.append(("object of int 2**2000", np.full(a.shape, 2**2000, dtype=object), "value" if a.size else "any"))
     ro = a.copy()
     ro.flags.writeable = False
@@ -404,10 +415,22 @@ def _finite(x) -> bool:
 def _outcome(fn, args, kwargs):
     try:
         return "ok", fn(*args, **kwargs)
-    except OK_ERRORS as e:
-        return type(e).__name__, str(e)
+    except OK_ERRORS as e:  # by the allowed class (mobman.ModelError is a ValueError)
+        return next(k.__name__ for k in OK_ERRORS if isinstance(e, k)), str(e)
     except Exception as e:  # noqa: BLE001 - any other exception is a finding
         return "other", f"{type(e).__name__}: {e}"
+
+
+def _float64_like(value, original):
+    """The oracle's input: value as float64, a scalar where the example's argument is one."""
+    a = np.array(value, dtype=np.float64)
+    return np.float64(a) if a.ndim == 0 and np.ndim(original) == 0 and not isinstance(original, np.ndarray) else a
+
+
+def _strict_options_case(value) -> bool:
+    """A value an options table refuses by its own convention (a number is int or float, not a 0-d array; None
+    is "not given" for the wrappers): any allowed outcome."""
+    return value is None or isinstance(value, np.ndarray) and value.ndim == 0
 
 
 def sweep_one(name, example, c, problems) -> int:
@@ -433,22 +456,71 @@ def sweep_one(name, example, c, problems) -> int:
         for label, value, expect in _variants(original):
             tried += 1
             where = f"{name} ({slot[1]} = {label})"
+            if name in OPTION_VALUES and _strict_options_case(value):
+                expect = "any"
             kind, result = _outcome(fn, *with_value(slot, value))
             if kind == "other":
                 problems.append(f"{where}: {result}")
                 continue
-            if expect == "type" and kind != "TypeError":
+            if expect == "type" and kind != "TypeError" and not (name in OPTION_VALUES and kind == "ValueError"):
                 problems.append(f"{where}: expected TypeError, got {kind} {str(result)[:100]}")
             elif expect == "value" and kind != "ValueError":
                 problems.append(f"{where}: expected ValueError, got {kind} {str(result)[:100]}")
             elif kind == "ok" and name not in NON_FINITE_OK and not _finite(_summary(result)):
                 problems.append(f"{where}: non-finite result for finite input")
             elif expect == "same":
-                ref_kind, ref = _outcome(fn, *with_value(slot, np.array(value, dtype=np.float64)))
+                ref_kind, ref = _outcome(fn, *with_value(slot, _float64_like(value, original)))
                 if ref_kind != kind:
                     problems.append(f"{where}: {kind} but float64 gives {ref_kind} ({str(result)[:80]})")
                 elif kind == "ok" and not _equal(_summary(result), _summary(ref)):
                     problems.append(f"{where}: differs from the float64 call")
+    return tried
+
+
+# ---- options classes: every numeric key of an instance, through from_dict and the property setter ----------
+def _options_instances(c) -> dict:
+    """Options instances reachable from the context (and their nested tables), by qualified class name."""
+    names = {cls: f"{prefix}{cls.__name__}" for prefix, mod in
+             [("", _core)] + [(f"{m}.", getattr(_core, m)) for m in SUBMODULES]
+             for cls in vars(mod).values() if isinstance(cls, type) and _is_options(cls)}
+    found: dict = {}
+
+    def visit(x):
+        if type(x) in names and names[type(x)] not in found:
+            found[names[type(x)]] = x
+            for attribute, p in vars(type(x)).items():
+                if isinstance(p, property):
+                    visit(getattr(x, attribute))
+    for v in vars(c).values():
+        visit(v)
+    return found
+
+
+def sweep_options(name, o, problems) -> int:
+    cls, d, tried = type(o), o.to_dict(), 0
+    for key, v in d.items():
+        if isinstance(v, bool) or not (isinstance(v, float) or isinstance(v, np.ndarray) and v.dtype == np.float64):
+            continue
+        attribute = key if hasattr(o, key) else key + "_"
+        ways = [("from_dict", lambda x: cls.from_dict(dict(d, **{key: x})))]
+        if hasattr(o, attribute):  # (a key of an inline table is the nested object's property)
+            ways.append(("setter", lambda x: setattr(cls.from_dict(d), attribute, x)))
+        for label, value, expect in _variants(v):
+            expect = "any" if _strict_options_case(value) else expect
+            for how, call in ways:
+                tried += 1
+                where = f"{name}.{how} ({key} = {label})"
+                kind, result = _outcome(call, [value], {})
+                if kind == "other":
+                    problems.append(f"{where}: {result}")
+                elif expect == "type" and kind not in ("TypeError", "ValueError"):
+                    problems.append(f"{where}: expected TypeError or ValueError, got {kind}")
+                elif expect == "same":
+                    ref_kind, ref = _outcome(call, [_float64_like(value, v)], {})
+                    if ref_kind != kind:
+                        problems.append(f"{where}: {kind} but float64 gives {ref_kind} ({str(result)[:80]})")
+                    elif kind == "ok" and how == "from_dict" and not _equal(_summary(result), _summary(ref)):
+                        problems.append(f"{where}: differs from the float64 call")
     return tried
 
 
@@ -472,8 +544,16 @@ def main() -> None:
         if name in EXAMPLES:
             print(name, file=sys.stderr, flush=True)  # the last name printed is the culprit of a crash
             tried += sweep_one(name, EXAMPLES[name], c, problems)
-    print(json.dumps({"functions": len([n for n in found if n in covered]), "inputs": tried, "missing": missing,
-                      "problems": problems, "options_classes": [n for n in found if n.startswith("Options:")]}))
+    instances = _options_instances(c)
+    for name in found:
+        if name.startswith("Options:"):
+            if name[len("Options:"):] not in instances:
+                missing.append(name)
+                continue
+            print(name, file=sys.stderr, flush=True)
+            tried += sweep_options(name, instances[name[len("Options:"):]], problems)
+    print(json.dumps({"functions": len(found) - len(missing), "inputs": tried, "missing": missing,
+                      "problems": problems}))
 
 
 if __name__ == "__main__":

@@ -60,14 +60,22 @@ def test_frames_end_at_the_flange(lwa3):
     (np.zeros(()), r"q: expected shape"),
     ([0.0] * 6 + [np.nan], "finite"),
     ([0.0] * 6 + [np.inf], "finite"),
-    (np.zeros(7, dtype=complex), "real numbers"),
-    (np.zeros(7, dtype=bool), "real numbers"),
-    (["a"] * 7, "real numbers"),
-    ("not an array", "real numbers"),
-    (None, "real numbers"),
 ])
 def test_bad_q_is_refused(lwa3, method, bad, match):
     with pytest.raises(ValueError, match=match):
+        getattr(lwa3, method)(bad)
+
+
+@pytest.mark.parametrize("method", ["fk", "frames", "jacobian", "com"])
+@pytest.mark.parametrize("bad, match", [
+    (np.zeros(7, dtype=complex), "q: expected real numbers.*complex128"),
+    (np.zeros(7, dtype=bool), "q: expected real numbers.*bool"),
+    (["a"] * 7, "q: expected real numbers.*<U1"),
+    ("not an array", "q: expected real numbers.*<U12"),
+    (None, "q: expected real numbers.*None"),
+])
+def test_q_of_another_type_is_a_type_error(lwa3, method, bad, match):
+    with pytest.raises(TypeError, match=match):
         getattr(lwa3, method)(bad)
 
 
@@ -97,11 +105,16 @@ def _joint(**over):
     (dict(velocity=0.0), "velocity: must be > 0"),
     (dict(torque_peak=-3.0), "torque_peak: must be > 0"),
     (dict(color="red"), "unknown key 'color'"),
-    (dict(mass="heavy"), "mass: expected a number"),
 ])
 def test_bad_model_fields_are_named(over, match):
     with pytest.raises(ValueError, match=match):
         mobman.Arm.from_dh_table("x", np.array([[0.1, 0.0, 0.0, 0.0]]), [_joint(**over)])
+
+
+@pytest.mark.parametrize("value", ["heavy", True, 1j, None])
+def test_a_model_field_of_another_type_is_a_type_error(value):
+    with pytest.raises(TypeError, match=r"^joints\[0\]\.mass: expected real numbers"):
+        mobman.Arm.from_dh_table("x", np.array([[0.1, 0.0, 0.0, 0.0]]), [_joint(mass=value)])
 
 
 def test_dh_table_shape_is_checked():

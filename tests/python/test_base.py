@@ -31,11 +31,16 @@ def test_rmp400_parameters(base):
     ("rear_axle", -0.2, "'rear_axle'"),
     ("x_icr", 0.5, "'x_icr'"),
     ("battery_voltage", float("nan"), "'battery_voltage': must be finite"),
-    ("wheel_radius", "big", "'wheel_radius': expected a number"),
 ])
 def test_bad_parameters_name_the_key(base, key, value, message):
     with pytest.raises(ValueError, match=message):
         base.with_params(**{key: value})
+
+
+@pytest.mark.parametrize("value", ["big", True, 1j, None])
+def test_a_parameter_of_another_type_is_a_type_error(base, value):
+    with pytest.raises(TypeError, match="^base parameter 'wheel_radius': expected real numbers"):
+        base.with_params(wheel_radius=value)
 
 
 def test_bad_files_refused(tmp_path, base):
@@ -64,7 +69,7 @@ def test_kinematics_broadcast_and_validate(base):
     assert base.wheel_speeds(np.zeros((4, 5)), 1.0).shape == (4, 5, 2)
     with pytest.raises(ValueError, match="finite"):
         base.wheel_speeds(np.nan, 1.0)
-    with pytest.raises(ValueError, match="real numbers"):
+    with pytest.raises(TypeError, match="^w_left: expected real numbers"):
         base.body_velocity("a", 1.0)
     # A turn on the spot: opposite wheel speeds, ICR at (x_ICR, 0), turning radius 0 (3.62 corrected).
     wl, wr = base.wheel_speeds(0.0, 1.0)

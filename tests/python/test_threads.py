@@ -34,9 +34,9 @@ def _largest_pause_of_another_thread(call):
     return end - start, max(np.diff(during))
 
 
-def _long_enough(make_call, seconds=0.3):
+def _long_enough(make_call, seconds=0.2):
     """A call of make_call(n) that takes at least `seconds` (n doubled until it does)."""
-    n = 1000
+    n = 16000
     while True:
         call = make_call(n)
         t0 = time.perf_counter()
