@@ -20,8 +20,10 @@ void add_dynamics(Class& cls) {
       .def_property_readonly_static("input_size", [](py::object) { return m; })
       .def(
           "derivative",
-          [](const Plant& p, py::handle x, py::handle u, double t) {
-            return Eigen::VectorXd(p.derivative(vecN<n>(x, "state"), vecN<m>(u, "input"), t));
+          [](const Plant& p, py::handle x, py::handle u, const RealArg& t) {
+            const Eigen::VectorXd dx = p.derivative(vecN<n>(x, "state"), vecN<m>(u, "input"), real(t, "t"));
+            check_finite_output(dx.data(), dx.size(), "state, input, t", kPlantDomain);
+            return dx;
           },
           py::arg("state"), py::arg("input"), py::arg("t") = 0.0, "dx/dt of the state for the input at time t.");
 }
@@ -31,7 +33,11 @@ template <class Plant, int A, int B, class Class>
 void add_state(Class& cls, const char* a, const char* b, const char* doc = nullptr) {
   cls.def_static(
       "state",
-      [a, b](py::handle x, py::handle y) { return Eigen::VectorXd(Plant::state(vecN<A>(x, a), vecN<B>(y, b))); },
+      [a, b](py::handle x, py::handle y) {
+        const Eigen::VectorXd s = Plant::state(vecN<A>(x, a), vecN<B>(y, b));
+        check_finite_output(s.data(), s.size(), (std::string(a) + ", " + b).c_str(), kPlantDomain);
+        return s;
+      },
       py::arg(a), py::arg(b), doc);
 }
 
