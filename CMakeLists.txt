@@ -17,6 +17,20 @@ option(MOBMAN_BUILD_BENCH "Build the Google Benchmark programs" OFF)
 # and allocator as in Debian's generically built KDL (docs/design.md, "Build").
 option(MOBMAN_NATIVE "Compile with -march=native (local benchmarks only)" OFF)
 
+# make sanitize: the C++ tests under AddressSanitizer and
+# UndefinedBehaviorSanitizer, in a build of their own (build/sanitize). Every
+# target is instrumented (a static library and the tests, so the checks see
+# both sides of each call); -fno-sanitize-recover makes any undefined
+# behaviour fatal, so a finding fails ctest. -O1 keeps the instrumented suite
+# fast enough for CI; the Makefile picks the Debug build type, so that
+# assertions (Eigen's index checks among them) stay on.
+option(MOBMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MOBMAN_SANITIZE)
+  set(MOBMAN_SANITIZERS -fsanitize=address,undefined)
+  add_compile_options(${MOBMAN_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  add_link_options(${MOBMAN_SANITIZERS})
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)

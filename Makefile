@@ -1,5 +1,7 @@
 # make demo: set up everything, then run every seed experiment into mobman-out/.
 # make test: set up everything, then ctest (C++) and pytest (Python).
+# make sanitize: the C++ tests under AddressSanitizer and UBSan (CI runs it too).
+# make fuzz: each fuzz harness (fuzz/) for FUZZ_TIME seconds.
 # Set-up: Debian packages (when missing), .venv, the package with its test extras.
 SHELL := /bin/bash
 PY ?= python3
@@ -10,7 +12,7 @@ DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev
                 libgtest-dev libbenchmark-dev python3-pykdl python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all demo test system-deps venv install cpp-test py-test bench clean
+.PHONY: all demo test system-deps venv install cpp-test py-test sanitize fuzz bench clean
 
 all: test
 
@@ -45,6 +47,26 @@ py-test: install
 	$(VENV)/bin/python -m pytest -q
 
 test: install cpp-test py-test
+
+# A finding stops the test program with a non-zero status (ctest fails):
+# halt_on_error for ASan, -fno-sanitize-recover (CMakeLists.txt) for UBSan.
+SANITIZE_BUILD := build/sanitize
+SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1 \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+sanitize: system-deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DMOBMAN_SANITIZE=ON -DMOBMAN_BUILD_TESTS=ON
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
+
+# Each harness of fuzz/ for FUZZ_TIME seconds (corpus and findings in
+# build/fuzz/NAME); the first finding stops it with its input saved.
+FUZZ_TIME ?= 300
+FUZZ_HARNESSES := urdf toml_config arrays
+fuzz: install
+	@for h in $(FUZZ_HARNESSES); do \
+	  echo "fuzz: $$h for $(FUZZ_TIME) s"; \
+	  $(VENV)/bin/python fuzz/run.py $$h -max_total_time=$(FUZZ_TIME) -timeout=10 -print_final_stats=1 || exit 1; \
+	done
 
 # Pinocchio's C++ headers come from the pin wheel in .venv (header-only, so
 # they are compiled with mobman's flags); two builds: portable -O3 (as the

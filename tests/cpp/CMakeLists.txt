@@ -11,6 +11,12 @@ gtest_discover_tests(mobman_tests DISCOVERY_TIMEOUT 60)
 
 # The C++ example is built against the installed package (find_package(mobman)),
 # exactly as a user would: install into the build tree, configure, build, run.
+# Not in the sanitized build (make sanitize): the example is compiled without
+# the sanitizers, so it cannot link the instrumented library, and what it
+# tests (the installed package) is the same in both builds.
+if(MOBMAN_SANITIZE)
+  return()
+endif()
 set(MOBMAN_TEST_PREFIX ${PROJECT_BINARY_DIR}/test-install)
 add_test(NAME example_install
   COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${MOBMAN_TEST_PREFIX})

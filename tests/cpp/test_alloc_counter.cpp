@@ -8,13 +8,6 @@
 
 #include "alloc_counter.hpp"
 
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-}
-
 namespace {
 std::atomic<std::size_t> g_allocations{0};
 void count() noexcept { g_allocations.fetch_add(1, std::memory_order_relaxed); }
@@ -22,7 +15,24 @@ void count() noexcept { g_allocations.fetch_add(1, std::memory_order_relaxed); }
 
 std::size_t mobman::test::allocation_count() noexcept { return g_allocations.load(); }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer (make sanitize), which owns the malloc family, the
+// count comes from its allocation hook instead: interposed functions would
+// hand it memory from glibc's heap to free.
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+void on_malloc(const volatile void*, std::size_t) { count(); }
+void on_free(const volatile void*) {}
+[[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}  // namespace
+#else
 extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+
 void* malloc(std::size_t n) {
   count();
   return __libc_malloc(n);
@@ -51,3 +61,4 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
   return 0;
 }
 }
+#endif
