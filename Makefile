@@ -9,7 +9,7 @@ VENV := .venv
 BUILD := build/cpp
 JOBS ?= $(shell nproc)
 DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev liburdfdom-dev \
-                libgtest-dev libbenchmark-dev python3-pykdl python3-venv
+                libgtest-dev libbenchmark-dev python3-pykdl python3-venv ninja-build
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all demo test system-deps venv install cpp-test py-test sanitize fuzz bench clean
@@ -29,11 +29,30 @@ $(VENV)/bin/python:
 
 venv: system-deps $(VENV)/bin/python
 
-install: venv
-	$(VENV)/bin/pip install -q ".[test]"
+# The build reuses its work: the build requirements (pyproject.toml's
+# [build-system] requires, read from there) are installed into .venv once,
+# and pip builds without isolation, so that the build tree
+# (build/<wheel tag>, pyproject.toml) keeps the same paths from run to run
+# and recompiles only what changed; pip runs at all only when a file that goes
+# into the package is newer than the last install (INSTALL_STAMP).
+BUILD_DEPS_STAMP := $(VENV)/.build-requires
+INSTALL_STAMP := $(VENV)/.mobman-installed
+INSTALL_SOURCES := $(shell find cpp python cmake -type f -not -path '*/__pycache__/*') \
+                   CMakeLists.txt pyproject.toml README.md
+
+$(BUILD_DEPS_STAMP): pyproject.toml | venv
+	$(VENV)/bin/python -c 'import tomllib; print(*tomllib.load(open("pyproject.toml", "rb"))["build-system"]["requires"], sep="\n")' > $@.txt
+	$(VENV)/bin/pip install -q -r $@.txt
+	touch $@
+
+$(INSTALL_STAMP): $(INSTALL_SOURCES) $(BUILD_DEPS_STAMP) | venv
+	$(VENV)/bin/pip install -q --no-build-isolation ".[test]"
 	@# PyKDL (Debian's python3-pykdl) is used as an oracle and a peer in tests and bench/.
 	@site=$$($(VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["platlib"])'); \
 	for f in /usr/lib/python3/dist-packages/PyKDL*.so; do [ -e "$$f" ] && ln -sf "$$f" "$$site/"; done; true
+	touch $@
+
+install: venv $(INSTALL_STAMP)
 
 demo: install
 	$(VENV)/bin/mobman demo --out mobman-out

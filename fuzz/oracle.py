@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -22,6 +23,9 @@ ALLOWED = (ValueError, TypeError, MemoryError, mobman.ModelError)
 NOT_ALLOWED = (UnicodeError,)
 KNOWN = {k for k in os.environ.get("MOBMAN_FUZZ_KNOWN", "").split(",") if k}
 _reported: set[str] = set()
+# The harnesses' input files: in memory where there is /dev/shm (writing a
+# disk file per execution costs more than the execution).
+SCRATCH = tempfile.mkdtemp(prefix="mobman-fuzz-", dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
 
 
 class Finding(Exception):

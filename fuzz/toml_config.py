@@ -5,21 +5,22 @@ options of the C++ core built from every table of the result (each
 `from_dict` of mobman._core, with the table's key as its place in errors),
 the arm and the base models. Seeded with the shipped data files.
 
-An input is one byte choosing the data file and mode, then the file's bytes.
+An input is one byte choosing the data file and mode, one choosing the
+options class (one per input, so that an execution stays cheap), then the
+file's bytes.
 """
 from __future__ import annotations
 
 import inspect
 import os
-import tempfile
 
 import mobman
 from mobman import _core, config
-from oracle import call
+from oracle import SCRATCH, call
 
 DATA = os.path.join(os.path.dirname(mobman.__file__), "data")
 NAMES = sorted(f for f in os.listdir(DATA) if f.endswith(".toml"))
-_FILE = os.path.join(tempfile.mkdtemp(prefix="mobman-fuzz-toml-"), "user.toml")
+_FILE = os.path.join(SCRATCH, "user.toml")
 
 
 def _options_classes() -> list:
@@ -39,7 +40,8 @@ OPTIONS = _options_classes()
 
 
 def seeds() -> list[bytes]:
-    return [bytes([i]) + open(os.path.join(DATA, n), "rb").read() for i, n in enumerate(NAMES)]
+    files = [open(os.path.join(DATA, n), "rb").read() for n in NAMES]
+    return [bytes([i, k]) + f for i, f in enumerate(files) for k in range(len(OPTIONS))]
 
 
 def _tables(table: dict, where: str = ""):
@@ -49,22 +51,21 @@ def _tables(table: dict, where: str = ""):
             yield from _tables(value, f"{where}{key}.")
 
 
-def _build(merged: dict) -> None:
+def _build(merged: dict, cls) -> None:
     call(mobman.Arm.from_dh_config, merged)
     call(mobman.SkidSteer.from_config, merged)
     for where, table in _tables(merged):
-        for cls in OPTIONS:
-            call(cls.from_dict, table, where)
+        call(cls.from_dict, table, where)
 
 
 def TestOneInput(data: bytes) -> None:
-    if not data:
+    if len(data) < 2:
         return
     name = NAMES[data[0] % len(NAMES)]
     modes = [None] + config.modes(name)
     mode = modes[(data[0] // len(NAMES)) % len(modes)]
     with open(_FILE, "wb") as f:
-        f.write(data[1:])
+        f.write(data[2:])
     merged = call(config.load, name, _FILE, mode)
     if merged is not None:
-        _build(merged)
+        _build(merged, OPTIONS[data[1] % len(OPTIONS)])

@@ -11,16 +11,15 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 
 import numpy as np
 
 import mobman
-from oracle import call, expect_finite, report
+from oracle import SCRATCH, call, expect_finite, report
 
 DATA = os.path.join(os.path.dirname(mobman.__file__), "data")
 _LINK = re.compile(r'<link\s+name\s*=\s*"([^"]*)"')
-_FILE = os.path.join(tempfile.mkdtemp(prefix="mobman-fuzz-urdf-"), "fuzz.urdf")
+_FILE = os.path.join(SCRATCH, "fuzz.urdf")
 
 
 def seeds() -> list[bytes]:
