@@ -6,9 +6,9 @@ NAME is a module here (urdf, toml_config, arrays) with TestOneInput(data)
 and seeds(). The corpus is $MOBMAN_FUZZ_DIR/NAME/corpus (default
 build/fuzz), seeded from the shipped files on every start and grown by the
 run; a finding is written to $MOBMAN_FUZZ_DIR/NAME/ as crash-<sha1> (or
-timeout-<sha1>, oom-<sha1>), and `python fuzz/run.py NAME FILE` reruns it. mobman's Python code is
-instrumented for coverage; the C++ extension is not (its crashes are still
-caught, as signals).
+timeout-<sha1>, oom-<sha1>), and `python fuzz/run.py NAME FILE` reruns it.
+mobman's Python code is instrumented for coverage; the C++ extension is not
+(its crashes are still caught, as signals).
 """
 from __future__ import annotations
 
