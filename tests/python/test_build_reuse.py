@@ -1,12 +1,12 @@
 """The README's two commands reuse one build (Makefile: install). pip builds
 without isolation, so the CMake cache of the package's build tree
-(build/<wheel tag>) names only paths that outlive the build -- an isolated
-build's requirements live in a temporary directory that pip deletes, and a
-rerun then reconfigures from scratch and recompiles everything -- and after
-an install the tree is up to date (a rerun has nothing to compile)."""
+(build/<wheel tag>) names only paths that outlive the build: an isolated
+build's requirements (pybind11, numpy, pybind11-stubgen) live in a temporary
+directory that pip deletes, and every rerun then reconfigured against new
+paths and recompiled everything. Checked here on the cache, instead of by
+building twice (minutes); a Ninja dry run cannot say it either, since the
+globs' check (CONFIGURE_DEPENDS) always schedules a CMake rerun first."""
 import re
-import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -34,10 +34,3 @@ def test_cached_paths_outlive_the_build():
     gone = sorted({p for p in paths if not Path(p).exists()})
     assert paths and not gone, f"the build's cache names paths that are gone (an isolated build?): {gone}"
 
-
-def test_nothing_to_compile_after_install():
-    tree = _build_tree()
-    if not (tree / "build.ninja").exists() or not shutil.which("ninja"):
-        pytest.skip("the dry run needs the Ninja generator")
-    r = subprocess.run(["ninja", "-C", str(tree), "-n"], capture_output=True, text=True, check=True)
-    assert "no work to do" in r.stdout, r.stdout[-2000:]
