@@ -21,9 +21,9 @@ namespace {
 ParameterVector parameter_vector(py::handle h, const char* name) {
   const Batch b = as_batch(h, name, {});
   if (b.batch_shape.size() > 1) throw py::value_error(std::string(name) + ": expected a 1-D array");
-  ParameterVector v(b.count);
   if (b.count > kMaxParameters)
     throw py::value_error(std::string(name) + ": at most " + std::to_string(kMaxParameters) + " parameters");
+  ParameterVector v(b.count);
   for (py::ssize_t i = 0; i < b.count; ++i) v(i) = b.array.data()[i];
   return v;
 }
@@ -169,13 +169,20 @@ void expose_control(py::module_& m) {
       .def("update",
            [](GradientEstimator& e, double z, py::handle phi, double dt) {
              const ParameterVector p = parameter_vector(phi, "phi");
-             if (p.size() != e.size()) throw py::value_error("phi: expected " + std::to_string(e.size()) + " entries");
+             e.require_size(p, "phi");
              if (!std::isfinite(z)) throw py::value_error("z: must be finite");
              if (!(dt > 0.0) || !std::isfinite(dt)) throw py::value_error("dt: must be finite and > 0");
              e.update(z, p, dt);
            },
            py::arg("z"), py::arg("phi"), py::arg("dt"))
-      .def("contains", [](const GradientEstimator& e, py::handle t) { return e.contains(parameter_vector(t, "theta")); })
+      .def(
+          "contains",
+          [](const GradientEstimator& e, py::handle t) {
+            const ParameterVector theta = parameter_vector(t, "theta");
+            e.require_size(theta, "theta");
+            return e.contains(theta);
+          },
+          py::arg("theta"), "Whether theta (as many entries as the estimator has parameters) lies in the set.")
       .def_property("frozen", &GradientEstimator::frozen, &GradientEstimator::set_frozen);
   bind_controllers(m);
 }

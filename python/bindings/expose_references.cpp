@@ -164,7 +164,7 @@ void expose_references(py::module_& m) {
                              "The arm's joint reference of a flange path on the loop's time grid, at a constant arm "
                              "angle and IK branch (references/joint_reference.hpp). Check `report` before running: "
                              "an incomplete reference (out of reach) cannot be run.")
-      .def(py::init([](const ArmModel& arm, const ArmPathOptions& path, double t0, double dt, int steps) {
+      .def(py::init([](const ArmModel& arm, const ArmPathOptions& path, double t0, double dt, sim::StepCount steps) {
              const CartesianPath p = path.path.path();
              p.validate("trajectory");
              py::gil_scoped_release release;

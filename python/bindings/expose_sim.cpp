@@ -86,6 +86,7 @@ sim::RunResult run(py::handle plant, py::handle controller, py::handle reference
 }  // namespace
 
 void expose_sim(py::module_& m) {
+  m.attr("MAX_STEPS") = sim::kMaxSteps;
   bind_options<sim::LoopSettings>(m, "LoopSettings", "The loop's time grid and integration (sim/loop.hpp).")
       .def_static(
           "for_duration",
@@ -97,18 +98,21 @@ void expose_sim(py::module_& m) {
           py::arg("duration"), py::arg("dt"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",
           "round(duration / dt) periods of dt from t = 0.");
   bind_options<sim::SimulationOptions>(m, "SimulationOptions", "A run of `duration` seconds at period dt.")
-      .def("loop", &sim::SimulationOptions::loop, "The loop settings: round(duration / dt) periods from t = 0.");
+      .def(
+          "loop", [](const sim::SimulationOptions& s) { return s.loop(); },
+          "The loop settings: round(duration / dt) periods from t = 0 (at most sim.MAX_STEPS).");
   py::class_<sim::RunResult>(m, "RunResult",
                              "The result of a run: its log (one row per control period), its status ('ok', or "
-                             "'non_finite' when the state diverged and the run stopped), the samples recorded, the "
-                             "time reached and the final state.")
+                             "'non_finite' when the state diverged and the run stopped early), the samples recorded, "
+                             "the time reached (t_end) and the final state.")
       .def_property_readonly(
           "log", [](const sim::RunResult& r) { return log_to_dict(r.log, r.steps_done); },
           "dict: channel name -> array (steps_done,) or (steps_done, width); 't' is the sample time [s].")
       .def_property_readonly("status", [](const sim::RunResult& r) { return std::string(sim::status_name(r.status)); })
       .def_property_readonly("ok", &sim::RunResult::ok)
       .def_readonly("steps_done", &sim::RunResult::steps_done)
-      .def_readonly("t_end", &sim::RunResult::t_end, "Time reached [s].")
+      .def_readonly("t_end", &sim::RunResult::t_end,
+                    "Time reached [s]: t0 + steps_done dt, short of the loop's end when the run stopped early.")
       .def_readonly("final_state", &sim::RunResult::final_state)
       .def_property_readonly("channels", [](const sim::RunResult& r) {
         std::vector<std::string> names;

@@ -66,12 +66,12 @@ T convert(py::handle v, const std::string& key, const options::Length& length) {
   if constexpr (std::is_same_v<T, double>) {
     if (!is_number(v)) wrong_type(key, "a number", v);
     return v.cast<double>();
-  } else if constexpr (std::is_same_v<T, int>) {
+  } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
     if (!is_integer(v)) wrong_type(key, "an integer", v);
     const long long x = v.cast<long long>();
-    if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
+    if (x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max())
       throw py::value_error(key + ": " + std::to_string(x) + " is out of the range of an integer option");
-    return static_cast<int>(x);
+    return static_cast<T>(x);
   } else if constexpr (std::is_same_v<T, bool>) {
     if (!is_bool(v)) wrong_type(key, "true or false", v);
     return v.cast<bool>();
@@ -201,7 +201,8 @@ template <class F>
 std::string field_doc(const F& f) {
   using T = typename F::value_type;
   std::string doc = f.doc;
-  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> || options::is_fixed_vector<T>::value ||
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, int> || std::is_same_v<T, std::int64_t> ||
+                options::is_fixed_vector<T>::value ||
                 std::is_same_v<T, ParameterVector>)
     doc += " (" + f.domain.text() + ")";
   else if constexpr (std::is_enum_v<T>)

@@ -112,7 +112,8 @@ class SkidSteer(_core.SkidSteer):
         e_theta], body frame), torque_demand, current_reference, current_limit, ...), plus
         lateral_slip (..., 4) [m/s], x_icr [m] (NaN while |omega| < 1e-3 rad/s),
         constraint_residual (v_y + x_icr_model omega, 3.87) [m/s], wheel_torque (per wheel of each
-        side) [N m] and status ("ok" or "non_finite").
+        side) [N m], status ("ok", or "non_finite" when the state diverged and the run stopped early) and
+        t_end, the simulated time reached [s] (short of `duration` when the run stopped early).
         """
         table = config.defaults("base_tracking.toml")
         options = {key: table[key] for key in _core.experiments.BaseTrackingOptions.keys()}
@@ -125,6 +126,7 @@ class SkidSteer(_core.SkidSteer):
             self, m, m.trajectory(reference), _core.experiments.BaseTrackingOptions.from_dict(options))
         log = run.log
         log["status"] = run.status
+        log["t_end"] = run.t_end
         v = log["body_velocity"]
         log["lateral_slip"] = self.lateral_slip(v)
         with np.errstate(divide="ignore", invalid="ignore"):

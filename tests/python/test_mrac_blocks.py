@@ -65,3 +65,51 @@ def test_unbiased_on_persistently_exciting_data(n, seed):
 def test_bad_estimator_options(kw, match):
     with pytest.raises(ValueError, match=match):
         mobman.GradientEstimator(**kw)
+
+
+# ---- parameters refused outside their domain, under their own name (issue 15) ----------------------------------
+
+@pytest.mark.parametrize("lam", [-1.0, 0.0, np.nan, np.inf])
+def test_matching_gains_need_a_stable_pole(lam):
+    with pytest.raises(ValueError, match=r"^lambda: must be > 0, got "):
+        mobman.MrcGains.matching(mobman.ReferenceModel(10, 0.707), lam, 150.0)
+
+
+@pytest.mark.parametrize("m", [-150.0, 0.0, np.nan, np.inf])
+def test_matching_gains_need_a_positive_mass(m):
+    with pytest.raises(ValueError, match=r"^m: must be > 0, got "):
+        mobman.MrcGains.matching(mobman.ReferenceModel(10, 0.707), 1.0, m)
+
+
+def test_contains_checks_the_length():
+    est = mobman.GradientEstimator(np.full(2, 20.0), np.zeros(2), np.full(2, -3.0), np.full(2, 3.0))
+    assert est.contains([0.0, 0.0]) and not est.contains([5.0, 0.0])
+    for theta in ([0.0], [0.0, 0.0, 0.0], np.zeros(7)):
+        with pytest.raises(ValueError, match=r"^theta: needs 2 entries \(the estimator's parameters\), got "):
+            est.contains(theta)
+
+
+def test_a_payload_event_is_during_the_run():
+    from mobman import config, experiments, plants, references
+    payload = dict(time=-5.0, mass=190.0, yaw_inertia=6.0)
+    with pytest.raises(ValueError, match=r"^plant\.payload\.time: must be >= 0, got -5$"):
+        plants.PlanarPlantOptions.from_dict(dict(mass=175.0, yaw_inertia=5.0, payload=payload), "plant")
+    cfg = config.load("mrac.toml")
+    from mobman.scenarios import mrac
+    late = dict(cfg, payload=dict(cfg["payload"], time=cfg["simulation"]["duration"]))
+    plant = mrac.planar_plant(late, True)
+    with pytest.raises(ValueError, match=r"^plant\.payload\.time: must be < .* s, the end of the run"):
+        experiments.run_planar_mrac(plant, mrac.planar_controller(cfg, cfg["controller"]),
+                                    references.BaseTrajectory.from_dict(cfg["reference"]), mrac.planar_run(cfg))
+
+
+def test_frozen_step_estimates_are_masses():
+    from mobman import config, experiments
+    cfg = config.load("mrac.toml")
+    from mobman.scenarios import mrac
+    args = (mrac.planar_plant(cfg, False), mrac.planar_controller(cfg, cfg["controller"]))
+    step = experiments.StepOptions.from_dict(cfg["step"], "step")
+    with pytest.raises(ValueError, match=r"^m_hat: must be > 0, got inf$"):
+        experiments.planar_step_response(*args, np.inf, 5.0, step, 1e-3)
+    with pytest.raises(ValueError, match=r"^I_hat: must be > 0, got -1$"):
+        experiments.planar_step_response(*args, 175.0, -1.0, step, 1e-3)

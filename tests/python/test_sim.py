@@ -104,3 +104,45 @@ def test_options_are_typed_and_name_the_key():
         control.VelocityMracOptions.from_dict(dict(consistent["controller"],
                                                    estimator=dict(consistent["estimator"], gamma=[1.0])),
                                               "consistent.controller")
+
+
+# ---- simulation length (issue 15): 64-bit step counts, a stated cap, the time reached ---------------------------
+
+def test_the_issues_long_run_is_refused_not_wrapped():
+    # 4294967.396 s at 1 ms = 2^32 + 100 periods: a 32-bit count ran 100 of them and said "ok".
+    base = mobman.SkidSteer.rmp400()
+    with pytest.raises(ValueError, match=r"^duration: duration / dt = 4294967\.396 s / 0\.001 s = 4294967396 control "
+                                         r"periods, more than the cap of 10000000 \(sim::kMaxSteps\)"):
+        base.simulate(SINE, 4294967.396)
+
+
+@pytest.mark.parametrize("n", [2**31 - 1, 2**31, 2**31 + 1, 2**32 - 1, 2**32, 2**32 + 100, 2**32 + 2**31,
+                               2**32 + 2**31 + 1, 2**33 + 5])
+def test_step_counts_around_two_to_the_31_and_32_do_not_wrap(n):
+    with pytest.raises(ValueError, match=rf"^simulation\.duration: .* = {n} control periods, more than the cap"):
+        sim.SimulationOptions.from_dict(dict(duration=float(n), dt=1.0), "simulation")
+    with pytest.raises(ValueError, match=rf"^loop\.steps: must be an integer in \[1, 10000000\], got {n}$"):
+        sim.LoopSettings.from_dict(dict(dt=1.0, steps=n), "loop")
+
+
+def test_the_cap_is_stated_and_inclusive():
+    assert sim.MAX_STEPS == 10_000_000
+    assert sim.LoopSettings.for_duration(sim.MAX_STEPS * 1e-3, 1e-3).steps == sim.MAX_STEPS  # counted, not run
+    with pytest.raises(ValueError, match="more than the cap"):
+        sim.LoopSettings.for_duration((sim.MAX_STEPS + 1) * 1e-3, 1e-3)
+    with pytest.raises(ValueError, match=r"^simulation\.duration: must be >= dt = 0\.001 s, got -2147483\.548$"):
+        sim.LoopSettings.for_duration(-2147483.548, 1e-3)
+
+
+def test_a_joint_reference_grid_past_the_cap_is_refused_before_it_is_built():
+    arm = mobman.Arm.lwa3()
+    path = references.ArmPathOptions(centre=[0.42, -0.1, 0.25], velocity=[0, 0, 0], amplitude=[0, 0, 0],
+                                     phase=[0, 0, 0], angular_frequency=0.0, orientation_rpy=[0.0, np.pi, 0.0],
+                                     initial_guess=[0.0] * 7, ik_weights=[1.0] * 7)
+    with pytest.raises(ValueError, match=r"^simulation\.steps: must be an integer in \[1, 10000000\], got 4294967297"):
+        references.JointReference(arm, path, 0.0, 1e-3, 2**32 + 1)
+
+
+def test_every_result_reports_the_time_reached():
+    log = mobman.SkidSteer.rmp400().simulate(SINE, 0.25)
+    assert log["status"] == "ok" and log["t_end"] == pytest.approx(0.25) and len(log["t"]) == 250

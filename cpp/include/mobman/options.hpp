@@ -18,7 +18,7 @@
 // (python/mobman/config.py). A struct may add cross-field rules in a member
 // `void check(const std::string& where) const`.
 //
-// Field kinds: double and int (with a Domain), bool, enums (with EnumNames),
+// Field kinds: double, int and int64_t (with a Domain), bool, enums (with EnumNames),
 // fixed-size Eigen vectors (each entry in the Domain), ParameterVector (a
 // length range and a Domain per entry), std::string, nested options structs
 // (their own table, or `inline` into the parent's table) and
@@ -30,6 +30,7 @@
 // substep, no ball constraint) that a configuration need not mention.
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -185,8 +186,9 @@ void validate_value(const T& v, const std::string& key, const Domain& d, const L
                     const std::string& where) {
   if constexpr (std::is_same_v<T, double>) {
     if (!d.contains(v)) refuse(key, "must be " + d.text() + ", got " + format_value(v));
-  } else if constexpr (std::is_same_v<T, int>) {
-    if (!d.contains(v)) refuse(key, "must be an integer " + d.text() + ", got " + std::to_string(v));
+  } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
+    if (!d.contains(static_cast<double>(v)))
+      refuse(key, "must be an integer " + d.text() + ", got " + std::to_string(v));
   } else if constexpr (is_fixed_vector<T>::value) {
     for (Eigen::Index i = 0; i < v.size(); ++i)
       if (!d.contains(v(i)))

@@ -7,9 +7,8 @@ namespace mobman {
 void BaseMracOptions::check(const std::string& where) const {
   if (payload && plant != BasePlantKind::kFreeBody)
     throw ModelError(options::join(where, "payload") + ": only the free-body plant carries a payload");
-  if (!(duration >= dt))
-    throw ModelError(options::join(where, "duration") + ": must be >= dt = " + format_value(dt) + " s, got " +
-                     format_value(duration));
+  sim::step_count(duration, dt, where);
+  if (payload) payload->require_within(duration, options::join(where, "payload"));
 }
 
 void StepOptions::check(const std::string& where) const {
@@ -18,12 +17,13 @@ void StepOptions::check(const std::string& where) const {
 
 namespace {
 
-sim::LoopSettings loop_of(double duration, double dt) {
+// `where` names the table of duration in errors.
+sim::LoopSettings loop_of(double duration, double dt, const std::string& where) {
   sim::SimulationOptions s;
   s.duration = duration;
   s.dt = dt;
-  validate(s, "simulation");
-  return s.loop();
+  validate(s, where);
+  return s.loop(where);
 }
 
 }  // namespace
@@ -31,7 +31,7 @@ sim::LoopSettings loop_of(double duration, double dt) {
 sim::RunResult run_base_mrac(const BaseParams& plant, const BaseParams& model, const BaseTrajectory& reference,
                              const BaseMracOptions& o) {
   validate(o);
-  const sim::LoopSettings loop = loop_of(o.duration, o.dt);
+  const sim::LoopSettings loop = loop_of(o.duration, o.dt, "");
   require_reference_covers(reference, loop);
   MracBaseTracking ctl(model, o.kinematic, o.controller, loop.dt);
   ctl.velocity().reset_model(Eigen::Vector2d(o.initial_velocity(0), o.initial_velocity(2)));
@@ -50,7 +50,7 @@ sim::RunResult base_mrac_step_response(const BaseParams& plant, const BaseParams
   MracVelocityStep ctl(model, controller, dt, Eigen::Vector2d(step.size, 0.0));
   ctl.velocity().set_estimates(theta);
   ctl.velocity().set_frozen(true);
-  return sim::run(FreeBodyPlant(plant), ctl, NoBaseMotion{}, FreeBodyPlant::State::Zero(), loop_of(step.duration, dt));
+  return sim::run(FreeBodyPlant(plant), ctl, NoBaseMotion{}, FreeBodyPlant::State::Zero(), loop_of(step.duration, dt, "step"));
 }
 
 }  // namespace mobman

@@ -10,7 +10,7 @@ ConstrainedPlant::State constrained_state(const Eigen::Vector3d& pose, const Eig
 
 void require_reference_covers(const BaseTrajectory& reference, const sim::LoopSettings& loop) {
   const double end = reference.end_time();
-  const double t_last = loop.t0 + (loop.steps - 1) * loop.dt;
+  const double t_last = loop.t0 + static_cast<double>(loop.steps - 1) * loop.dt;
   if (t_last > end + 1e-12)
     throw ModelError("duration: the reference ends at t = " + std::to_string(end) +
                      " s, the simulation runs to " + std::to_string(t_last) + " s");

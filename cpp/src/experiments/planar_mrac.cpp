@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "mobman/model/parameter_check.hpp"
 #include "mobman/references/base_steps.hpp"
 
 namespace mobman {
@@ -45,8 +46,8 @@ sim::LoopSettings step_loop(const StepOptions& step, double dt) {
   sim::SimulationOptions s;
   s.duration = step.duration;
   s.dt = dt;
-  validate(s, "simulation");
-  return s.loop();
+  validate(s, "step");
+  return s.loop("step");
 }
 
 // Either form of the planar MRAC (Controller, built from its options) on the
@@ -55,6 +56,7 @@ template <class Controller, class ControllerOptions>
 sim::RunResult run_planar(const PlanarPlantOptions& plant, const ControllerOptions& controller,
                           const BaseTrajectory& reference, const PlanarRunOptions& run) {
   validate(run, "simulation");
+  if (plant.payload) plant.payload->require_within(run.simulation.duration, "plant.payload");
   const Controller mrac(controller);
   return sim::run_continuous(DecoupledPlanarPlant(plant), mrac, reference, run.initial_state(), mrac.initial_state(),
                              run.simulation.loop());
@@ -80,7 +82,8 @@ sim::RunResult run_planar_direct_mrac(const PlanarPlantOptions& plant, const Pla
 
 sim::RunResult planar_step_response(const PlanarPlantOptions& plant, const PlanarMracOptions& controller,
                                     double m_hat, double I_hat, const StepOptions& step, double dt) {
-  if (!(m_hat > 0.0) || !(I_hat > 0.0)) throw ModelError("m_hat, I_hat: must be > 0");
+  require_declared<PlanarPlantOptions>(m_hat, "m_hat", "mass");
+  require_declared<PlanarPlantOptions>(I_hat, "I_hat", "yaw_inertia");
   PlanarMracOptions frozen = controller;
   frozen.mass = frozen_at(m_hat);
   frozen.inertia = frozen_at(I_hat);

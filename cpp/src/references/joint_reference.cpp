@@ -10,6 +10,7 @@
 #include "mobman/kinematics/jacobian.hpp"
 #include "mobman/kinematics/jacobian_derivative.hpp"
 #include "mobman/math/angles.hpp"
+#include "mobman/sim/loop.hpp"
 
 namespace mobman {
 namespace {
@@ -72,7 +73,7 @@ class Checker {
 
 void validate(const JointReferenceOptions& o) {
   if (!(std::isfinite(o.dt) && o.dt > 0)) throw ModelError("simulation.dt: must be > 0, got " + std::to_string(o.dt));
-  if (o.steps < 1) throw ModelError("simulation.steps: must be >= 1, got " + std::to_string(o.steps));
+  options::validate_value(o.steps, "simulation.steps", sim::step_domain(), {}, options::Placement::kOwnTable, "");
   if (!std::isfinite(o.t0)) throw ModelError("simulation.t0: must be finite");
   if (!o.initial_guess.allFinite()) throw ModelError("trajectory.initial_guess: must be finite");
   if (!o.weights.allFinite() || (o.weights.array() < 0).any())
@@ -119,8 +120,8 @@ JointReference::JointReference(const ArmModel& model, const CartesianPath& path,
   Jacobian J;
   VectorJ tau, F;
   Vector7d prev;
-  for (int k = 0; k < o.steps; ++k) {
-    const double t = o.t0 + k * o.dt;
+  for (sim::StepCount k = 0; k < o.steps; ++k) {
+    const double t = o.t0 + static_cast<double>(k) * o.dt;
     const Pose T{path.orientation, path.position(t)};
     if (!report.complete) {  // past a failure: only measure how far out of reach the path goes
       ik.ik(T, report.psi, sol);
@@ -186,7 +187,7 @@ JointReference::JointReference(const ArmModel& model, const CartesianPath& path,
 JointReference::JointReference(const ArmModel& model, const CartesianPath& path, const JointReferenceOptions& options)
     : JointReference(model, path, options, report_) {}
 
-JointReferenceOptions ArmPathOptions::on_grid(double t0, double dt, int steps) const {
+JointReferenceOptions ArmPathOptions::on_grid(double t0, double dt, sim::StepCount steps) const {
   JointReferenceOptions o;
   o.t0 = t0;
   o.dt = dt;
@@ -199,8 +200,9 @@ JointReferenceOptions ArmPathOptions::on_grid(double t0, double dt, int steps) c
 ArmReferenceSample JointReference::sample(double t) const noexcept {
   ArmReferenceSample s;
   if (q_.empty()) return s;
-  const long k = std::clamp(std::lround((t - t0_) / dt_), 0L, static_cast<long>(q_.size()) - 1);
-  const size_t i = static_cast<size_t>(k);
+  // Clamped in double: lround of a time far off the grid (or NaN) would not be a valid index.
+  const double u = (t - t0_) / dt_, last = static_cast<double>(q_.size() - 1);
+  const size_t i = u > 0 ? static_cast<size_t>(std::lround(std::min(u, last))) : 0;
   s.q = q_[i];
   s.qd = qd_[i];
   s.qdd = qdd_[i];

@@ -66,7 +66,9 @@ def _simulate(arm: Arm, options) -> tuple[dict, dict | None, str]:
     if run is None:
         return report, None, "not_simulated"
     require_ok(run, NAME, "reduce dt or raise substeps or plant.friction_smoothing_velocity")
-    return report, run.log, run.status
+    log = run.log
+    log["t_end"] = run.t_end
+    return report, log, run.status
 
 
 def metrics_of(log: dict, arm: Arm, settle_time: float) -> dict:
@@ -79,7 +81,7 @@ def metrics_of(log: dict, arm: Arm, settle_time: float) -> dict:
     ee = np.linalg.norm(log["ee_position"] - log["ee_desired"], axis=1)
     peak = arm.torque_limits
     return {
-        "sim_time_s": float(t[-1] + (t[1] - t[0] if len(t) > 1 else 0.0)),
+        "sim_time_s": float(log["t_end"]),
         "rms_joint_error_rad": np.sqrt(np.mean(e[late] ** 2, axis=0)).tolist(),
         "max_joint_error_rad": np.abs(e[late]).max(axis=0).tolist(),
         "max_ee_position_error_m": float(ee[late].max()),

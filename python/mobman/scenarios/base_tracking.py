@@ -64,7 +64,7 @@ def metrics_of(log: dict, vehicle: SkidSteer, settle_time: float) -> dict:
             windows[f"{a:g}-{min(b, t[-1]):.0f}s"] = float(pos[m].max())
     return {
         "status": log["status"],
-        "sim_time_s": float(t[-1] + (t[1] - t[0] if len(t) > 1 else 0.0)),
+        "sim_time_s": float(log["t_end"]),
         "rms_position_error_m": float(np.sqrt(np.mean(pos ** 2))),
         "max_position_error_m": float(pos.max()),
         "rms_heading_error_rad": float(np.sqrt(np.mean(e[:, 2] ** 2))),

@@ -49,9 +49,11 @@ _HINT = "reduce the estimator gains or the time step"
 
 
 def logged(run, x_icr: float | None = None) -> dict:
-    """The log of a run that did not diverge, with truth = [m, I] (and J = I + m x_ICR^2 for the real base)."""
+    """The log of a run that did not diverge, with truth = [m, I] (and J = I + m x_ICR^2 for the real base) and
+    t_end, the simulated time reached [s]."""
     require_ok(run, NAME, _HINT)
     log = run.log
+    log["t_end"] = run.t_end
     m, I = log["mass"], log["yaw_inertia"]
     log["truth"] = np.column_stack([m, I] if x_icr is None else [m, I, I + m * x_icr * x_icr])
     return log
@@ -138,7 +140,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         "final_tracking_error": {k: float(err[-1, i]) for i, k in enumerate(["x", "y", "theta"])},
         "max_abs_input": {k: float(np.abs(log["input"][:, i]).max()) for i, k in enumerate(["u_x", "u_y", "u_theta"])},
         "prefilter": bool(controller["prefilter"]),
-        "sim_time_s": float(sim["duration"]),
+        "sim_time_s": float(log["t_end"]),
     }
     metrics.update(step_metrics(step_log["t"], step_log["pose"][:, 0], step["size"]))
     if payload:
@@ -320,7 +322,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
             "rms_omega_rad_s": float(np.sqrt(np.mean(line["body_velocity"][:, 2] ** 2))),
         },
         "saturation_study": None if payload or slalom else _saturation_study(config, vehicle),
-        "sim_time_s": float(c["duration"]),
+        "sim_time_s": float(log["t_end"]),
     }
     metrics.update(step_metrics(step_log["t"], step_log["body_velocity"][:, 0], step["size"]))
     if payload:
@@ -447,7 +449,7 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
                                 "step_settling_time_s", "step_overshoot_pct")},
         "comparison": forms,
         "prefilter": bool(controller["prefilter"]),
-        "sim_time_s": float(sim["duration"]),
+        "sim_time_s": float(log["t_end"]),
     }
     metrics["wall_time_s"] = time.perf_counter() - start
     model = _control.ReferenceModel(controller["wn"], controller["zeta"])

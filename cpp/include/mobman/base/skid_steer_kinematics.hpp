@@ -3,12 +3,14 @@
 // Body frame as in model/base_params.hpp (origin at the CoM, x forward, y
 // left). eta = [v_x, omega]: forward speed in the body frame [m/s] and yaw
 // rate [rad/s]. Wheel speeds are angular [rad/s], positive rolling forward.
-// Everything here is noexcept and allocation-free (hot path).
+// Everything here is noexcept and allocation-free (hot path), except the
+// turning model, whose track and radius are checked (it is not in a loop).
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
 
 #include "mobman/model/base_params.hpp"
+#include "mobman/model/parameter_check.hpp"
 
 namespace mobman {
 
@@ -65,15 +67,23 @@ inline Eigen::Matrix<double, 2, 4> wheel_contact_velocities(const BaseParams& p,
 // Turning model (3.62)-(3.63), corrected: the radius of the turn
 // r_d = (V_o + V_i)/(V_o - V_i) * d/2 and the speed v_d = (V_o + V_i)/2 from
 // the outer and inner side speeds [m/s]; d = 2c is the track. r_d = 0 is a
-// turn on the spot, r_d = inf a straight line.
-inline double turning_radius(double v_outer, double v_inner, double track) noexcept {
+// turn on the spot, r_d = inf a straight line. ModelError unless the
+// speeds are finite and the track > 0 [m].
+inline double turning_radius(double v_outer, double v_inner, double track) {
+  require_in(v_outer, "v_outer", options::finite());
+  require_in(v_inner, "v_inner", options::finite());
+  require_in(track, "track", options::positive());
   if (v_outer == v_inner) return std::numeric_limits<double>::infinity();
   return (v_outer + v_inner) / (v_outer - v_inner) * track / 2;
 }
 // Inverse: [V_o, V_i] for a turn of radius r_d >= 0 at speed v_d
 // (V_o = v_d (1 + d/(2 r_d)), V_i = v_d (1 - d/(2 r_d)); for r_d = 0 the
-// speed v_d is read as the outer side speed, V_i = -V_o).
-inline Vector2 side_speeds_for_turn(double radius, double speed, double track) noexcept {
+// speed v_d is read as the outer side speed, V_i = -V_o). ModelError unless
+// radius >= 0 (or +inf), the speed is finite and the track > 0 [m].
+inline Vector2 side_speeds_for_turn(double radius, double speed, double track) {
+  if (!(radius >= 0.0)) require_in(radius, "radius", options::non_negative());  // +inf passes: a straight line
+  require_in(speed, "speed", options::finite());
+  require_in(track, "track", options::positive());
   if (std::isinf(radius)) return {speed, speed};
   if (radius == 0.0) return {speed, -speed};
   return {speed * (1 + track / (2 * radius)), speed * (1 - track / (2 * radius))};

@@ -67,7 +67,7 @@ struct FeasibilityReport {
 struct JointReferenceOptions {
   double t0 = 0.0;
   double dt = kUnset;  // grid step [s] = the loop's control period
-  int steps = 1;     // samples t0 + k dt, k = 0 .. steps - 1
+  sim::StepCount steps = 1;  // samples t0 + k dt, k = 0 .. steps - 1 (sim::step_domain())
   Vector7d initial_guess = Vector7d::Zero();  // for ik_nearest at t0
   Vector7d weights = Vector7d::Ones();        // ik_nearest's joint weights
 };
@@ -86,7 +86,7 @@ struct ArmPathOptions {
                            option("ik_weights", &S::ik_weights, non_negative(), "ik_nearest's joint weights"));
   }
   // The reference options on the grid of `loop` (t0, dt, steps).
-  JointReferenceOptions on_grid(double t0, double dt, int steps) const;
+  JointReferenceOptions on_grid(double t0, double dt, sim::StepCount steps) const;
 };
 
 class JointReference {
@@ -108,7 +108,7 @@ class JointReference {
   // flange position, base frame) [m].
   void channels(sim::Log& log) const;
   void record(sim::LogRow& row, const Sample& r) const noexcept;
-  int steps() const noexcept { return static_cast<int>(q_.size()); }
+  sim::StepCount steps() const noexcept { return static_cast<sim::StepCount>(q_.size()); }
   const std::vector<Vector7d>& q() const noexcept { return q_; }
   const std::vector<Vector7d>& qd() const noexcept { return qd_; }
   const std::vector<Vector7d>& qdd() const noexcept { return qdd_; }

@@ -7,12 +7,18 @@
 // added (the components' record(), control/interface.hpp).
 #include <Eigen/Core>
 #include <cassert>
+#include <cstdint>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace mobman::sim {
+
+// A number of control periods, or a row of a log. 64-bit, so that duration /
+// dt is never narrowed (wrapped) before it is compared with the cap
+// (kMaxSteps, sim/loop.hpp).
+using StepCount = std::int64_t;
 
 class Log {
  public:
@@ -22,7 +28,7 @@ class Log {
     std::vector<double> data;  // rows x width, row-major
   };
 
-  explicit Log(int rows) : rows_(rows) {
+  explicit Log(StepCount rows) : rows_(rows) {
     if (rows < 0) throw std::invalid_argument("Log: rows must be >= 0, got " + std::to_string(rows));
   }
 
@@ -45,7 +51,7 @@ class Log {
     for (const Spec& s : specs) add(s.name, s.width);
   }
 
-  int rows() const noexcept { return rows_; }
+  StepCount rows() const noexcept { return rows_; }
   const std::vector<Channel>& channels() const noexcept { return channels_; }
   const Channel& channel(const std::string& name) const {
     for (const Channel& c : channels_)
@@ -53,20 +59,20 @@ class Log {
     throw std::out_of_range("Log: no channel '" + name + "'");
   }
 
-  double* row(int channel, int k) noexcept {
+  double* row(int channel, StepCount k) noexcept {
     Channel& c = channels_[static_cast<size_t>(channel)];
     return c.data.data() + static_cast<size_t>(k) * c.width;
   }
-  void put(int channel, int k, double v) noexcept { row(channel, k)[0] = v; }
+  void put(int channel, StepCount k, double v) noexcept { row(channel, k)[0] = v; }
   template <class Derived>
-  void put(int channel, int k, const Eigen::MatrixBase<Derived>& v) noexcept {
+  void put(int channel, StepCount k, const Eigen::MatrixBase<Derived>& v) noexcept {
     assert(v.size() == channels_[static_cast<size_t>(channel)].width);
     double* r = row(channel, k);
     for (Eigen::Index i = 0; i < v.size(); ++i) r[i] = v(i);
   }
 
  private:
-  int rows_ = 0;
+  StepCount rows_ = 0;
   std::vector<Channel> channels_;
 };
 
@@ -76,7 +82,7 @@ class Log {
 // an Eigen vector. noexcept.
 class LogRow {
  public:
-  LogRow(Log& log, int k, int first = 0) noexcept : log_(log), k_(k), channel_(first) {}
+  LogRow(Log& log, StepCount k, int first = 0) noexcept : log_(log), k_(k), channel_(first) {}
   template <class... Values>
   void put(const Values&... values) noexcept {
     (write(values), ...);
@@ -92,7 +98,8 @@ class LogRow {
   void write(bool b) noexcept { write(b ? 1.0 : 0.0); }
 
   Log& log_;
-  int k_, channel_;
+  StepCount k_;
+  int channel_;
 };
 
 }  // namespace mobman::sim

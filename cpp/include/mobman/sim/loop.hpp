@@ -7,7 +7,7 @@
 // allocation, no I/O.
 //
 //   Recorder (callable)
-//     void operator()(int k, double t, const State& x, const Measurement& y,
+//     void operator()(StepCount k, double t, const State& x, const Measurement& y,
 //                     const Sample& r, const Input& u) noexcept;
 //
 // A continuous-time controller (filters and estimates integrated with the
@@ -19,19 +19,38 @@
 // [t_k, t_k + dt] with the input held (zero-order hold, as a digital
 // controller does) in `substeps` equal steps of the chosen integrator.
 #include <cmath>
+#include <cstdint>
+#include <string>
 #include <type_traits>
 #include <utility>
 
 #include "mobman/control/interface.hpp"
 #include "mobman/options.hpp"
 #include "mobman/sim/integrators.hpp"
+#include "mobman/sim/log.hpp"
 
 namespace mobman::sim {
+
+// The most control periods one run may have. Every run preallocates its log
+// (one row of all channels per period: ~40 doubles for the base, ~60 for the
+// arm) and an arm run its joint reference (24 doubles per period): 10^7
+// periods are 3-7 GB, ~2.8 h at the shipped 1 ms period and 100x the longest
+// shipped run (base tracking, 100 s). Longer is far more often a unit
+// mistake (ms for s) than a wish, and would not fit a workstation anyway.
+inline constexpr StepCount kMaxSteps = 10'000'000;
+
+// The allowed step counts: 1 .. kMaxSteps.
+inline options::Domain step_domain() { return options::between(1, static_cast<double>(kMaxSteps)); }
+
+// round(duration / dt), computed without narrowing. Throws ModelError naming
+// where.duration and dt when duration < dt or either is not finite and > 0,
+// and naming duration, dt and the cap when there are more than kMaxSteps.
+StepCount step_count(double duration, double dt, const std::string& where);
 
 // The loop's time grid and integration.
 struct LoopSettings {
   double dt = kUnset;  // control period [s]
-  int steps = 0;       // number of control periods
+  StepCount steps = 0; // number of control periods
   int substeps = 1;    // integration steps per control period
   Integrator integrator = Integrator::kRk4;
   double t0 = 0.0;     // time of the first sample [s]
@@ -40,7 +59,7 @@ struct LoopSettings {
     using namespace options;
     return std::make_tuple(
         option("dt", &S::dt, positive(), "control period [s]"),
-        option("steps", &S::steps, at_least(1), "number of control periods"),
+        option("steps", &S::steps, step_domain(), "number of control periods"),
         with_default(option("substeps", &S::substeps, between(1, 1000), "integration steps per control period"), 1),
         with_default(option("integrator", &S::integrator, "integration method"), Integrator::kRk4),
         with_default(option("t0", &S::t0, finite(), "time of the first sample [s]"), 0.0));
@@ -62,16 +81,17 @@ struct SimulationOptions {
         with_default(option("substeps", &S::substeps, between(1, 1000), "integration steps per control period"), 1),
         with_default(option("integrator", &S::integrator, "integration method"), Integrator::kRk4));
   }
+  // The step count's rules (step_count).
   void check(const std::string& where) const;
-  // round(duration / dt) periods from t = 0.
-  LoopSettings loop() const;
+  // round(duration / dt) periods from t = 0; `where` names the keys in its errors.
+  LoopSettings loop(const std::string& where = "") const;
 };
 
 enum class LoopStatus { kOk, kNonFinite };
 
 struct LoopResult {
   LoopStatus status = LoopStatus::kOk;
-  int steps_done = 0;  // samples recorded; < steps when the state became non-finite
+  StepCount steps_done = 0;  // samples recorded; < steps when the state became non-finite
 };
 
 template <class Plant, class Controller, class Reference, class Recorder>
@@ -80,8 +100,8 @@ LoopResult run_loop(const Plant& plant, Controller& controller, const Reference&
   using State = typename Plant::State;
   const double h = s.dt / s.substeps;
   LoopResult res;
-  for (int k = 0; k < s.steps; ++k) {
-    const double t = s.t0 + k * s.dt;
+  for (StepCount k = 0; k < s.steps; ++k) {
+    const double t = s.t0 + static_cast<double>(k) * s.dt;
     const auto y = plant.measure(x);
     const auto r = reference.sample(t);
     const auto u = controller.step(y, r, t);

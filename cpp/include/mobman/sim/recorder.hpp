@@ -21,7 +21,7 @@ class Recorder {
     if constexpr (has_channels<Controller>::value) controller.channels(log);
   }
 
-  void operator()(int k, double t, const typename Plant::State& x, const typename Plant::Measurement& /*y*/,
+  void operator()(StepCount k, double t, const typename Plant::State& x, const typename Plant::Measurement& /*y*/,
                   const typename Reference::Sample& r, const typename Plant::Input& u) noexcept {
     LogRow row(log_, k, first_);
     row.put(t);

@@ -20,8 +20,8 @@ namespace mobman::sim {
 struct RunResult {
   Log log;                      // rows 0 .. steps_done - 1 are written
   LoopStatus status = LoopStatus::kOk;
-  int steps_done = 0;           // samples recorded
-  double t_end = 0.0;           // time reached [s]: t0 + steps_done dt
+  StepCount steps_done = 0;     // samples recorded
+  double t_end = 0.0;           // time reached [s]: t0 + steps_done dt (< t0 + steps dt when it stopped early)
   Eigen::VectorXd final_state;  // the state at t_end (the plant's, or [plant; controller])
   bool ok() const noexcept { return status == LoopStatus::kOk; }
 };
@@ -39,7 +39,7 @@ RunResult run_recorded(const LoopPlant& plant, Controller& controller, const Ref
   const LoopResult loop = run_loop(plant, controller, reference, x, s, rec);
   res.status = loop.status;
   res.steps_done = loop.steps_done;
-  res.t_end = s.t0 + loop.steps_done * s.dt;
+  res.t_end = s.t0 + static_cast<double>(loop.steps_done) * s.dt;
   res.final_state = x;
   return res;
 }

@@ -17,7 +17,7 @@ void require(bool ok, const std::string& field, const std::string& what) {
 }
 
 Parameters ideal_parameters(const ReferenceModel& model, const DirectMracOptions& o, double m) noexcept {
-  const MrcGains g = MrcGains::matching(model, o.lambda, m);
+  const MrcGains g = MrcGains::formula(model, o.lambda, m);
   return Parameters(g.theta1, g.theta2, g.theta3, g.c0);
 }
 

@@ -115,7 +115,13 @@ ParameterVector GradientEstimator::project(const ParameterVector& theta) const n
   return p;
 }
 
+void GradientEstimator::require_size(const ParameterVector& v, const std::string& name) const {
+  require(v.size() == size(), name,
+          "needs " + std::to_string(size()) + " entries (the estimator's parameters), got " + std::to_string(v.size()));
+}
+
 bool GradientEstimator::contains(const ParameterVector& theta, double tol) const noexcept {
+  if (theta.size() != size()) return false;
   for (int i = 0; i < theta.size(); ++i)
     if (theta(i) < opt_.lower(i) - tol || theta(i) > opt_.upper(i) + tol) return false;
   return opt_.ball_radius <= 0.0 || (theta - opt_.ball_center).norm() <= opt_.ball_radius * (1.0 + 1e-12) + tol;

@@ -12,6 +12,7 @@ ComputedTorque::ComputedTorque(ArmModel model, const JointGains& gains, bool fri
     : model_(std::move(model)), gains_(gains), friction_(friction_compensation), half_(hold_interval / 2), tau_(7),
       f_(7) {
   require_seven_joints(model_, "ComputedTorque");
+  gains.check("gains");
   if (!(std::isfinite(hold_interval) && hold_interval >= 0))
     throw ModelError("ComputedTorque: hold_interval must be finite and >= 0 s, got " + std::to_string(hold_interval));
 }

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+
+#include "mobman/options.hpp"
 
 namespace mobman {
 
@@ -18,6 +21,11 @@ JointGains JointGains::from_frequency(const Vector7d& w, const Vector7d& zeta, c
   g.kp = w.cwiseProduct(w);
   g.kd = 2.0 * zeta.cwiseProduct(w);
   return g;
+}
+
+void JointGains::check(const std::string& where) const {
+  for (const auto& [key, v] : {std::pair<const char*, const Vector7d&>{"kp", kp}, {"kd", kd}})
+    options::validate_value(v, options::join(where, key), options::positive(), {}, options::Placement::kOwnTable, "");
 }
 
 void require_seven_joints(const ArmModel& model, const char* who) {

@@ -9,6 +9,7 @@ namespace mobman {
 PdGravity::PdGravity(ArmModel model, const JointGains& gains, const Vector7d& q0, bool friction_compensation)
     : model_(std::move(model)), friction_(friction_compensation), g_(7), f_(7) {
   require_seven_joints(model_, "PdGravity");
+  gains.check("gains");
   if (!q0.allFinite()) throw ModelError("PdGravity: q0 must be finite");
   MatrixJ M;
   mass_matrix(model_, q0, M);

@@ -89,8 +89,13 @@ class GradientEstimator {
   void set_frozen(bool frozen) noexcept { frozen_ = frozen; }
   bool frozen() const noexcept { return frozen_; }
 
+  // The methods' vectors (theta, phi) have size() entries: the callers'
+  // boundary checks it with require_size.
   ParameterVector project(const ParameterVector& theta) const noexcept;
+  // Whether theta lies in the set (false for a vector of another size).
   bool contains(const ParameterVector& theta, double tol = 0.0) const noexcept;
+  // ModelError naming `name` unless v has size() entries.
+  void require_size(const ParameterVector& v, const std::string& name) const;
 
  private:
   // Gamma (Phi eps - sigma (theta - theta_0)), projected on the set's active faces.

@@ -26,8 +26,13 @@ namespace mobman {
 
 struct MrcGains {
   double theta1 = 0.0, theta2 = 0.0, theta3 = 0.0, c0 = 0.0;
-  // Exact model matching for the plant 1/(m s^2).
-  static MrcGains matching(const ReferenceModel& model, double lambda, double m) noexcept;
+  // Exact model matching for the plant 1/(m s^2): lambda > 0 and m > 0 as
+  // PlanarMracOptions and PlanarPlantOptions declare them (ModelError naming
+  // lambda or m otherwise).
+  static MrcGains matching(const ReferenceModel& model, double lambda, double m);
+  // The same formula unchecked, for the hot path once the parameters are
+  // known to be valid (and for its decomposition theta*(m) = a + m b, at m = 0).
+  static MrcGains formula(const ReferenceModel& model, double lambda, double m) noexcept;
 };
 
 // Continuous-time indirect MRAC of one axis. State: [w1, w2, zf (2), pf (2)]

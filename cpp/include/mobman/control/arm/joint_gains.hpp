@@ -8,6 +8,7 @@
 // references/arm_reference_sample.hpp); returns the demanded joint torques
 // [N m] (the plant saturates them at its peak torques).
 #include <Eigen/Core>
+#include <string>
 
 #include "mobman/model/arm_model.hpp"
 #include "mobman/plants/arm_measurement.hpp"
@@ -24,6 +25,9 @@ struct JointGains {
   Vector7d kd = Vector7d::Zero();  // [1/s]
   static JointGains from_frequency(const Vector7d& natural_frequency, const Vector7d& damping,
                                    const char* where = "controller");
+  // ModelError naming where.kp / where.kd unless every entry is finite and
+  // > 0 (what from_frequency gives): the controllers' check of gains set directly.
+  void check(const std::string& where) const;
 };
 
 // Throws ModelError unless `model` has exactly 7 joints (the arm controllers

@@ -19,6 +19,7 @@
 
 #include "mobman/math/angles.hpp"
 #include "mobman/options.hpp"
+#include "mobman/model/parameter_check.hpp"
 #include "mobman/references/base_reference_sample.hpp"
 
 namespace mobman {
@@ -39,7 +40,10 @@ struct KinematicTrackingGains {
 class KinematicTracking {
  public:
   KinematicTracking() = default;
-  KinematicTracking(const KinematicTrackingGains& g, double x_icr) : g_(g), x_icr_(x_icr) { validate(g_, "controller"); }
+  KinematicTracking(const KinematicTrackingGains& g, double x_icr) : g_(g), x_icr_(x_icr) {
+    validate(g_, "controller");
+    require_in(x_icr, "x_icr", options::finite());
+  }
 
   // [e_x, e_y, e_th]: the guide point's error in the body frame and the heading error.
   Eigen::Vector3d error(const Eigen::Vector3d& q, const Eigen::Vector3d& q_d) const noexcept {
