@@ -130,7 +130,9 @@ def test_the_cap_is_stated_and_inclusive():
     assert sim.LoopSettings.for_duration(sim.MAX_STEPS * 1e-3, 1e-3).steps == sim.MAX_STEPS  # counted, not run
     with pytest.raises(ValueError, match="more than the cap"):
         sim.LoopSettings.for_duration((sim.MAX_STEPS + 1) * 1e-3, 1e-3)
-    with pytest.raises(ValueError, match=r"^simulation\.duration: must be >= dt = 0\.001 s, got -2147483\.548$"):
+    with pytest.raises(ValueError, match=r"^simulation\.duration: must be >= dt = 0\.001 s, got 0\.0005$"):
+        sim.LoopSettings.for_duration(0.0005, 1e-3)
+    with pytest.raises(ValueError, match=r"^simulation\.duration: must be > 0, got -2147483\.548$"):
         sim.LoopSettings.for_duration(-2147483.548, 1e-3)
 
 
