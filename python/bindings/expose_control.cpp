@@ -21,18 +21,10 @@ namespace {
 ParameterVector parameter_vector(py::handle h, const char* name) {
   const Batch b = as_batch(h, name, {});
   if (b.batch_shape.size() > 1) throw py::value_error(std::string(name) + ": expected a 1-D array");
-  ParameterVector v(b.count);
   if (b.count > kMaxParameters)
     throw py::value_error(std::string(name) + ": at most " + std::to_string(kMaxParameters) + " parameters");
+  ParameterVector v(b.count);
   for (py::ssize_t i = 0; i < b.count; ++i) v(i) = b.array.data()[i];
-  return v;
-}
-
-// parameter_vector of exactly n entries (the estimator's size).
-ParameterVector sized_vector(py::handle h, const char* name, py::ssize_t n) {
-  ParameterVector v = parameter_vector(h, name);
-  if (v.size() != n) throw py::value_error(std::string(name) + ": expected " + std::to_string(n) + " entries, got " +
-                                           std::to_string(v.size()));
   return v;
 }
 
@@ -208,14 +200,21 @@ void expose_control(py::module_& m) {
       .def_property_readonly("estimate", [](const GradientEstimator& e) { return Eigen::VectorXd(e.estimate()); })
       .def("update",
            [](GradientEstimator& e, const RealArg& z, py::handle phi, const RealArg& dt) {
-             const ParameterVector p = sized_vector(phi, "phi", e.size());
+             const ParameterVector p = parameter_vector(phi, "phi");
+             e.require_size(p, "phi");
              const double zv = real(z, "z"), step = real(dt, "dt");
              if (!(step > 0.0)) throw py::value_error("dt: must be finite and > 0");
              e.update(zv, p, step);
            },
            py::arg("z"), py::arg("phi"), py::arg("dt"))
-      .def("contains", [](const GradientEstimator& e, py::handle t) { return e.contains(sized_vector(t, "theta", e.size())); },
-           py::arg("theta"))
+      .def(
+          "contains",
+          [](const GradientEstimator& e, py::handle t) {
+            const ParameterVector theta = parameter_vector(t, "theta");
+            e.require_size(theta, "theta");
+            return e.contains(theta);
+          },
+          py::arg("theta"), "Whether theta (as many entries as the estimator has parameters) lies in the set.")
       .def_property("frozen", &GradientEstimator::frozen, &GradientEstimator::set_frozen);
   bind_controllers(m);
 }
