@@ -75,10 +75,11 @@ def test_kinematics_broadcast_and_validate(base):
     wl, wr = base.wheel_speeds(0.0, 1.0)
     assert wl == pytest.approx(-wr)
     assert mobman.base._core.turning_radius(wr, wl, 0.62) == 0.0
-    for track in (-0.62, 0.0, np.nan, np.inf):
-        with pytest.raises(ValueError, match=r"^track: must be > 0, got "):
+    for track, match in ((-0.62, r"^track: must be > 0, got "), (0.0, r"^track: must be > 0, got "),
+                         (np.nan, r"^track: values must be finite"), (np.inf, r"^track: values must be finite")):
+        with pytest.raises(ValueError, match=match):
             mobman.base._core.turning_radius(wr, wl, track)
-    with pytest.raises(ValueError, match=r"^v_inner: must be finite, got nan$"):
+    with pytest.raises(ValueError, match=r"^v_inner: values must be finite"):
         mobman.base._core.turning_radius(wr, np.nan, 0.62)
     np.testing.assert_allclose(base.icr(0.0, 0.0, 1.0), [0.0, 0.0])
     np.testing.assert_allclose(base.icr(1.0, -0.1, 0.5), [0.2, 2.0])

@@ -58,7 +58,8 @@ def test_unbiased_on_persistently_exciting_data(n, seed):
 
 @pytest.mark.parametrize("kw, match", [
     (dict(gamma=[0.0], initial=[1.0]), r"estimator\.gamma: entry 0 must be > 0"),
-    (dict(gamma=[1.0], initial=[5.0], lower=[0.0], upper=[2.0]), "initial: must lie inside"),
+    (dict(gamma=[1.0], initial=[5.0], lower=[0.0], upper=[2.0]),
+     r"estimator\.initial: entry 0 must lie in \[lower, upper\], got 5"),
     (dict(gamma=[1.0], initial=[np.nan]), "finite"),
     (dict(gamma=[1.0], initial=[1.0], sigma=-1.0), "sigma"),
 ])
@@ -69,15 +70,19 @@ def test_bad_estimator_options(kw, match):
 
 # ---- parameters refused outside their domain, under their own name (issue 15) ----------------------------------
 
-@pytest.mark.parametrize("lam", [-1.0, 0.0, np.nan, np.inf])
-def test_matching_gains_need_a_stable_pole(lam):
-    with pytest.raises(ValueError, match=r"^lambda: must be > 0, got "):
+# A non-finite number is refused at the array boundary under the Python argument's name, before the domain check.
+@pytest.mark.parametrize("lam, match", [(-1.0, r"^lambda: must be > 0, got "), (0.0, r"^lambda: must be > 0, got "),
+                                        (np.nan, r"^lambda_: values must be finite"),
+                                        (np.inf, r"^lambda_: values must be finite")])
+def test_matching_gains_need_a_stable_pole(lam, match):
+    with pytest.raises(ValueError, match=match):
         mobman.MrcGains.matching(mobman.ReferenceModel(10, 0.707), lam, 150.0)
 
 
-@pytest.mark.parametrize("m", [-150.0, 0.0, np.nan, np.inf])
-def test_matching_gains_need_a_positive_mass(m):
-    with pytest.raises(ValueError, match=r"^m: must be > 0, got "):
+@pytest.mark.parametrize("m, match", [(-150.0, r"^m: must be > 0, got "), (0.0, r"^m: must be > 0, got "),
+                                      (np.nan, r"^m: values must be finite"), (np.inf, r"^m: values must be finite")])
+def test_matching_gains_need_a_positive_mass(m, match):
+    with pytest.raises(ValueError, match=match):
         mobman.MrcGains.matching(mobman.ReferenceModel(10, 0.707), 1.0, m)
 
 
@@ -109,7 +114,9 @@ def test_frozen_step_estimates_are_masses():
     from mobman.scenarios import mrac
     args = (mrac.planar_plant(cfg, False), mrac.planar_controller(cfg, cfg["controller"]))
     step = experiments.StepOptions.from_dict(cfg["step"], "step")
-    with pytest.raises(ValueError, match=r"^m_hat: must be > 0, got inf$"):
+    with pytest.raises(ValueError, match=r"^m_hat: must be > 0, got 0$"):
+        experiments.planar_step_response(*args, 0.0, 5.0, step, 1e-3)
+    with pytest.raises(ValueError, match=r"^m_hat: values must be finite"):
         experiments.planar_step_response(*args, np.inf, 5.0, step, 1e-3)
     with pytest.raises(ValueError, match=r"^I_hat: must be > 0, got -1$"):
         experiments.planar_step_response(*args, 175.0, -1.0, step, 1e-3)
