@@ -40,18 +40,20 @@ void require_pose(const Pose& P, const std::string& field) {
     fail(field + ".rotation", "must be a proper rotation matrix (orthonormality error " + format_value(err) + ")");
 }
 
+// A model value, its bound (model_domain.hpp) and its unit, for the messages.
+struct BoundedValue {
+  const char* key;
+  double value, bound;
+  const char* unit;
+};
+
 void validate_limits(const JointLimits& L, const std::string& field) {
   if (std::isnan(L.lower) || std::isnan(L.upper)) fail(field + ".lower/upper", "must not be NaN");
   require_limit(L.lower, model_domain::kPosition, field + ".lower", "rad");
   require_limit(L.upper, model_domain::kPosition, field + ".upper", "rad");
   if (!(L.lower < L.upper))
     fail(field + ".lower", "must be < upper, got lower=" + format_value(L.lower) + " upper=" + format_value(L.upper));
-  struct Positive {
-    const char* key;
-    double value, bound;
-    const char* unit;
-  };
-  const Positive positive[] = {{"velocity", L.velocity, model_domain::kVelocity, "rad/s"},
+  const BoundedValue positive[] = {{"velocity", L.velocity, model_domain::kVelocity, "rad/s"},
                                {"acceleration", L.acceleration, model_domain::kAcceleration, "rad/s^2"},
                                {"torque_peak", L.torque_peak, model_domain::kTorque, "N m"},
                                {"torque_nominal", L.torque_nominal, model_domain::kTorque, "N m"}};
@@ -65,12 +67,7 @@ void validate_limits(const JointLimits& L, const std::string& field) {
 }
 
 void validate_friction(const JointFriction& F, const std::string& field) {
-  struct Value {
-    const char* key;
-    double value, bound;
-    const char* unit;
-  };
-  const Value values[] = {{"viscous", F.viscous, model_domain::kViscous, "N m s/rad"},
+  const BoundedValue values[] = {{"viscous", F.viscous, model_domain::kViscous, "N m s/rad"},
                           {"coulomb", F.coulomb, model_domain::kTorque, "N m"},
                           {"static_friction", F.static_friction, model_domain::kTorque, "N m"},
                           {"stribeck_velocity", F.stribeck_velocity, model_domain::kVelocity, "rad/s"},
