@@ -1,6 +1,6 @@
 # make demo: set up everything, then run every seed experiment into mobman-out/.
 # make test: set up everything, then ctest (C++) and pytest (Python).
-# make sanitize: the C++ tests under AddressSanitizer and UBSan (CI runs it too).
+# make sanitize: the C++ tests under AddressSanitizer and UBSan.
 # make fuzz: each fuzz harness (fuzz/) for FUZZ_TIME seconds.
 # Set-up: Debian packages (when missing), .venv, the package with its test extras.
 SHELL := /bin/bash
