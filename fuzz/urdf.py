@@ -39,7 +39,8 @@ def _check(arm, base: str, tip: str) -> None:
     again = call(mobman.Arm.from_urdf_string, arm.to_urdf(), base, tip)
     if again is None:
         report("roundtrip", "to_urdf() of a loaded model does not load")
-    elif not np.array_equal(again.fk(z), arm.fk(z)) or again.dof != arm.dof:
+    # The export writes each placement as xyz/rpy text: the rpy round trip costs a few ulps.
+    elif again.dof != arm.dof or not np.allclose(again.fk(z), arm.fk(z), rtol=1e-12, atol=1e-12):
         report("roundtrip", "to_urdf() then from_urdf_string changes the model")
 
 

@@ -65,19 +65,20 @@ bool is_real_number(py::handle x) {
   return !py::isinstance(x, numpy_bool) && py::isinstance(x, numbers_real);
 }
 
+// TypeError unless every object of an object array is a real number (not
+// bool: a bool argument is a mistake, not 0 or 1).
+void require_real_objects(const py::array& a, const char* name) {
+  for (py::handle x : a.attr("flat"))
+    if (!is_real_number(x))
+      throw py::type_error(std::string(name) + ": expected real numbers, got an object array holding " +
+                           py::repr(x).cast<std::string>());
+}
+
 // TypeError unless the dtype holds real numbers: floats, signed or unsigned
-// integers, or objects that are all real numbers (not bool: a bool argument
-// is a mistake, not 0 or 1).
+// integers, or objects (their elements are checked by to_real_float64).
 void require_real_dtype(const py::array& a, const char* name) {
   const char kind = a.dtype().kind();
-  if (kind == 'f' || kind == 'i' || kind == 'u') return;
-  if (kind == 'O') {
-    for (py::handle x : a.attr("flat"))
-      if (!is_real_number(x))
-        throw py::type_error(std::string(name) + ": expected real numbers, got an object array holding " +
-                             py::repr(x).cast<std::string>());
-    return;
-  }
+  if (kind == 'f' || kind == 'i' || kind == 'u' || kind == 'O') return;
   throw py::type_error(std::string(name) + ": expected real numbers (a float or integer dtype), got dtype " +
                        dtype_str(a));
 }
@@ -96,6 +97,23 @@ Array to_float64(const py::array& a, const char* name) {
   rethrow_named(e, PyExc_ValueError, std::string(name) + ": cannot convert to float64 (" + e.what() + ")");
 }
 
+// to_float64 of an array of a real dtype. An object array is converted
+// before its elements are checked, so that one too large for memory (a
+// broadcast view of 2^40 elements) fails at the allocation with MemoryError
+// instead of after an element-by-element walk.
+Array to_real_float64(const py::array& a, const char* name) {
+  if (a.dtype().kind() != 'O') return to_float64(a, name);
+  Array out;
+  try {
+    out = to_float64(a, name);
+  } catch (py::error_already_set& e) {
+    if (!e.matches(PyExc_MemoryError)) require_real_objects(a, name);  // the TypeError names the element
+    throw;
+  }
+  require_real_objects(a, name);
+  return out;
+}
+
 void require_finite(const Array& a, const char* name) {
   const double* d = a.data();
   for (py::ssize_t i = 0, n = a.size(); i < n; ++i)
@@ -108,7 +126,7 @@ Array as_float_array(py::handle obj, const char* name) {
   if (is_ready_float64(obj)) return py::reinterpret_borrow<Array>(obj);
   const py::array a = as_ndarray(obj, name);
   require_real_dtype(a, name);
-  return to_float64(a, name);
+  return to_real_float64(a, name);
 }
 
 Batch as_batch(py::handle obj, const char* name, ShapeRef trailing) {
@@ -127,7 +145,7 @@ Batch as_batch(py::handle obj, const char* name, ShapeRef trailing) {
     b.batch_shape.push_back(view.shape(i));
     b.count *= view.shape(i);
   }
-  b.array = ready ? py::reinterpret_borrow<Array>(obj) : to_float64(view, name);
+  b.array = ready ? py::reinterpret_borrow<Array>(obj) : to_real_float64(view, name);
   require_finite(b.array, name);
   return b;
 }
