@@ -4,6 +4,7 @@ run every time; `make fuzz` runs them for minutes. A finding (a disallowed
 exception, a non-finite result, a crash or a hang) makes the harness exit
 non-zero and names its input file."""
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -23,4 +24,6 @@ def test_fuzz_smoke(harness, tmp_path):
     r = subprocess.run([sys.executable, str(ROOT / "fuzz" / "run.py"), harness, f"-runs={RUNS}", "-seed=1",
                         "-timeout=10"], env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-3000:]
-    assert f"Done {RUNS} runs" in r.stderr
+    # libFuzzer can report more runs than -runs asks for (it counts the seed inputs it reads first).
+    done = re.search(r"^Done (\d+) runs", r.stderr, flags=re.M)
+    assert done and int(done.group(1)) >= RUNS, r.stderr[-3000:]

@@ -22,7 +22,10 @@ class ErrorCollector : public console_bridge::OutputHandler {
   ErrorCollector() { console_bridge::useOutputHandler(this); }
   ~ErrorCollector() override { console_bridge::restorePreviousOutputHandler(); }
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) messages_ += (messages_.empty() ? "" : "; ") + text;
+    // console_bridge cuts long messages at a byte count, possibly inside a
+    // UTF-8 sequence: only the well-formed prefix is kept (the text reaches Python as str).
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      messages_ += (messages_.empty() ? "" : "; ") + text.substr(0, utf8_valid_prefix(text));
   }
   const std::string& messages() const { return messages_; }
 

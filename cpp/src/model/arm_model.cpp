@@ -82,40 +82,6 @@ void validate_friction(const JointFriction& F, const std::string& field) {
                                             format_value(F.smoothing_velocity));
 }
 
-// Offset of the first byte of `s` that does not belong to well-formed UTF-8
-// (s.size() when every byte does).
-size_t utf8_valid_prefix(std::string_view s) {
-  size_t i = 0;
-  while (i < s.size()) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    // Length of the sequence and the range of its second byte (no overlongs,
-    // no surrogates, nothing above U+10FFFF).
-    size_t n = 0;
-    unsigned char lo = 0x80, hi = 0xbf;
-    if (c < 0x80) {
-      n = 1;
-    } else if (c >= 0xc2 && c <= 0xdf) {
-      n = 2;
-    } else if (c >= 0xe0 && c <= 0xef) {
-      n = 3;
-      if (c == 0xe0) lo = 0xa0;
-      if (c == 0xed) hi = 0x9f;
-    } else if (c >= 0xf0 && c <= 0xf4) {
-      n = 4;
-      if (c == 0xf0) lo = 0x90;
-      if (c == 0xf4) hi = 0x8f;
-    } else {
-      return i;
-    }
-    if (i + n > s.size()) return i;
-    for (size_t k = 1; k < n; ++k) {
-      const auto b = static_cast<unsigned char>(s[i + k]);
-      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xbf)) return i;
-    }
-    i += n;
-  }
-  return s.size();
-}
 
 std::string hex_byte(unsigned char c) {
   char out[5];
@@ -148,6 +114,41 @@ void validate_unique_names(const std::vector<Joint>& joints, const std::string& 
 }
 
 }  // namespace
+
+// Offset of the first byte of `s` that does not belong to well-formed UTF-8
+// (s.size() when every byte does).
+size_t utf8_valid_prefix(std::string_view s) noexcept {
+  size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    // Length of the sequence and the range of its second byte (no overlongs,
+    // no surrogates, nothing above U+10FFFF).
+    size_t n = 0;
+    unsigned char lo = 0x80, hi = 0xbf;
+    if (c < 0x80) {
+      n = 1;
+    } else if (c >= 0xc2 && c <= 0xdf) {
+      n = 2;
+    } else if (c >= 0xe0 && c <= 0xef) {
+      n = 3;
+      if (c == 0xe0) lo = 0xa0;
+      if (c == 0xed) hi = 0x9f;
+    } else if (c >= 0xf0 && c <= 0xf4) {
+      n = 4;
+      if (c == 0xf0) lo = 0x90;
+      if (c == 0xf4) hi = 0x8f;
+    } else {
+      return i;
+    }
+    if (i + n > s.size()) return i;
+    for (size_t k = 1; k < n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xbf)) return i;
+    }
+    i += n;
+  }
+  return s.size();
+}
 
 void validate_position(const Eigen::Vector3d& p, const std::string& field) {
   const char* axis[] = {"x", "y", "z"};

@@ -129,6 +129,9 @@ void validate_inertial(const Inertial& in, const std::string& field);
 // and read back from URDF). Throws ModelError naming `field`.
 void validate_name(const std::string& name, const std::string& field);
 
+// Length of the longest prefix of `s` that is well-formed UTF-8.
+size_t utf8_valid_prefix(std::string_view s) noexcept;
+
 // Throws ModelError naming `field` and the offset of the first byte of `s`
 // that is not well-formed UTF-8 (overlong forms and surrogates included).
 void require_utf8(std::string_view s, const std::string& field);
