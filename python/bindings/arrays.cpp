@@ -67,17 +67,22 @@ bool is_real_number(py::handle x) {
 
 // TypeError unless every object of an object array is a real number (not
 // bool: a bool argument is a mistake, not 0 or 1).
+void require_real_object(py::handle x, const char* name) {
+  if (!is_real_number(x))
+    throw py::type_error(std::string(name) + ": expected real numbers, got an object array holding " +
+                         py::repr(x).cast<std::string>());
+}
+
 void require_real_objects(const py::array& a, const char* name) {
-  for (py::handle x : a.attr("flat"))
-    if (!is_real_number(x))
-      throw py::type_error(std::string(name) + ": expected real numbers, got an object array holding " +
-                           py::repr(x).cast<std::string>());
+  for (py::handle x : a.attr("flat")) require_real_object(x, name);
 }
 
 // TypeError unless the dtype holds real numbers: floats, signed or unsigned
-// integers, or objects (their elements are checked by to_real_float64).
+// integers, or objects (the first is checked here, so that None or a string
+// is a TypeError before any shape check; all of them by to_real_float64).
 void require_real_dtype(const py::array& a, const char* name) {
   const char kind = a.dtype().kind();
+  if (kind == 'O' && a.size() > 0) require_real_object(a.attr("flat")[py::int_(0)], name);
   if (kind == 'f' || kind == 'i' || kind == 'u' || kind == 'O') return;
   throw py::type_error(std::string(name) + ": expected real numbers (a float or integer dtype), got dtype " +
                        dtype_str(a));
