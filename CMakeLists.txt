@@ -28,6 +28,7 @@ option(MOBMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 if(MOBMAN_SANITIZE)
   set(MOBMAN_SANITIZERS -fsanitize=address,undefined)
   add_compile_options(${MOBMAN_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
+  add_compile_definitions(MOBMAN_SANITIZE)
   add_link_options(${MOBMAN_SANITIZERS})
 endif()
 

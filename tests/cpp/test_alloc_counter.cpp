@@ -18,8 +18,10 @@ std::size_t mobman::test::allocation_count() noexcept { return g_allocations.loa
 #if defined(__SANITIZE_ADDRESS__)
 // Under AddressSanitizer (make sanitize), which owns the malloc family, the
 // count comes from its allocation hook instead: interposed functions would
-// hand it memory from glibc's heap to free.
-#include <sanitizer/allocator_interface.h>
+// hand it memory from glibc's heap to free. (Declared here: GCC ships the
+// runtime's function but not compiler-rt's sanitizer/allocator_interface.h.)
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 void on_malloc(const volatile void*, std::size_t) { count(); }

@@ -8,7 +8,10 @@
 // The kernel is too large for GCC's inliner, which then calls small helpers
 // out of line with their operands through memory: flattening it inlines them
 // all (measured 1443 -> 1041 ns, interleaved, in the per-joint version).
-#if defined(__GNUC__)
+// Not in the sanitized build: under ASan/UBSan's instrumentation the one
+// flattened function took GCC over 23 min at -O1 (219 s without it, loaded),
+// and that build checks correctness, not speed.
+#if defined(__GNUC__) && !defined(MOBMAN_SANITIZE)
 #define MOBMAN_FLATTEN __attribute__((flatten))
 #else
 #define MOBMAN_FLATTEN
