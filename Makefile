@@ -2,6 +2,7 @@
 # make test: set up everything, then ctest (C++) and pytest (Python).
 # make sanitize: the C++ tests under AddressSanitizer and UBSan.
 # make fuzz: each fuzz harness (fuzz/) for FUZZ_TIME seconds.
+# make mutate: the mutation suite (tests/mutation/mutants.toml, docs/testing.md).
 # Set-up: Debian packages (when missing), .venv, the package with its test extras.
 SHELL := /bin/bash
 PY ?= python3
@@ -12,7 +13,7 @@ DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev
                 libgtest-dev libbenchmark-dev python3-pykdl python3-venv ninja-build
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: all demo test system-deps venv install cpp-test py-test sanitize fuzz bench clean
+.PHONY: all demo test system-deps venv install cpp-test py-test sanitize fuzz bench mutate clean
 
 all: test
 
@@ -62,8 +63,11 @@ cpp-test: system-deps
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The oracles (Pinocchio, PyKDL) are installed above: a missing one fails
+# the run instead of skipping its tests (tests/python/conftest.py); the
+# hypothesis profile "ci" draws the same examples on every run.
 py-test: install
-	$(VENV)/bin/python -m pytest -q
+	MOBMAN_REQUIRE_ORACLES=1 HYPOTHESIS_PROFILE=ci $(VENV)/bin/python -m pytest -q
 
 test: install cpp-test py-test
 
@@ -86,6 +90,16 @@ fuzz: install
 	  echo "fuzz: $$h for $(FUZZ_TIME) s"; \
 	  $(VENV)/bin/python fuzz/run.py $$h -max_total_time=$(FUZZ_TIME) -timeout=10 -print_final_stats=1 || exit 1; \
 	done
+
+# The mutants of tests/mutation/mutants.toml one at a time, against the
+# incremental build of build/cpp (C++) and the installed package (Python);
+# MUTANTS="id ..." runs only those. Not part of make test: each C++ mutant
+# recompiles what includes its file (minutes). Report: build/mutation/.
+MUTANTS ?=
+mutate: install
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON
+	cmake --build $(BUILD) -j $(JOBS) --target mobman_tests
+	$(VENV)/bin/python tests/mutation/run.py --build $(BUILD) $(if $(MUTANTS),--only $(MUTANTS))
 
 # Pinocchio's C++ headers come from the pin wheel in .venv (header-only, so
 # they are compiled with mobman's flags); two builds: portable -O3 (as the

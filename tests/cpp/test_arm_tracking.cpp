@@ -207,12 +207,30 @@ TEST(JointReference, Literal359IsOutOfReach) {
   EXPECT_FALSE(res.run.has_value()) << "an infeasible path must not be simulated";
 }
 
+// The true arm integrated through the articulated-body algorithm, not the
+// controller's RNEA (ArmPlant's forward_dynamics is CRBA + RNEA bias up to 7
+// joints): a wrong RNEA moves the plant and the controller apart instead of
+// cancelling out in the closed loop.
+struct AbaArmPlant : ArmPlant {
+  using ArmPlant::ArmPlant;
+  State derivative(const State& x, const Input& u, double t) const noexcept {
+    const Eigen::Ref<const Eigen::VectorXd> q = x.head<7>(), qd = x.tail<7>();
+    VectorJ F, qdd;
+    friction(model(), qd, F, FrictionModel::kSmooth);
+    const Vector7d tau = applied(u) - Vector7d(F) + disturbance(t);
+    forward_dynamics_aba(model(), q, qd, tau, qdd);
+    State dx;
+    dx << x.tail<7>(), qdd;
+    return dx;
+  }
+};
+
 struct Runs {
   double rigid, friction_1khz, friction_10khz, no_hold_compensation, mismatch, pd;
 };
 
-// The tracking experiment on the plant's own models: ArmPlant on `plant` (no
-// disturbance, no noise), the controller on `belief` with friction
+// The tracking experiment on the plant's own models: the ABA plant on `plant`
+// (no disturbance, no noise), the controller on `belief` with friction
 // compensation, the joint reference on the loop's grid.
 double run_error(const ArmModel& plant, const ArmModel& belief, ArmControllerKind kind, double dt = 1e-3,
                  bool hold = true) {
@@ -222,7 +240,7 @@ double run_error(const ArmModel& plant, const ArmModel& belief, ArmControllerKin
   EXPECT_TRUE(rep.complete) << rep.summary();
   EXPECT_GE(ref.steps(), o.steps);
   const sim::LoopSettings loop = loop_on(o);
-  const ArmPlant arm(plant);
+  const AbaArmPlant arm(plant);
   const ArmReferenceSample r0 = ref.sample(loop.t0);
   const ArmPlant::State x0 = ArmPlant::state(r0.q - kInitialError, r0.qd);
   if (kind == ArmControllerKind::kComputedTorque) {

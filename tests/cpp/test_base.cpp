@@ -132,7 +132,9 @@ TEST(SkidSteerKinematics, IcrOfARigidMotion) {
 // ----------------------------------------------------- reduced dynamics
 TEST(ConstrainedDynamics, ProjectionOfTheFreeBodyModel) {
   // (3.122)-(3.125) against the explicit products S^T M S, S^T M S_dot,
-  // S^T B, S^T R with R in the world frame (3.105)-(3.108).
+  // S^T B, S^T R with R in the world frame (3.105)-(3.108). This checks the
+  // projection given the body-frame resistance; ground_resistance itself is
+  // checked against a second formulation in test_limits.cpp.
   BaseParams p = rmp400();
   p.rear_axle = 0.2, p.front_axle = 0.4;
   std::mt19937 rng(5);

@@ -222,8 +222,9 @@ TEST(GradientEstimator, SeedProjectionStopsAtTheBound) {
   for (int k = 0; k < 100000; ++k) est.update(400.0, phi, 1e-2);  // data says m = 400
   EXPECT_EQ(est.estimate()(0), 250.0);
   EXPECT_EQ(est.rate(est.estimate(), 400.0, phi)(0), 0.0);
-  EXPECT_GT(est.rate(est.estimate(), 100.0, phi)(0), -1e9);  // inward motion allowed
-  EXPECT_LT(est.rate(est.estimate(), 100.0, phi)(0), 0.0);
+  // Inward motion allowed, at the unprojected rate gamma (z - theta) / (1 + alpha):
+  // 10 (100 - 250) / 2 = -750.
+  EXPECT_DOUBLE_EQ(est.rate(est.estimate(), 100.0, phi)(0), -750.0);
 }
 
 TEST(GradientEstimator, DeadZoneAndLeakageBoundTheDriftUnderNoise) {

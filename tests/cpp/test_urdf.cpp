@@ -103,7 +103,15 @@ void expect_same(const ArmModel& a, const ArmModel& b) {
   for (int i = 0; i < a.dof(); ++i) {
     EXPECT_NEAR((a.joint(i).link.com - b.joint(i).link.com).norm(), 0, 1e-12);
     EXPECT_NEAR((a.joint(i).link.inertia - b.joint(i).link.inertia).cwiseAbs().maxCoeff(), 0, 1e-12);
-    EXPECT_EQ(a.joint(i).limits.lower, b.joint(i).limits.lower);
+    EXPECT_NEAR(a.joint(i).link.mass, b.joint(i).link.mass, 1e-12);
+    // Everything URDF carries of a joint (<limit>, <dynamics>), not one coordinate.
+    const JointLimits &la = a.joint(i).limits, &lb = b.joint(i).limits;
+    EXPECT_EQ(la.lower, lb.lower) << i;
+    EXPECT_EQ(la.upper, lb.upper) << i;
+    EXPECT_EQ(la.velocity, lb.velocity) << i;
+    EXPECT_EQ(la.torque_peak, lb.torque_peak) << i;
+    EXPECT_EQ(a.joint(i).friction.viscous, b.joint(i).friction.viscous) << i;
+    EXPECT_EQ(a.joint(i).friction.coulomb, b.joint(i).friction.coulomb) << i;
   }
   std::mt19937 rng(2);
   for (int s = 0; s < 100; ++s) {
@@ -394,6 +402,15 @@ TEST(Urdf, SubChainEndingAtAMovingLinkRoundTrips) {
 TEST(Urdf, RoundTrips) {
   const ArmModel& m = test::lwa3();
   expect_same(m, load_urdf_string(to_urdf(m), m.base_link(), m.tip_link()));
+  // With <dynamics>: distinct viscous and Coulomb friction per joint (the
+  // static friction is the Coulomb friction, all that URDF can say).
+  std::vector<Joint> js = m.joints();
+  for (size_t i = 0; i < js.size(); ++i) {
+    js[i].friction.viscous = 0.1 + 0.3 * static_cast<double>(i);
+    js[i].friction.coulomb = js[i].friction.static_friction = 0.05 * static_cast<double>(i + 1);
+  }
+  const ArmModel f(m.name(), m.base_link(), m.tip_link(), js, m.tip_placement());
+  expect_same(f, load_urdf_string(to_urdf(f), f.base_link(), f.tip_link()));
   std::mt19937 rng(4);
   for (int s = 0; s < 20; ++s) {
     const ArmModel r = test::random_chain(rng, 1 + s % kMaxDof);

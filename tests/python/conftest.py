@@ -1,7 +1,27 @@
+import importlib
+import os
+
 import numpy as np
 import pytest
+from hypothesis import settings
 
 import mobman
+
+# A fixed profile for CI (make test sets HYPOTHESIS_PROFILE=ci): the same
+# examples on every run, no example database, so a result does not depend on
+# the machine's history; "dev" (the default) keeps hypothesis's randomness.
+settings.register_profile("ci", derandomize=True, database=None, print_blob=True)
+settings.register_profile("dev")
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
+
+
+def oracle(name):
+    """The oracle module `name` (Pinocchio, PyKDL): its tests skip without it,
+    except under make test (MOBMAN_REQUIRE_ORACLES=1), which installs the
+    oracles and so fails when one is missing rather than passing untested."""
+    if os.environ.get("MOBMAN_REQUIRE_ORACLES") == "1":
+        return importlib.import_module(name)
+    return pytest.importorskip(name)
 
 
 @pytest.fixture(scope="session")

@@ -5,6 +5,7 @@ with the reason, bad configurations refused naming the key."""
 import json
 import tomllib
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -35,9 +36,15 @@ def test_metrics_file_has_the_required_keys(runs):
     assert m["feasible"] is True and m["violations"] == []
     assert m["sim_time_s"] == pytest.approx(8.0)
     assert max(m["max_torque_ratio"]) < 1.0
-    for f in result.figures:
-        assert (out / f).exists() or __import__("pathlib").Path(f).exists()
-    assert len(result.figures) == 4
+    assert m["rms_joint_error_rad"] == result.metrics["rms_joint_error_rad"]  # the file holds the run's numbers
+    # RMS <= max (the same samples), and the flange's RMS within its maximum
+    assert all(0 < r <= x for r, x in zip(m["rms_joint_error_rad"], m["max_joint_error_rad"]))
+    assert 0 < m["rms_ee_position_error_m"] <= m["max_ee_position_error_m"]
+    figures = [Path(f) for f in result.figures]
+    assert [f.name for f in figures] == ["arm_ee_path.png", "arm_joint_angles.png", "arm_joint_errors.png",
+                                         "arm_torques.png"]
+    for f in figures:
+        assert f.parent == out and f.stat().st_size > 10_000, f
 
 
 def test_exact_model_tracks_below_one_micrometre(tmp_path):

@@ -150,9 +150,22 @@ def test_base_tracking_scenario(tmp_path):
     cfg.write_text('duration = 30.0\nsettle_time = 15.0\nreference = "circle"\n[model]\nmass_scale = 1.1\n')
     result = scenarios.run("base-tracking", config=cfg, out=tmp_path)
     m = json.loads((tmp_path / "base-tracking" / "metrics.json").read_text())
-    for key in ["rms_position_error_m", "max_position_error_m", "rms_heading_error_rad", "max_wheel_torque_Nm",
-                "max_lateral_slip_mps", "constraint_residual_rms", "wall_time_s"]:
-        assert np.isfinite(m[key]), key
+    assert {k: m[k] for k in result.metrics} == json.loads(json.dumps(result.metrics))  # the run's numbers
+    # Bounds that hold by construction: RMS within the maximum, the drive's limits
+    # (peak wheel torque, 70 A peak current, two 72 V batteries a side).
+    base = mobman.SkidSteer.rmp400()
+    assert m["initial_position_error_m"] == pytest.approx(0.2)  # the circle starts 0.2 m away
+    assert 0 < m["rms_position_error_m"] < m["max_position_error_m"]
+    assert m["rms_position_error_after_settle_m"] < m["max_position_error_after_settle_m"] < 0.01
+    assert m["continuous_wheel_torque_Nm"] < m["max_wheel_torque_Nm"] <= base.peak_wheel_torque + 1e-9
+    assert m["max_current_A"] <= 70.0 + 1e-6 and m["max_voltage_V"] <= 144.0
+    assert 0 < m["max_lateral_slip_after_settle_mps"] < m["max_lateral_slip_mps"]  # the circle skids
+    assert m["wall_time_s"] > m["simulation_wall_time_s"] > 0
+    # The deterministic run's figures (1 kHz, RK4), to 1e-3.
+    assert [m[k] for k in ["rms_position_error_m", "max_position_error_m", "rms_heading_error_rad",
+                           "max_wheel_torque_Nm", "max_current_A", "max_voltage_V", "max_lateral_slip_mps",
+                           "constraint_residual_rms", "x_icr_median_m"]] == pytest.approx(
+        [0.0285787, 0.2119457, 0.0911476, 118.5066, 69.5461, 43.3727, 0.975625, 0.0402496, 0.0806017], rel=1e-3)
     assert m["reference"] == "circle"
     assert m["max_position_error_after_settle_m"] < 0.01
     assert len(result.figures) == 5 and all((tmp_path / "base-tracking" / f).exists() for f in

@@ -6,9 +6,9 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import mobman
-from conftest import random_q
+from conftest import oracle, random_q
 
-pin = pytest.importorskip("pinocchio")
+pin = oracle("pinocchio")
 
 N = 10_000
 TOL = 1e-9

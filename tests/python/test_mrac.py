@@ -33,6 +33,33 @@ def test_seed_mode_meets_the_acceptance(runs):
     assert m["final_tracking_error"]["x"] == pytest.approx(-2 * 0.707 / 10 * 0.1, abs=1e-4)
 
 
+def test_headline_numbers(runs):
+    """The scenario's figures, to how well they are known: times on the loop's
+    1 ms grid to two samples (a 1 % band crossed by a slowly converging
+    estimate), the step against the reference model's closed forms, the
+    estimates to their converged 1e-9, RMS values of a deterministic run to 1e-4."""
+    wm = _core.control.ReferenceModel(10.0, 0.707)
+    for mode in ("seed", "seed-exact", "seed-payload"):
+        m = runs[mode]
+        assert m["step_settling_time_s"] == pytest.approx(wm.settling_time(), abs=2e-3), mode
+        assert m["step_overshoot_pct"] == pytest.approx(wm.overshoot_pct, abs=1e-3), mode
+        assert m["m_hat_final"] == pytest.approx(m["m_true"], rel=1e-9), mode
+        assert m["I_hat_final"] == pytest.approx(m["I_true"], rel=1e-9), mode
+    seed, payload = runs["seed"], runs["seed-payload"]
+    assert seed["t_converge_1pct_m_s"] == pytest.approx(0.228, abs=2e-3)
+    assert seed["t_converge_1pct_I_s"] == pytest.approx(0.027, abs=2e-3)
+    # With the payload on board from 30 s, the estimates stay in their band only
+    # from after it: 30 s plus the re-convergence (not their first entry, ~0.2 s).
+    assert payload["payload_time_s"] == 30.0
+    assert payload["t_converge_1pct_m_s"] == pytest.approx(35.353, abs=2e-3)
+    assert payload["t_converge_1pct_I_s"] == pytest.approx(34.901, abs=2e-3)
+    assert payload["t_reconverge_1pct_m_s"] == pytest.approx(payload["t_converge_1pct_m_s"] - 30.0, abs=1e-9)
+    assert payload["t_reconverge_1pct_I_s"] == pytest.approx(payload["t_converge_1pct_I_s"] - 30.0, abs=1e-9)
+    rms = seed["rms_tracking_error"]
+    assert [rms["x"], rms["y"], rms["theta"]] == pytest.approx([0.0141263, 0.00975372, 0.0334924], rel=1e-4)
+    assert runs["seed-exact"]["rms_tracking_error"]["x"] == pytest.approx(1.87872e-4, rel=1e-4)
+
+
 def test_prefilter_gives_exact_tracking(runs):
     assert max(abs(e) for e in runs["seed-exact"]["final_tracking_error"].values()) < 1e-9
 
@@ -63,6 +90,9 @@ def test_metrics_file_and_figures(tmp_path):
                 "t_converge_1pct_m_s", "t_converge_1pct_I_s", "rms_tracking_error", "step_settling_time_s",
                 "step_overshoot_pct", "wall_time_s"]:
         assert key in m
+    # the file holds the run's figures (test_headline_numbers)
+    assert m["m_true"] == 150.0 and m["t_converge_1pct_m_s"] == pytest.approx(0.228, abs=2e-3)
+    assert m["m_hat_final"] == pytest.approx(150.0, rel=1e-9) and m["wall_time_s"] > 0
     for fig in ["mrac_trajectory", "mrac_states", "mrac_errors", "mrac_parameters", "mrac_step"]:
         assert (d / f"{fig}.png").stat().st_size > 10_000
 

@@ -3,9 +3,9 @@ URDF) and PyKDL (built from the model's placements) at 1000 random states."""
 import numpy as np
 import pytest
 
-from conftest import random_q
+from conftest import oracle, random_q
 
-pin = pytest.importorskip("pinocchio")
+pin = oracle("pinocchio")
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +44,7 @@ def _pykdl_chain(arm, kdl):
 
 
 def test_fk_and_jacobian_match_pykdl(lwa3):
-    kdl = pytest.importorskip("PyKDL")
+    kdl = oracle("PyKDL")
     chain = _pykdl_chain(lwa3, kdl)
     fk, jac = kdl.ChainFkSolverPos_recursive(chain), kdl.ChainJntToJacSolver(chain)
     Q = random_q(lwa3, 1000, seed=4)

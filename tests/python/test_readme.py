@@ -5,6 +5,7 @@ import subprocess
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from installed_cpp import REPO, cmake_build, installed_prefix
 
@@ -23,9 +24,42 @@ def test_readme_has_python_examples():
     assert len(_python_blocks()) >= 2
 
 
-def test_readme_python_snippets_run():
+def _run_python_blocks():
+    """Each Python block run as written, in a namespace of its own."""
+    spaces = []
     for block in _python_blocks():
-        exec(compile(block, str(README), "exec"), {})
+        spaces.append({})
+        exec(compile(block, str(README), "exec"), spaces[-1])
+    return spaces
+
+
+def test_readme_python_snippets_do_what_their_comments_say():
+    kinematics, api, loop = _run_python_blocks()
+    # T: z = 1.2902 m; J 6x7; batches (1000, 4, 4)
+    assert kinematics["T"].shape == (4, 4) and kinematics["T"][:3, 3] == pytest.approx([0, 0, 1.2902], abs=1e-12)
+    assert kinematics["J"].shape == (6, 7) and kinematics["Ts"].shape == (1000, 4, 4)
+    a = api
+    arm, q, qd, qdd = a["arm"], a["q"], a["qd"], a["qdd"]
+    assert a["frames"].shape == (8, 4, 4) and a["J_ee"].shape == (6, 7) and a["Q"].shape == (8, 7)
+    np.testing.assert_allclose(a["frames"][-1], arm.fk(q), atol=1e-15)  # the last frame is the flange
+    assert a["psi_ranges"] and np.abs(arm.fk(a["q2"]) - arm.fk(q)).max() < 1e-10  # a solution of the same pose
+    assert a["Y"].shape == (7, 91)
+    np.testing.assert_allclose(a["Y"] @ arm.dynamic_parameters(), a["tau"] + arm.friction(qd), atol=1e-9)
+    np.testing.assert_allclose(a["M"] @ qdd + a["C"] @ qd + arm.gravity(q), a["tau"], atol=1e-9)  # rnea = M qdd + C qd + g
+    assert a["A"].shape == (14, 14) and a["B"].shape == (14, 7)
+    assert a["kinetic"] == pytest.approx(0.5 * qd @ a["M"] @ qd, rel=1e-12)
+    # v = 0.5 m/s, omega = 0.2 rad/s (3.86): wheel speeds (v -+ c omega) / r, c = 0.31 m, r = 0.265 m
+    assert (a["wl"], a["wr"]) == pytest.approx(((0.5 - 0.062) / 0.265, (0.5 + 0.062) / 0.265), rel=1e-12)
+    assert (a["v"], a["w"]) == pytest.approx((0.5, 0.2), rel=1e-12)
+    assert a["e"] == pytest.approx(1.3e-5, rel=0.05)  # "position error at 60 s"
+    wm = a["wm"]
+    assert wm.settling_time() == pytest.approx(2.0, rel=1e-9) and wm.overshoot_pct == pytest.approx(5.0, abs=1e-9)
+    assert a["g"].theta2 == pytest.approx(14.14 * 150.0, rel=1e-12)  # (4.5): theta2 = +14.14 m
+    assert a["est"].estimate[0] < 175.0  # z = 300 with phi = 2 says m = 150
+    assert loop["run"].log["pose"].shape == (20000, 3)
+    assert {"t", "pose", "body_velocity", "current", "velocity_command", "tracking_error"} <= set(loop["run"].log)
+    with pytest.raises(ValueError, match="velocity_bandwidth"):  # "a bad value is a ValueError naming the key"
+        loop["gains"].velocity.velocity_bandwidth = -1.0
 
 
 # The snippet is a fragment: its #include lines go first, its statements into
