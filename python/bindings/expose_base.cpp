@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "expose.hpp"
+#include "options.hpp"
 #include "mobman/base/skid_steer_kinematics.hpp"
 #include "mobman/base/wheel_friction.hpp"
 #include "mobman/plants/free_body_plant.hpp"
@@ -11,18 +12,28 @@
 namespace mobman::py_bind {
 namespace {
 
-BaseParams params_from_dict(const py::dict& d) {
-  std::map<std::string, double> values;
-  for (const auto& [k, v] : d) {
+// From the flat {key: value} of SkidSteer(params) and SkidSteer.params: each
+// key put in the table its declaration names, then read as a vehicle file is
+// (errors name "table.key"). A value that is not a real number is a
+// TypeError, as at the array boundary.
+BaseParams params_from_dict(const py::dict& flat) {
+  std::map<std::string, const char*> table_of;
+  std::set<std::string> keys;
+  options::for_each_field<BaseParams>([&](const auto& f) { table_of[f.key] = f.table, keys.insert(f.key); });
+  py::dict tables;
+  for (const auto& [k, v] : flat) {
     const std::string key = py::str(k);
-    values[key] = as_number(v, "base parameter '" + key + "'");
+    const auto it = table_of.find(key);
+    if (it == table_of.end()) detail::unknown_key(key, keys);
+    if (!tables.contains(it->second)) tables[it->second] = py::dict();
+    tables[it->second][k] = py::float_(as_number(v, std::string(it->second) + "." + key));
   }
-  return BaseParams::from_values(values);
+  return detail::from_dict<BaseParams>(tables, "");
 }
 
 py::dict params_to_dict(const BaseParams& p) {
   py::dict d;
-  for (const auto& [k, member] : BaseParams::fields()) d[k.c_str()] = p.*member;
+  options::for_each_field<BaseParams>([&](const auto& f) { d[f.key] = p.*(f.member); });
   return d;
 }
 
@@ -52,13 +63,20 @@ void expose_base(py::module_& m) {
                              "Skid-steering base (seed §3.3): constant parameters and the C++ kernels. Body frame: "
                              "origin at the CoM, x forward, y left; world frame: X, Y, heading theta.");
   cls.def(py::init(&params_from_dict), py::arg("params"),
-          "From a dict of parameters (keys: see `keys`); unknown, missing or invalid keys raise ValueError.")
+          "From a flat dict of parameters (keys: see `keys`); unknown, missing or invalid keys raise ValueError "
+          "naming the key with its table in a vehicle file ('geometry.mass: must be ...').")
       .def(py::init([](const BaseParams& other) { return other; }), py::arg("model"), "Copy of another model.")
+      .def_static(
+          "from_dict", [](const py::dict& d, const std::string& where) { return detail::from_dict<BaseParams>(d, where); },
+          py::arg("table"), py::arg("where") = "",
+          "From the tables of a vehicle file ([geometry], [friction], [drive] as data/rmp400.toml); `where` prefixes "
+          "the keys in errors.")
+      .def("to_dict", &detail::to_dict<BaseParams>, "The parameters as a vehicle file's tables (from_dict(to_dict())).")
       .def_static("keys", [] {
         std::vector<std::string> k;
-        for (const auto& [key, _] : BaseParams::fields()) k.push_back(key);
+        options::for_each_field<BaseParams>([&](const auto& f) { k.push_back(f.key); });
         return k;
-      }, "The parameter names.")
+      }, "The parameter names, in declaration order.")
       .def_property_readonly("params", &params_to_dict, "The parameters as a dict (SI units).")
       .def_property_readonly("peak_wheel_torque", &BaseParams::peak_wheel_torque,
                              "n k_t i_peak: peak torque of one wheel [N m] (Table 2.10).")

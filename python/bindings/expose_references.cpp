@@ -13,70 +13,39 @@
 namespace mobman::py_bind {
 namespace {
 
-void refuse_unknown(const py::dict& d, std::initializer_list<const char*> known, const std::string& where) {
-  for (const auto& [k, _] : d) {
-    const std::string key = py::str(k);
-    bool ok = false;
-    std::string allowed;
-    for (const char* kn : known) ok = ok || key == kn, allowed += (allowed.empty() ? "" : ", ") + std::string(kn);
-    if (!ok) throw py::value_error(where + "." + key + ": unknown key; allowed: " + allowed);
-  }
-}
-
 py::handle require(const py::dict& d, const char* key, const std::string& where) {
   if (!d.contains(key)) throw py::value_error(where + "." + key + ": missing");
   return d[key];
 }
 
-double number(const py::dict& d, const char* key, const std::string& where) {
-  const py::handle v = require(d, key, where);
-  if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
-    throw py::value_error(where + "." + key + ": expected a number, got " + py::repr(v).cast<std::string>());
-  return v.cast<double>();
-}
-
-bool boolean(const py::dict& d, const char* key, const std::string& where) {
-  const py::handle v = require(d, key, where);
-  if (!py::isinstance<py::bool_>(v)) throw py::value_error(where + "." + key + ": expected true or false");
-  return v.cast<bool>();
-}
-
-Eigen::Vector2d vec2(py::handle v, const std::string& name) {
-  const Batch b = as_batch(v, name.c_str(), {2});
-  if (!b.batch_shape.empty()) throw py::value_error(name + ": expected 2 numbers");
-  return {b.array.data()[0], b.array.data()[1]};
+// The table without `keys` (the ones read apart from the declared fields).
+py::dict without(const py::dict& d, std::initializer_list<const char*> keys) {
+  py::dict rest;
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k);
+    if (std::none_of(keys.begin(), keys.end(), [&](const char* x) { return key == x; })) rest[k] = v;
+  }
+  return rest;
 }
 
 }  // namespace
 
+// A base trajectory from a table: its type, then the declared options of that
+// kind (references/base_trajectory.hpp), every error naming where.<key>.
 BaseTrajectory reference_from_dict(const py::dict& d, double x_icr, const std::string& where) {
   const std::string& w = where;
   const py::handle kind_h = require(d, "type", w);
   if (!py::isinstance<py::str>(kind_h)) throw py::value_error(w + ".type: expected a string");
   const std::string kind = kind_h.cast<std::string>();
+  const py::dict rest = without(d, {"type"});
   BaseTrajectory r = [&] {
-    if (kind == "line") {
-      refuse_unknown(d, {"type", "start", "heading", "speed"}, w);
-      return BaseTrajectory::line(vec2(require(d, "start", w), w + ".start"), number(d, "heading", w),
-                                  number(d, "speed", w));
-    }
-    if (kind == "circle") {
-      refuse_unknown(d, {"type", "centre", "radius", "speed", "phase", "ccw"}, w);
-      return BaseTrajectory::circle(vec2(require(d, "centre", w), w + ".centre"), number(d, "radius", w),
-                                    number(d, "speed", w), number(d, "phase", w), boolean(d, "ccw", w));
-    }
-    if (kind == "figure_eight") {
-      refuse_unknown(d, {"type", "centre", "amplitude", "period"}, w);
-      return BaseTrajectory::figure_eight(vec2(require(d, "centre", w), w + ".centre"),
-                                          number(d, "amplitude", w), number(d, "period", w));
-    }
-    if (kind == "sine") {
-      refuse_unknown(d, {"type", "start", "speed", "amplitude", "wavenumber"}, w);
-      return BaseTrajectory::sine(vec2(require(d, "start", w), w + ".start"), number(d, "speed", w),
-                                  number(d, "amplitude", w), number(d, "wavenumber", w));
-    }
+    if (kind == "line") return BaseTrajectory::line(detail::from_dict<BaseLineOptions>(rest, w), w);
+    if (kind == "circle") return BaseTrajectory::circle(detail::from_dict<BaseCircleOptions>(rest, w), w);
+    if (kind == "figure_eight")
+      return BaseTrajectory::figure_eight(detail::from_dict<BaseFigureEightOptions>(rest, w), w);
+    if (kind == "sine") return BaseTrajectory::sine(detail::from_dict<BaseSineOptions>(rest, w), w);
     if (kind == "waypoints") {
-      refuse_unknown(d, {"type", "t", "points", "start_velocity", "end_velocity", "min_speed"}, w);
+      const BaseWaypointOptions ends = detail::from_dict<BaseWaypointOptions>(without(rest, {"t", "points"}), w);
       const Batch t = as_batch(require(d, "t", w), (w + ".t").c_str(), {});
       const Batch p = as_batch(require(d, "points", w), (w + ".points").c_str(), {2});
       if (t.batch_shape.size() != 1) throw py::value_error(w + ".t: expected a list of times");
@@ -84,9 +53,7 @@ BaseTrajectory reference_from_dict(const py::dict& d, double x_icr, const std::s
       std::vector<double> tv(t.array.data(), t.array.data() + t.count);
       std::vector<Eigen::Vector2d> pv;
       for (py::ssize_t i = 0; i < p.count; ++i) pv.emplace_back(p.item(i, 2)[0], p.item(i, 2)[1]);
-      return BaseTrajectory::waypoints(tv, pv, vec2(require(d, "start_velocity", w), w + ".start_velocity"),
-                                       vec2(require(d, "end_velocity", w), w + ".end_velocity"),
-                                       number(d, "min_speed", w));
+      return BaseTrajectory::waypoints(tv, pv, ends, w);
     }
     throw py::value_error(w + ".type: unknown '" + kind +
                           "'; allowed: line, circle, figure_eight, sine, waypoints");

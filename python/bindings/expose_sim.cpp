@@ -94,7 +94,7 @@ void expose_sim(py::module_& m) {
             py::dict d;
             d["duration"] = real(duration, "duration"), d["dt"] = real(dt, "dt"), d["substeps"] = substeps,
             d["integrator"] = integrator;
-            return detail::from_dict<sim::SimulationOptions>(d, "simulation").loop();
+            return detail::from_dict<sim::SimulationOptions>(d, "").loop();  // errors name the arguments
           },
           py::arg("duration"), py::arg("dt"), py::arg("substeps") = 1, py::arg("integrator") = "rk4",
           "round(duration / dt) periods of dt from t = 0.");

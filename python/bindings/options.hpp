@@ -42,12 +42,17 @@ inline bool is_number(py::handle v) {
 
 inline Array vector_of(py::handle v, const std::string& key, const std::string& expected) {
   if (py::isinstance<py::str>(v) || py::isinstance<py::dict>(v) || is_bool(v)) wrong_type(key, expected, v);
+  // NumPy would read true as 1.0 in a list of numbers: an entry must be a number itself.
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v))
+    for (const py::handle x : v)
+      if (!is_number(x)) wrong_type(key, expected, v);
   try {
     return as_float_array(v, key.c_str());  // the boundary's conversion (arrays.hpp)
   } catch (py::type_error&) {
     wrong_type(key, expected, v);
   } catch (py::error_already_set& e) {
-    if (e.matches(PyExc_MemoryError)) throw;
+    // MemoryError, and numbers beyond float64 (the boundary's ValueError names the key)
+    if (e.matches(PyExc_MemoryError) || e.matches(PyExc_ValueError)) throw;
     wrong_type(key, expected, v);
   }
 }
@@ -65,12 +70,20 @@ template <class T>
 T convert(py::handle v, const std::string& key, const options::Length& length) {
   if constexpr (std::is_same_v<T, double>) {
     if (!is_number(v)) wrong_type(key, "a number", v);
-    return v.cast<double>();
+    const double x = PyFloat_AsDouble(v.ptr());  // an int beyond float64 raises OverflowError
+    if (x == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw py::value_error(key + ": " + py_repr(v) + " does not fit in a float64 number");
+    }
+    return x;
   } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::int64_t>) {
     if (!is_integer(v)) wrong_type(key, "an integer", v);
-    const long long x = v.cast<long long>();
-    if (x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max())
-      throw py::value_error(key + ": " + std::to_string(x) + " is out of the range of an integer option");
+    const py::object i = py::reinterpret_steal<py::object>(PyNumber_Index(v.ptr()));
+    if (!i) throw py::error_already_set();
+    int overflow = 0;
+    const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+    if (overflow != 0 || x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max())
+      throw py::value_error(key + ": " + py_repr(v) + " is out of the range of an integer option");
     return static_cast<T>(x);
   } else if constexpr (std::is_same_v<T, bool>) {
     if (!is_bool(v)) wrong_type(key, "true or false", v);
@@ -134,8 +147,41 @@ void allowed_keys(std::set<std::string>& keys) {
     if constexpr (options::has_fields<T>::value) {
       if (f.placement == options::Placement::kInline) return allowed_keys<T>(keys);
     }
-    keys.insert(f.key);
+    keys.insert(f.table ? f.table : f.key);
   });
+}
+
+// The keys of O's fields that sit in the sub-table `table` (in_table).
+template <class O>
+std::set<std::string> keys_in_table(const std::string& table) {
+  std::set<std::string> keys;
+  options::for_each_field<O>([&](const auto& f) {
+    if (f.table && table == f.table) keys.insert(f.key);
+  });
+  return keys;
+}
+
+[[noreturn]] inline void unknown_key(const std::string& key, const std::set<std::string>& allowed) {
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw py::value_error(key + ": unknown key; allowed: " + list);
+}
+
+// The sub-table `table` of d (in_table fields), refusing a value that is not a
+// table and keys that no field of O declares there; an empty dict if absent.
+template <class O>
+py::dict sub_table(const py::dict& d, const char* table, const std::string& where) {
+  const std::string path = options::join(where, table);
+  if (!d.contains(table)) return py::dict();
+  const py::handle t = d[table];
+  if (!py::isinstance<py::dict>(t)) wrong_type(path, "a table", t);
+  const py::dict sub = py::reinterpret_borrow<py::dict>(t);
+  const std::set<std::string> allowed = keys_in_table<O>(table);
+  for (const auto& [k, _] : sub) {
+    const std::string key = py::str(k);
+    if (!allowed.count(key)) unknown_key(options::join(path, key), allowed);
+  }
+  return sub;
 }
 
 template <class O>
@@ -145,10 +191,11 @@ void fill(O& o, const py::dict& d, const std::string& where, std::set<std::strin
     if constexpr (options::has_fields<T>::value) {
       if (f.placement == options::Placement::kInline) return fill(o.*(f.member), d, where, used);
     }
-    const std::string key = options::join(where, f.key);
-    if (d.contains(f.key)) {
+    const std::string key = options::join(where, options::path_of(f));
+    const py::dict table = f.table ? sub_table<O>(d, f.table, where) : d;
+    if (table.contains(f.key)) {
       used.insert(f.key);
-      o.*(f.member) = convert<T>(d[f.key], key, f.length);
+      o.*(f.member) = convert<T>(table[f.key], key, f.length);
     } else if (f.fallback) {
       o.*(f.member) = *f.fallback;
     } else if constexpr (options::is_optional<T>::value) {
@@ -165,11 +212,7 @@ O from_dict(const py::dict& d, const std::string& where) {
   allowed_keys<O>(allowed);
   for (const auto& [k, _] : d) {
     const std::string key = py::str(k);
-    if (!allowed.count(key)) {
-      std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw py::value_error(options::join(where, key.c_str()) + ": unknown key; allowed: " + list);
-    }
+    if (!allowed.count(key)) unknown_key(options::join(where, key), allowed);
   }
   O o{};
   std::set<std::string> used;
@@ -185,7 +228,12 @@ void put_fields(const O& o, py::dict& d) {
     if constexpr (options::has_fields<T>::value) {
       if (f.placement == options::Placement::kInline) return put_fields(o.*(f.member), d);
     }
-    d[f.key] = to_python(o.*(f.member));
+    if (f.table) {
+      if (!d.contains(f.table)) d[f.table] = py::dict();
+      d[f.table][f.key] = to_python(o.*(f.member));
+    } else {
+      d[f.key] = to_python(o.*(f.member));
+    }
   });
 }
 
@@ -223,7 +271,7 @@ void add_properties(py::class_<O>& cls, const std::string& prefix) {
     using F = std::decay_t<decltype(f)>;
     using T = typename F::value_type;
     auto member = f.member;
-    const std::string key = f.key;
+    const std::string key = options::path_of(f);
     py::cpp_function getter;  // nested structs (inline ones too): the nested object itself
     if constexpr (options::has_fields<T>::value) {
       getter = py::cpp_function([member](O& o) -> T& { return o.*member; }, py::return_value_policy::reference_internal);
@@ -261,7 +309,7 @@ void add_properties(py::class_<O>& cls, const std::string& prefix) {
 template <class O>
 py::class_<O> bind_options(py::handle scope, const char* name, const char* doc) {
   std::string full = std::string(doc) + "\n\nKeys:\n";
-  options::for_each_field<O>([&](const auto& f) { full += "  " + std::string(f.key) + ": " + detail::field_doc(f) + "\n"; });
+  options::for_each_field<O>([&](const auto& f) { full += "  " + options::path_of(f) + ": " + detail::field_doc(f) + "\n"; });
   py::class_<O> cls(scope, name, full.c_str());
   const std::string type_name = name;
   cls.def(py::init([type_name](py::kwargs values) { return detail::from_dict<O>(values, ""); }),

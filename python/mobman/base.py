@@ -15,22 +15,6 @@ import numpy as np
 from mobman import _core, config
 from mobman.toml_file import read_toml
 
-_SECTIONS = {"geometry", "friction", "drive"}
-
-def flatten_params(cfg: dict, where: str = "rmp400") -> dict:
-    """The key = value pairs of a vehicle file's [geometry], [friction], [drive] tables."""
-    flat = {}
-    for section, table in cfg.items():
-        if section not in _SECTIONS:
-            raise ValueError(f"{where}: unknown table [{section}]; allowed: {sorted(_SECTIONS)}")
-        if not isinstance(table, dict):
-            raise ValueError(f"{where}.{section}: expected a table")
-        for key, value in table.items():
-            if key in flat:
-                raise ValueError(f"{where}.{section}.{key}: given twice")
-            flat[key] = value
-    return flat
-
 
 class SkidSteer(_core.SkidSteer):
     """Four-wheel skid-steering base (Segway RMP400 by default).
@@ -44,26 +28,26 @@ class SkidSteer(_core.SkidSteer):
     @classmethod
     def rmp400(cls) -> "SkidSteer":
         """The Segway RMP400 of the seed (data/rmp400.toml: Tables 2.9-2.10 and stated assumptions)."""
-        return cls.from_config(config.defaults("rmp400.toml"), "rmp400.toml")
+        return cls.from_config(config.defaults("rmp400.toml"))
 
     @classmethod
     def from_toml(cls, path: str | os.PathLike) -> "SkidSteer":
-        """A base from a TOML file laid out as data/rmp400.toml."""
-        return cls.from_config(read_toml(path, os.fspath(path)), os.fspath(path))
+        """A base from a TOML file laid out as data/rmp400.toml; errors start with the path."""
+        cfg = read_toml(path, os.fspath(path))
+        try:
+            return cls.from_config(cfg)
+        except ValueError as e:
+            raise ValueError(f"{os.fsdecode(path)}: {e}") from None
 
     @classmethod
-    def from_config(cls, cfg: dict, where: str = "base") -> "SkidSteer":
-        """A base from the parsed tables of a vehicle file."""
-        return cls(flatten_params(cfg, where))
+    def from_config(cls, cfg: dict, where: str = "") -> "SkidSteer":
+        """A base from the parsed tables of a vehicle file ([geometry], [friction], [drive]), checked against the
+        declarations of the C++ BaseParams; errors name the key as 'where.table.key'."""
+        return cls(_core.SkidSteer.from_dict(cfg, where))
 
     def with_params(self, **changes) -> "SkidSteer":
-        """A copy with some parameters changed (validated like a file)."""
-        p = self.params
-        unknown = sorted(set(changes) - set(p))
-        if unknown:
-            raise ValueError(f"base parameter(s) {unknown}: unknown; allowed: {sorted(p)}")
-        p.update(changes)
-        return type(self)(p)
+        """A copy with some parameters changed (validated like a file; errors name the key with its table)."""
+        return type(self)(dict(self.params, **changes))
 
     def wheel_speeds(self, v, w) -> np.ndarray:
         """Left/right wheel angular speeds [rad/s] for forward speed v [m/s] and yaw rate w [rad/s]

@@ -102,16 +102,26 @@ def merge(base: dict, override: dict, prefix: str = "") -> None:
             merge(base[key], value, where + ".")
         else:
             if not _same_kind(base[key], value):
-                raise ValueError(f"config: '{where}' must be {type(base[key]).__name__}, got {value!r}")
+                raise ValueError(f"config: '{where}' must be {_kind_text(base[key])}, got {value!r}")
             base[key] = value
 
 
 def _same_kind(default, value) -> bool:
+    """value may replace default: a bool for a bool, a number (not a bool) for a number, a list whose every entry
+    may replace the default's first entry for a list (so that no true hides among numbers), else the same type."""
     if isinstance(default, bool) or isinstance(value, bool):
         return isinstance(default, bool) and isinstance(value, bool)
     if isinstance(default, (int, float)):
         return isinstance(value, (int, float))
+    if isinstance(default, list) and default:
+        return isinstance(value, list) and all(_same_kind(default[0], x) for x in value)
     return isinstance(value, type(default))
+
+
+def _kind_text(default) -> str:
+    if isinstance(default, list) and default:
+        return f"a list of {_kind_text(default[0])}"
+    return type(default).__name__
 
 
 
@@ -158,10 +168,10 @@ def renamed(sources: dict[str, str]):
     path) instead; the longest match wins."""
     try:
         yield
-    except ValueError as e:
+    except (ValueError, TypeError) as e:
         message = str(e)
         key, sep, rest = message.partition(": ")
         for prefix in sorted(sources, key=len, reverse=True):
             if sep and (key == prefix or key.startswith(prefix + ".") or key.startswith(prefix + "[")):
-                raise ValueError(f"{sources[prefix]}{key[len(prefix):]}: {rest}") from None
+                raise type(e)(f"{sources[prefix]}{key[len(prefix):]}: {rest}") from None
         raise

@@ -48,33 +48,77 @@ TEST(BaseParams, Rmp400Loads) {
   EXPECT_NEAR(N(0) * p.rear_axle, N(1) * p.front_axle, 1e-9);
 }
 
-TEST(BaseParams, BadValuesRefusedWithTheKey) {
+TEST(BaseParams, BadValuesRefusedWithTheKeyAsTheFileWritesIt) {
   auto v = rmp400_values();
   EXPECT_EQ(error_of(v), "");
-  const std::pair<const char*, double> bad[] = {{"mass", -1.0},
-                                                {"yaw_inertia", 0.0},
-                                                {"wheel_radius", std::nan("")},
-                                                {"peak_current", std::numeric_limits<double>::infinity()},
-                                                {"rear_axle", -0.1},
-                                                {"x_icr", 1.0},
-                                                {"continuous_current", 80.0},
-                                                {"mu_longitudinal", 0.9}};
-  for (const auto& [key, value] : bad) {
+  // Each message starts with the key as [table] key of the vehicle file and states the declared range.
+  const std::tuple<const char*, double, const char*> bad[] = {
+      {"geometry.mass", -1.0, "geometry.mass: must be in [1e-06, 1000000], got -1"},
+      {"geometry.mass", 1e300, "geometry.mass: must be in [1e-06, 1000000], got 1e+300"},
+      {"geometry.yaw_inertia", 0.0, "geometry.yaw_inertia: must be in [1e-12, 1e+12], got 0"},
+      {"geometry.wheel_radius", std::nan(""), "geometry.wheel_radius: must be in (0, 1000], got nan"},
+      {"drive.peak_current", std::numeric_limits<double>::infinity(), "drive.peak_current: must be > 0, got inf"},
+      {"geometry.rear_axle", -0.1, "geometry.rear_axle: must be in [0, 1000], got -0.1"},
+      {"friction.x_icr", 1.0, "friction.x_icr: must be in [-rear_axle, front_axle]"},
+      {"drive.continuous_current", 80.0, "drive.continuous_current: must be <= peak_current"},
+      {"friction.mu_longitudinal", 0.9, "friction.mu_longitudinal: must be < mu_lateral"},
+      {"drive.armature_inductance", 0.0, "drive.armature_inductance: must be > 0, got 0"}};
+  for (const auto& [key, value, message] : bad) {
     auto w = v;
     w[key] = value;
-    EXPECT_NE(error_of(w).find(std::string("'") + key + "'"), std::string::npos) << key << ": " << error_of(w);
+    EXPECT_EQ(error_of(w).rfind(message, 0), 0u) << key << ": " << error_of(w);
   }
   auto w = v;
-  w["rear_axle"] = 0.0;
-  w["front_axle"] = 0.0;
-  w["x_icr"] = 0.0;
-  EXPECT_NE(error_of(w).find("rear_axle + front_axle must be > 0"), std::string::npos);
+  w["geometry.rear_axle"] = 0.0;
+  w["geometry.front_axle"] = 0.0;
+  w["friction.x_icr"] = 0.0;
+  EXPECT_NE(error_of(w).find("geometry.front_axle: rear_axle + front_axle must be > 0"), std::string::npos);
   w = v;
-  w["wheel_radious"] = 0.3;
-  EXPECT_NE(error_of(w).find("'wheel_radious': unknown key"), std::string::npos);
+  w["geometry.wheel_radious"] = 0.3;
+  EXPECT_NE(error_of(w).find("geometry.wheel_radious: unknown key"), std::string::npos);
   w = v;
-  w.erase("gear_ratio");
-  EXPECT_NE(error_of(w).find("'gear_ratio': missing"), std::string::npos);
+  w["drive.mass"] = v["geometry.mass"];  // a key in another table than its own
+  EXPECT_NE(error_of(w).find("drive.mass: unknown key"), std::string::npos);
+  w = v;
+  w.erase("drive.gear_ratio");
+  EXPECT_NE(error_of(w).find("drive.gear_ratio: missing"), std::string::npos);
+}
+
+TEST(BaseParams, ALoadedFileNamesItselfInItsErrors) {
+  const std::string path = testing::TempDir() + "/bad_vehicle.toml";
+  std::ifstream in(data_file("rmp400.toml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("gear_ratio = 24.0"), 17, "gear_ratio = -2.0");
+  std::ofstream(path) << text;
+  try {
+    load_base_params(path);
+    ADD_FAILURE() << "a negative gear ratio must be refused";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": drive.gear_ratio: must be > 0, got -2");
+  }
+}
+
+TEST(DriveStage, ItsPartsCheckTheirParametersAtConstruction) {
+  auto refusal = [](auto&& f) {
+    try {
+      f();
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refusal([] { DriveStage(rmp400(), 2000.0); }), "");
+  for (const double w : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_EQ(refusal([&] { DriveStage(rmp400(), w); }).rfind("current_bandwidth: must be > 0, got ", 0), 0u) << w;
+    EXPECT_EQ(refusal([&] { CurrentController(rmp400(), w); }).rfind("current_bandwidth: must be > 0", 0), 0u) << w;
+  }
+  BaseParams p = rmp400();
+  p.continuous_current = 2 * p.peak_current;  // a negative I^2 t budget
+  EXPECT_EQ(refusal([&] { CurrentLimiter{p}; }).rfind("drive.continuous_current: must be <= peak_current", 0), 0u);
+  p = rmp400();
+  p.armature_inductance = std::nan("");
+  EXPECT_EQ(refusal([&] { CurrentController(p, 2000.0); }).rfind("drive.armature_inductance: must be > 0", 0), 0u);
+  EXPECT_EQ(refusal([&] { DriveStage(p, 2000.0); }).rfind("drive.armature_inductance: must be > 0", 0), 0u);
 }
 
 // ------------------------------------------------------------- kinematics
@@ -350,6 +394,19 @@ TEST(BaseTrajectory, WaypointsPassThroughAndBadOnesAreRefused) {
             std::string::npos);
   EXPECT_NE(msg([] { BaseTrajectory::circle({0, 0}, -1, 1, 0, true); }).find("reference.radius"), std::string::npos);
   EXPECT_NE(msg([] { BaseTrajectory::line({0, 0}, 0, 0); }).find("reference.speed"), std::string::npos);
+  // The table the trajectory came from names its keys (not "reference" whatever it is).
+  EXPECT_EQ(msg([] { BaseTrajectory::line(BaseLineOptions{{0, 0}, 0, 0}, "references.line"); }),
+            "references.line.speed: must be > 0, got 0");
+  EXPECT_EQ(msg([] { BaseTrajectory::circle(BaseCircleOptions{{0, std::nan("")}, 1, 1, 0, true}, "c"); }),
+            "c.centre: entry 1 must be finite, got nan");
+  EXPECT_EQ(msg([] { BaseTrajectory::figure_eight(BaseFigureEightOptions{{0, 0}, 1, -5}, "r8"); }),
+            "r8.period: must be > 0, got -5");
+  EXPECT_EQ(msg([] { BaseTrajectory::sine(BaseSineOptions{{0, 0}, 0.1, 1, INFINITY}, "s"); }),
+            "s.wavenumber: must be finite, got inf");
+  EXPECT_EQ(msg([] { BaseTrajectory::waypoints({0, 5, 5}, {{0, 0}, {1, 0}, {2, 0}}, BaseWaypointOptions{{1, 0}, {1, 0}, 0.01}, "w"); }),
+            "w.t[2]: must be > t[1] (strictly increasing), got 5");
+  EXPECT_EQ(msg([] { BaseTrajectory::waypoints({0, 5}, {{0, 0}, {1, 0}}, BaseWaypointOptions{{1, 0}, {1, 0}, 0.0}, "w"); }),
+            "w.min_speed: must be > 0, got 0");
 }
 
 // ------------------------------------------------------------- control
@@ -474,6 +531,16 @@ TEST(BaseTracking, BadSettingsRefused) {
   VelocityControllerGains vg = kVel;
   vg.bandwidth = 900;  // above 0.5/dt
   EXPECT_NE(msg(s, kGains, vg).find("controller.velocity_bandwidth"), std::string::npos);
+  // The rate rule is the options' own: checked by validate under any table, naming that table.
+  BaseTrackingOptions fast = s;
+  fast.controller.velocity = vg;
+  try {
+    validate(fast, "run");
+    ADD_FAILURE() << "a velocity bandwidth above 0.5/dt must be refused by validate()";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("run.controller.velocity_bandwidth: must be < 0.5/dt = 500, got 900", 0), 0u)
+        << e.what();
+  }
   const BaseTrajectory short_ref =
       BaseTrajectory::waypoints({0, 5}, {{0, 0}, {1, 0}}, {0.2, 0}, {0.2, 0}, 0.01);
   try {
@@ -495,10 +562,11 @@ TEST(NumberTable, RefusesMalformedFiles) {
     }
     return std::string();
   };
-  EXPECT_NE(write("[geometry]\nmass = heavy\n").find(":2: key 'mass' must be a finite number"), std::string::npos);
+  EXPECT_NE(write("[geometry]\nmass = heavy\n").find(":2: key 'geometry.mass' must be a finite number"), std::string::npos);
   EXPECT_NE(write("mass = 1\nmass = 2\n").find("'mass' given twice"), std::string::npos);
   EXPECT_NE(write("mass 1\n").find(":1: expected"), std::string::npos);
   EXPECT_EQ(write("# c\n[a]\nmass = 1.5 # kg\n"), "");
+  EXPECT_EQ(write("[a]\nmass = 1\n[b]\nmass = 2\n"), "");  // keys are read with their tables: a.mass, b.mass
 }
 
 }  // namespace

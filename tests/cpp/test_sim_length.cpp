@@ -91,7 +91,13 @@ TEST(StepCount, TheJointReferenceGridIsCheckedBeforeAnythingIsAllocated) {
   p.ik_weights = Vector7d::Ones();
   JointReferenceOptions o = p.on_grid(0.0, 1e-3, k2p32 + 1);
   CartesianPath path;
-  EXPECT_REFUSED(JointReference(test::lwa3(), path, o), "simulation.steps: must be an integer in [1, ");
+  // steps: the grid's own key (Python's JointReference(..., steps)), not a [simulation] key.
+  EXPECT_REFUSED(JointReference(test::lwa3(), path, o), "steps: must be an integer in [1, ");
+  EXPECT_EQ(refusal([&] { JointReference(test::lwa3(), path, o); }).rfind("steps:", 0), 0u);
+  o = p.on_grid(0.0, -1.0, 10);
+  EXPECT_EQ(refusal([&] { JointReference(test::lwa3(), path, o); }).rfind("dt: must be > 0, got -1", 0), 0u);
+  o = p.on_grid(std::nan(""), 1e-3, 10);
+  EXPECT_EQ(refusal([&] { JointReference(test::lwa3(), path, o); }).rfind("t0: must be finite, got nan", 0), 0u);
 }
 
 // x' = x^2 from x(0) = 1: x = 1/(1 - t), infinite at t = 1.

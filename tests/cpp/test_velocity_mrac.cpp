@@ -160,6 +160,33 @@ TEST(VelocityMrac, BadOptionsRefused) {
   EXPECT_THROW(VelocityMrac(vehicle(), o, 1e-3), ModelError);
 }
 
+TEST(VelocityMrac, RateChecksNameTheKeysWhereTheValuesLive) {
+  auto refusal = [](auto&& f) {
+    try {
+      f();
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const VelocityMracOptions o = options(150, 4.25);
+  EXPECT_EQ(refusal([&] { o.check_rate(-1e-3, "consistent.controller", "consistent.dt"); }),
+            "consistent.dt: must be > 0, got -0.001");
+  EXPECT_EQ(refusal([&] { VelocityMrac(vehicle(), o, 0.0); }), "dt: must be > 0, got 0");
+  VelocityMracOptions fast = o;
+  fast.settling_time_w = 1e-3;
+  EXPECT_EQ(refusal([&] { fast.check_rate(1e-3, "consistent.controller", "consistent.dt"); })
+                .rfind("consistent.controller.settling_time_w: must be > ", 0),
+            0u);
+  fast = o;
+  fast.current_bandwidth = -1;  // refused by its declaration, before the drive stage is built
+  EXPECT_EQ(refusal([&] { VelocityMrac(vehicle(), fast, 1e-3); }).rfind("controller.current_bandwidth: must be > 0", 0),
+            0u);
+  BaseParams bad = vehicle();
+  bad.gear_ratio = 0;
+  EXPECT_EQ(refusal([&] { VelocityMrac(bad, o, 1e-3); }).rfind("drive.gear_ratio: must be > 0", 0), 0u);
+}
+
 // The experiment at dt = 1 ms on the free-body plant from rest at the origin,
 // Kanayama's gains of data/mrac.toml, no payload.
 BaseMracOptions settings(double duration, const VelocityMracOptions& controller) {

@@ -154,6 +154,8 @@ E.update({
     "Arm._with_friction_smoothing": lambda c: (c.arm._with_friction_smoothing, [0.05], {}),
     "SkidSteer.__init__": lambda c: (_core.SkidSteer, [c.base], {}),
     "SkidSteer.keys": lambda c: (_core.SkidSteer.keys, [], {}),
+    "SkidSteer.from_dict": lambda c: (_core.SkidSteer.from_dict, [c.base.to_dict()], {}),
+    "SkidSteer.to_dict": lambda c: (c.base.to_dict, [], {}),
     "SkidSteer._wheel_speeds": lambda c: (c.base._wheel_speeds, [np.array([0.5, 0.2])], {}),
     "SkidSteer._body_velocity": lambda c: (c.base._body_velocity, [np.array([3.0, 2.0])], {}),
     "SkidSteer._icr": lambda c: (_core.SkidSteer._icr, [np.array([0.5, 0.01, 0.2])], {}),
@@ -345,6 +347,7 @@ def _variants(v):
                 ("negative stride", np.ascontiguousarray(a[..., ::-1])[..., ::-1], "same")]
     else:
         out += [("Python float", float(a), "same"), ("Python int", int(a), "same"), ("Python bool", True, "type"),
+                ("Python int 2**2000", 2**2000, "value"), ("Python int -2**1100", -2**1100, "value"),
                 ("Python complex", complex(a), "type"), ("str", "1.0", "type"), ("bytes", b"1", "type"),
                 ("None", None, "type"), ("dict", {}, "type")]
     if a.size:
@@ -496,9 +499,40 @@ def _options_instances(c) -> dict:
     return found
 
 
+def _names_key_and_domain(message: str, key: str, keys) -> bool:
+    """A refused value's message: 'key: must be <domain>, got ...' or 'key: entry i must be <domain>, ...'
+    (validate_value in mobman/options.hpp, from the field's declaration), 'key: cannot convert to float64 ...'
+    or '... does not fit in a float64 number' for a number beyond float64, or a rule between keys ('lower: entry
+    0 must be < upper') under another key of the table."""
+    head, sep, rest = message.partition(": ")
+    if not sep or head not in set(keys) | {key}:
+        return False
+    return any(s in f" {rest}" for s in (" must be ", "cannot convert to float64", "does not fit in a float64"))
+
+
+# Values of an integer key: each refused with a ValueError (or TypeError) naming the key, or accepted.
+_INTEGER_VARIANTS = [("2**2000", 2**2000), ("-2**70", -2**70), ("2**31", 2**31), ("-1", -1), ("0", 0), ("1.5", 1.5),
+                     ("1.0", 1.0), ("True", True), ("'1'", "1"), ("nan", float("nan")), ("inf", float("inf")),
+                     ("None", None), ("numpy int64 2**40", np.int64(2**40)), ("list", [1])]
+
+
+def sweep_integer_key(name, cls, d, key, problems) -> int:
+    for label, value in _INTEGER_VARIANTS:
+        kind, result = _outcome(lambda x: cls.from_dict(dict(d, **{key: x})), [value], {})
+        where = f"{name}.from_dict ({key} = {label})"
+        if kind == "other":
+            problems.append(f"{where}: {result}")
+        elif kind in ("ValueError", "TypeError") and not str(result).startswith(key + ":"):
+            problems.append(f"{where}: the error does not name the key: {str(result)[:100]}")
+    return len(_INTEGER_VARIANTS)
+
+
 def sweep_options(name, o, problems) -> int:
     cls, d, tried = type(o), o.to_dict(), 0
     for key, v in d.items():
+        if isinstance(v, int) and not isinstance(v, bool):
+            tried += sweep_integer_key(name, cls, d, key, problems)
+            continue
         if isinstance(v, bool) or not (isinstance(v, float) or isinstance(v, np.ndarray) and v.dtype == np.float64):
             continue
         attribute = key if hasattr(o, key) else key + "_"
@@ -513,6 +547,9 @@ def sweep_options(name, o, problems) -> int:
                 kind, result = _outcome(call, [value], {})
                 if kind == "other":
                     problems.append(f"{where}: {result}")
+                elif expect == "value" and kind == "ValueError" and not _names_key_and_domain(str(result), key,
+                                                                                              cls.keys()):
+                    problems.append(f"{where}: the error does not name the key and its domain: {str(result)[:100]}")
                 elif expect == "type" and kind not in ("TypeError", "ValueError"):
                     problems.append(f"{where}: expected TypeError or ValueError, got {kind}")
                 elif expect == "same":

@@ -1,6 +1,7 @@
 """Skid-steer base from Python: parameters, kinematics, plant invariants,
 references, the tracking simulation and the base-tracking scenario."""
 import json
+import re
 
 import numpy as np
 import pytest
@@ -27,19 +28,23 @@ def test_rmp400_parameters(base):
 
 
 @pytest.mark.parametrize("key,value,message", [
-    ("mass", -1.0, "'mass': must be > 0"),
-    ("rear_axle", -0.2, "'rear_axle'"),
-    ("x_icr", 0.5, "'x_icr'"),
-    ("battery_voltage", float("nan"), "'battery_voltage': must be finite"),
+    ("mass", -1.0, r"^geometry\.mass: must be in \[1e-06, 1000000\], got -1$"),
+    ("mass", 1e300, r"^geometry\.mass: must be in \[1e-06, 1000000\], got 1e\+300$"),
+    ("rear_axle", -0.2, r"^geometry\.rear_axle: must be in \[0, 1000\], got -0\.2$"),
+    ("x_icr", 0.5, r"^friction\.x_icr: must be in \[-rear_axle, front_axle\]"),
+    ("battery_voltage", float("nan"), r"^drive\.battery_voltage: must be > 0, got nan$"),
+    ("armature_inductance", 0, r"^drive\.armature_inductance: must be > 0, got 0$"),
+    ("massx", 1.0, r"^massx: unknown key; allowed: "),
 ])
-def test_bad_parameters_name_the_key(base, key, value, message):
+def test_bad_parameters_name_the_key_and_its_range(base, key, value, message):
+    """The key is named with its table in a vehicle file, the range from its declaration (BaseParams::fields)."""
     with pytest.raises(ValueError, match=message):
         base.with_params(**{key: value})
 
 
 @pytest.mark.parametrize("value", ["big", True, 1j, None])
 def test_a_parameter_of_another_type_is_a_type_error(base, value):
-    with pytest.raises(TypeError, match="^base parameter 'wheel_radius': expected real numbers"):
+    with pytest.raises(TypeError, match=r"^geometry\.wheel_radius: expected real numbers"):
         base.with_params(wheel_radius=value)
 
 
@@ -47,15 +52,50 @@ def test_bad_files_refused(tmp_path, base):
     good = (mobman.config.DATA / "rmp400.toml").read_text()
     f = tmp_path / "v.toml"
     f.write_text(good.replace("[drive]", "[drive]\nbogus = 1.0"))
-    with pytest.raises(ValueError, match="'bogus': unknown key"):
+    with pytest.raises(ValueError, match=f"^{re.escape(str(f))}: drive\\.bogus: unknown key"):
         mobman.SkidSteer.from_toml(f)
     f.write_text(good + "\n[tyres]\nx = 1\n")
-    with pytest.raises(ValueError, match=r"unknown table \[tyres\]"):
+    with pytest.raises(ValueError, match=r"tyres: unknown key; allowed: drive, friction, geometry"):
         mobman.SkidSteer.from_toml(f)
     f.write_text(good.replace("gear_ratio = 24.0", ""))
-    with pytest.raises(ValueError, match="'gear_ratio': missing"):
+    with pytest.raises(ValueError, match=r"drive\.gear_ratio: missing"):
+        mobman.SkidSteer.from_toml(f)
+    f.write_text(good.replace("gear_ratio = 24.0", "gear_ratio = true"))  # a bool is not a number
+    with pytest.raises(ValueError, match=r"drive\.gear_ratio: expected a number, got True"):
+        mobman.SkidSteer.from_toml(f)
+    f.write_text(good.replace("[drive]", "drive = 3\n[drive_]"))
+    with pytest.raises(ValueError):
         mobman.SkidSteer.from_toml(f)
     assert mobman.SkidSteer.from_toml(mobman.config.DATA / "rmp400.toml").params == base.params
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf"), -float("inf"), -1e300, 1e300, True, "1", [1.0]],
+                         ids=repr)
+def test_every_vehicle_key_names_itself_as_written(base, bad):
+    """Generic over the declarations: any key of any table, set to a value outside every domain (or of another
+    type), is refused under 'where.table.key'. 1e300 is refused by the bounded domains and the cross-field rules;
+    where it is a valid value (a gain without an upper bound) nothing is claimed."""
+    tables = base.to_dict()
+    for table, keys in tables.items():
+        for key in keys:
+            t = {name: dict(values) for name, values in tables.items()}
+            t[table][key] = bad
+            try:
+                mobman.SkidSteer.from_config(t, "vehicle")
+            except ValueError as e:
+                assert str(e).startswith(f"vehicle.{table}.{key}: "), str(e)
+                assert "must be" in str(e) or "expected" in str(e), str(e)
+            else:
+                assert bad == 1e300, f"{table}.{key} = {bad!r} accepted"
+
+
+def test_vehicle_tables_round_trip(base):
+    tables = base.to_dict()
+    assert sorted(tables) == ["drive", "friction", "geometry"] and tables["geometry"]["mass"] == base.params["mass"]
+    assert mobman.SkidSteer.from_config(tables).params == base.params
+    tables["friction"]["mu_lateral"] = -1.0
+    with pytest.raises(ValueError, match=r"^vehicle\.friction\.mu_lateral: must be > 0, got -1$"):
+        mobman.SkidSteer.from_config(tables, "vehicle")
 
 
 @given(finite, finite)

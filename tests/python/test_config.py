@@ -84,6 +84,25 @@ def test_a_key_the_scenario_replaces_is_refused(tmp_path):
         scenarios.run("mrac", config=user, out=tmp_path, mode="consistent-slalom")
 
 
+@pytest.mark.parametrize("mode, toml, message", [
+    ("seed", "[consistent]\ndt = nan", "consistent.dt: not used with variant.design = 'seed'"),
+    ("consistent", "[mass_estimator]\ninitial = 160.0", "mass_estimator.initial: not used with variant.design = "
+                                                      "'consistent'"),
+    ("seed-direct", "[consistent.step]\nsize = 0.2", "consistent.step.size: not used with variant.design = 'direct'"),
+    ("seed", "[payload]\nmass = 200.0", "payload.mass: not used with variant.design = 'seed' and variant.payload = "
+                                        "false"),
+    ("consistent", "[consistent.slalom.reference]\namplitude = nan",
+     "consistent.slalom.reference.amplitude: not used with variant.slalom = false"),
+    ("consistent-slalom", "[consistent.line]\nspeed = 0.3", "consistent.line.speed: not used with variant.slalom = true"),
+])
+def test_a_key_of_a_table_the_variant_does_not_read_is_refused(tmp_path, mode, toml, message):
+    """A value set for another design was ignored (the run did not read its table): now refused, by name."""
+    user = tmp_path / "user.toml"
+    user.write_text(toml + "\n")
+    with pytest.raises(ValueError, match="^" + re.escape(message)):
+        scenarios.run("mrac", config=user, out=tmp_path, mode=mode)
+
+
 def test_load_records_the_keys_given():
     cfg = config.load("mrac.toml", None, "consistent-slalom")
     assert cfg.given == {"variant.design", "variant.slalom"}
@@ -114,8 +133,113 @@ def test_declared_key_reads_through_the_options_domain():
         pose.read([1.0, 2.0], "p")
 
 
+def test_a_reference_table_not_chosen_is_checked_too(tmp_path):
+    """[references.circle] radius = nan was ignored when reference = 'sine' (the run used another table)."""
+    user = tmp_path / "user.toml"
+    user.write_text('[references.circle]\nradius = nan\n')
+    with pytest.raises(ValueError, match=r"^references\.circle\.radius: must be > 0, got nan"):
+        scenarios.run("base-tracking", config=user, out=tmp_path)
+
+
 def test_base_tracking_reference_errors_name_the_table(tmp_path):
     user = tmp_path / "user.toml"
     user.write_text('reference = "line"\n[references.line]\nspeed = nan\n')
     with pytest.raises(ValueError, match=r"^references\.line\.speed: must be > 0"):
         scenarios.run("base-tracking", config=user, out=tmp_path)
+
+
+def _api_cases():
+    """(label, call, the key the error must start with): functions whose errors named another table's key."""
+    from mobman import _core
+    arm = __import__("mobman").Arm.lwa3()
+    path = _core.references.ArmPathOptions(
+        centre=[0.42, -0.1, 0.25], velocity=[0, 0, 0], amplitude=[0.0, 0.05, 0.0], phase=[0, 0, 0],
+        angular_frequency=1.0, orientation_rpy=[0.0, 3.14159, 0.0], initial_guess=[0.0, 0.5, 0.0, 1.2, 0.0, 1.2, 0.0],
+        ik_weights=[1.0] * 7)
+    line = {"type": "line", "start": [0.0, 0.0], "heading": 0.0, "speed": 0.5}
+    traj = _core.references.BaseTrajectory.from_dict
+    m = config.load("mrac.toml")
+    from mobman.scenarios import mrac
+    plant, controller = mrac.planar_plant(m, False), mrac.planar_controller(m, m["controller"])
+    step = _core.experiments.StepOptions(size=0.5, duration=0.01)
+    return [
+        ("line speed", lambda: traj(dict(line, speed=0.0), 0.0, "references.fast"), "references.fast.speed"),
+        ("circle radius", lambda: traj({"type": "circle", "centre": [0, 0], "radius": -1.0, "speed": 1.0,
+                                        "phase": 0.0, "ccw": True}, 0.0, "loop"), "loop.radius"),
+        ("sine wavenumber", lambda: traj({"type": "sine", "start": [0, 0], "speed": 0.1, "amplitude": 1.0,
+                                          "wavenumber": float("nan")}, 0.0, "s"), "s.wavenumber"),
+        ("eight period", lambda: traj({"type": "figure_eight", "centre": [0, 0], "amplitude": 1.0, "period": 0.0},
+                                      0.0, "r8"), "r8.period"),
+        ("waypoint times", lambda: traj({"type": "waypoints", "t": [0.0, 1.0, 1.0], "points": [[0, 0], [1, 0], [2, 0]],
+                                         "start_velocity": [1, 0], "end_velocity": [1, 0], "min_speed": 0.01}, 0.0,
+                                        "w"), "w.t[2]"),
+        ("waypoint min_speed", lambda: traj({"type": "waypoints", "t": [0.0, 1.0], "points": [[0, 0], [1, 0]],
+                                             "start_velocity": [1, 0], "end_velocity": [1, 0], "min_speed": -1.0},
+                                            0.0, "w"), "w.min_speed"),
+        ("line unknown key", lambda: traj(dict(line, radius=1.0), 0.0, "l"), "l.radius"),
+        ("line bool speed", lambda: traj(dict(line, speed=True), 0.0, "l"), "l.speed"),
+        ("feasibility duration", lambda: _core.experiments.arm_path_feasibility(arm, path, -1.0, 0.01), "duration"),
+        ("feasibility dt", lambda: _core.experiments.arm_path_feasibility(arm, path, 1.0, 0.0), "dt"),
+        ("reference t0", lambda: _core.references.JointReference(arm, path, float("nan"), 0.01, 5), "t0"),
+        ("reference dt", lambda: _core.references.JointReference(arm, path, 0.0, -0.01, 5), "dt"),
+        ("reference steps", lambda: _core.references.JointReference(arm, path, 0.0, 0.01, 0), "steps"),
+        ("loop duration", lambda: _core.sim.LoopSettings.for_duration(-1.0, 1e-3), "duration"),
+        ("planar step dt", lambda: _core.experiments.planar_step_response(plant, controller, 150.0, 4.25, step, 0.0),
+         "dt"),
+    ]
+
+
+@pytest.mark.parametrize("case", range(15))
+def test_api_errors_name_the_argument_or_the_table_given(case):
+    label, call, key = _api_cases()[case]
+    with pytest.raises(ValueError) as err:
+        call()
+    assert str(err.value).startswith(key + ":"), f"{label}: {err.value}"
+
+
+def test_a_bad_vehicle_file_is_named_with_its_key(tmp_path):
+    vehicle = tmp_path / "vehicle.toml"
+    text = (config.DATA / "rmp400.toml").read_text()
+    vehicle.write_text(text.replace("mu_lateral = 0.5", "mu_lateral = 0.01"))  # below mu_longitudinal
+    user = tmp_path / "user.toml"
+    user.write_text(f"vehicle = {str(vehicle)!r}\n")
+    with pytest.raises(ValueError) as err:
+        scenarios.run("base-tracking", config=user, out=tmp_path)
+    assert str(err.value).startswith(f"{vehicle}: friction.mu_longitudinal: must be < mu_lateral"), str(err.value)
+
+
+@pytest.mark.parametrize("name, toml, key", [
+    ("kinematics", "pose_q = [true, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]", "pose_q"),
+    ("arm-hold", "[controller]\nnatural_frequency = [true, 20.0, 20.0, 20.0, 20.0, 20.0, 20.0]",
+     "controller.natural_frequency"),
+    ("arm-hold", "initial_error = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 'x']", "initial_error"),
+])
+def test_a_list_of_numbers_takes_numbers_only(tmp_path, name, toml, key):
+    """NumPy reads [true, 20.0] as [1.0, 20.0]: a bool among numbers ran as 1 (a string gave a TypeError naming
+    the key without its table)."""
+    user = tmp_path / "user.toml"
+    user.write_text(toml + "\n")
+    with pytest.raises(ValueError, match=rf"^config: '{re.escape(key)}' must be a list of float, got \["):
+        scenarios.run(name, config=user, out=tmp_path)
+
+
+def test_options_refuse_numbers_beyond_their_type_under_the_key():
+    """A Python int beyond float64 (or beyond an integer option) gave a RuntimeError of pybind11; a bool among a
+    vector's numbers was read as 1."""
+    from mobman import _core
+    with pytest.raises(ValueError, match=r"^size: 1\d+ does not fit in a float64 number"):
+        _core.experiments.StepOptions(size=2**2000, duration=1.0)
+    with pytest.raises(ValueError, match=r"^substeps: 1180591620717411303424 is out of the range of an integer"):
+        _core.sim.SimulationOptions(duration=1.0, dt=1e-3, substeps=2**70)
+    with pytest.raises(ValueError, match=r"^samples: -\d+ is out of the range of an integer"):
+        config.integer(config.Domain.between(10, 100)).read(-2**70, "samples")
+    with pytest.raises(ValueError, match=r"^p: expected a list of numbers, got \[True, 0.0, 0.0\]"):
+        config.vector(3).read([True, 0.0, 0.0], "p")
+    with pytest.raises(ValueError, match=r"^p: cannot convert to float64"):
+        config.vector(3).read([2**2000, 0.0, 0.0], "p")
+
+
+def test_renamed_keeps_the_type_of_a_type_error():
+    with pytest.raises(TypeError, match=r"^controller\.gain: expected real numbers"):
+        with config.renamed({"gain": "controller.gain"}):
+            raise TypeError("gain: expected real numbers")

@@ -130,9 +130,10 @@ def test_the_cap_is_stated_and_inclusive():
     assert sim.LoopSettings.for_duration(sim.MAX_STEPS * 1e-3, 1e-3).steps == sim.MAX_STEPS  # counted, not run
     with pytest.raises(ValueError, match="more than the cap"):
         sim.LoopSettings.for_duration((sim.MAX_STEPS + 1) * 1e-3, 1e-3)
-    with pytest.raises(ValueError, match=r"^simulation\.duration: must be >= dt = 0\.001 s, got 0\.0005$"):
+    # for_duration's arguments are named as they are (not as a [simulation] table's keys)
+    with pytest.raises(ValueError, match=r"^duration: must be >= dt = 0\.001 s, got 0\.0005$"):
         sim.LoopSettings.for_duration(0.0005, 1e-3)
-    with pytest.raises(ValueError, match=r"^simulation\.duration: must be > 0, got -2147483\.548$"):
+    with pytest.raises(ValueError, match=r"^duration: must be > 0, got -2147483\.548$"):
         sim.LoopSettings.for_duration(-2147483.548, 1e-3)
 
 
@@ -141,7 +142,7 @@ def test_a_joint_reference_grid_past_the_cap_is_refused_before_it_is_built():
     path = references.ArmPathOptions(centre=[0.42, -0.1, 0.25], velocity=[0, 0, 0], amplitude=[0, 0, 0],
                                      phase=[0, 0, 0], angular_frequency=0.0, orientation_rpy=[0.0, np.pi, 0.0],
                                      initial_guess=[0.0] * 7, ik_weights=[1.0] * 7)
-    with pytest.raises(ValueError, match=r"^simulation\.steps: must be an integer in \[1, 10000000\], got 4294967297"):
+    with pytest.raises(ValueError, match=r"^steps: must be an integer in \[1, 10000000\], got 4294967297"):
         references.JointReference(arm, path, 0.0, 1e-3, 2**32 + 1)
 
 

@@ -24,6 +24,10 @@
 // (their own table, or `inline` into the parent's table) and
 // std::optional of a nested struct (a feature that may be absent).
 //
+// A flat struct whose file groups its keys in sub-tables declares each
+// field's table: in_table("geometry", option("mass", ...)) is the key
+// "geometry.mass" in validate(), in Python and in a file (BaseParams).
+//
 // Values are never defaulted in the structs (kUnset, which validate()
 // refuses): the data files in python/mobman/data are the only defaults. A
 // field may declare a default only for a neutral setting (1 integration
@@ -33,6 +37,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -113,6 +118,7 @@ struct Field {
   Length length;                      // ParameterVector only
   Placement placement = Placement::kOwnTable;  // nested structs only
   std::optional<T> fallback;          // the declared neutral default, if any
+  const char* table = nullptr;        // the sub-table holding the key, for a flat struct whose file groups its keys
 };
 
 // A number, a vector of numbers or a ParameterVector with its domain.
@@ -140,6 +146,14 @@ Field<Owner, T> inline_options(const char* name, T Owner::*member, const char* d
 template <class Owner, class T>
 Field<Owner, T> with_default(Field<Owner, T> f, T value) {
   f.fallback = std::move(value);
+  return f;
+}
+
+// The same field with its key in the sub-table `table` of the struct's
+// table (in a file and in errors: "table.key"), the struct itself flat.
+template <class Owner, class T>
+Field<Owner, T> in_table(const char* table, Field<Owner, T> f) {
+  f.table = table;
   return f;
 }
 
@@ -175,6 +189,17 @@ void for_each_field(F&& f) {
 inline std::string join(const std::string& where, const char* key) {
   return where.empty() ? std::string(key) : where + "." + key;
 }
+inline std::string join(const std::string& where, const std::string& key) { return join(where, key.c_str()); }
+
+// The path of a field's key within its struct's table: "key", or "table.key".
+template <class F>
+std::string path_of(const F& f) {
+  return f.table ? std::string(f.table) + "." + f.key : std::string(f.key);
+}
+
+// The path of O's field `key` under `where` (for the messages of a struct's check()).
+template <class O>
+std::string key_of(const std::string& where, const char* key);
 
 [[noreturn]] void refuse(const std::string& key, const std::string& what);
 
@@ -214,9 +239,19 @@ void validate_value(const T& v, const std::string& key, const Domain& d, const L
 template <class O>
 void validate(const O& o, const std::string& where) {
   for_each_field<O>([&](const auto& f) {
-    validate_value(o.*(f.member), join(where, f.key), f.domain, f.length, f.placement, where);
+    validate_value(o.*(f.member), join(where, path_of(f)), f.domain, f.length, f.placement, where);
   });
   if constexpr (has_check<O>::value) o.check(where);
+}
+
+template <class O>
+std::string key_of(const std::string& where, const char* key) {
+  std::string path;
+  for_each_field<O>([&](const auto& f) {
+    if (std::string(f.key) == key) path = path_of(f);
+  });
+  if (path.empty()) throw std::logic_error(std::string("key_of: no field '") + key + "'");
+  return join(where, path);
 }
 
 }  // namespace options

@@ -47,7 +47,7 @@ FeasibilityReport arm_path_feasibility(const ArmModel& arm, const ArmPathOptions
   sim::SimulationOptions s;
   s.duration = duration;
   s.dt = dt;
-  validate(s, "simulation");
+  validate(s, "");  // duration and dt: the arguments' names
   const sim::LoopSettings loop = s.loop();
   const CartesianPath path = p.path.path();
   path.validate("trajectory");

@@ -8,7 +8,7 @@ void BaseMracOptions::check(const std::string& where) const {
   if (payload && plant != BasePlantKind::kFreeBody)
     throw ModelError(options::join(where, "payload") + ": only the free-body plant carries a payload");
   sim::step_count(duration, dt, where);
-  controller.check_rate(dt, options::join(where, "controller"));
+  controller.check_rate(dt, options::join(where, "controller"), options::join(where, "dt"));
   if (payload) payload->require_within(duration, options::join(where, "payload"));
 }
 
@@ -47,7 +47,7 @@ sim::RunResult base_mrac_step_response(const BaseParams& plant, const BaseParams
                                        const VelocityMracOptions& controller, const Eigen::Vector2d& theta,
                                        const StepOptions& step, double dt) {
   validate(step, "step");
-  if (!theta.allFinite()) throw ModelError("step: estimates must be finite");
+  if (!theta.allFinite()) throw ModelError("theta: the estimates [m, J] must be finite");
   MracVelocityStep ctl(model, controller, dt, Eigen::Vector2d(step.size, 0.0));
   ctl.velocity().set_estimates(theta);
   ctl.velocity().set_frozen(true);

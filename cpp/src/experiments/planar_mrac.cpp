@@ -41,8 +41,10 @@ GradientEstimatorOptions frozen_at(double value) {
   return o;
 }
 
+// The step's duration (step.duration) at the period dt (an argument: "dt").
 sim::LoopSettings step_loop(const StepOptions& step, double dt) {
   validate(step, "step");
+  require_declared<sim::SimulationOptions>(dt, "dt", "dt");
   sim::SimulationOptions s;
   s.duration = step.duration;
   s.dt = dt;

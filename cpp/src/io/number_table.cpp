@@ -18,18 +18,20 @@ std::map<std::string, double> read_number_table(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ModelError(path + ": cannot open");
   std::map<std::string, double> out;
-  std::string raw;
+  std::string raw, section;
   for (int n = 1; std::getline(in, raw); ++n) {
     const std::string where = path + ":" + std::to_string(n);
     const std::string line = trim(raw.substr(0, raw.find('#')));
     if (line.empty()) continue;
     if (line.front() == '[') {
       if (line.back() != ']' || line.size() < 3) throw ModelError(where + ": malformed section header");
+      section = trim(line.substr(1, line.size() - 2));
       continue;
     }
     const size_t eq = line.find('=');
     if (eq == std::string::npos) throw ModelError(where + ": expected 'key = number'");
-    const std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    const std::string name = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    const std::string key = section.empty() || name.empty() ? name : section + "." + name;
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
     if (key.empty() || value.empty() || *end != '\0' || !std::isfinite(v))
@@ -39,6 +41,13 @@ std::map<std::string, double> read_number_table(const std::string& path) {
   return out;
 }
 
-BaseParams load_base_params(const std::string& path) { return BaseParams::from_values(read_number_table(path)); }
+BaseParams load_base_params(const std::string& path) {
+  const std::map<std::string, double> values = read_number_table(path);
+  try {
+    return BaseParams::from_values(values);
+  } catch (const ModelError& e) {
+    throw ModelError(path + ": " + e.what());
+  }
+}
 
 }  // namespace mobman

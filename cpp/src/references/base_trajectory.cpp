@@ -9,11 +9,8 @@
 namespace mobman {
 namespace {
 
-void require(bool ok, const std::string& field, const std::string& what, double value) {
-  if (!ok) throw ModelError("reference." + field + ": " + what + ", got " + format_value(value));
-}
-void require_finite(const Eigen::Vector2d& v, const std::string& field) {
-  if (!v.allFinite()) throw ModelError("reference." + field + ": must be finite");
+[[noreturn]] void refuse(const std::string& where, const std::string& key, const std::string& what) {
+  options::refuse(options::join(where, key), what);
 }
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -45,65 +42,79 @@ std::vector<double> spline_second_derivatives(const std::vector<double>& t, cons
 
 }  // namespace
 
-BaseTrajectory BaseTrajectory::line(const Eigen::Vector2d& start, double heading, double speed) {
-  require_finite(start, "start");
-  require(std::isfinite(heading), "heading", "must be finite", heading);
-  require(speed > 0 && std::isfinite(speed), "speed", "must be > 0 (v_d > 0 of 3.126)", speed);
+BaseTrajectory BaseTrajectory::line(const BaseLineOptions& o, const std::string& where) {
+  validate(o, where);
   BaseTrajectory r;
   r.kind_ = Kind::kLine;
-  r.c_[0] = start.x(), r.c_[1] = start.y(), r.c_[2] = speed * std::cos(heading), r.c_[3] = speed * std::sin(heading);
+  r.c_[0] = o.start.x(), r.c_[1] = o.start.y(), r.c_[2] = o.speed * std::cos(o.heading),
+  r.c_[3] = o.speed * std::sin(o.heading);
   return r;
+}
+
+BaseTrajectory BaseTrajectory::circle(const BaseCircleOptions& o, const std::string& where) {
+  validate(o, where);
+  BaseTrajectory r;
+  r.kind_ = Kind::kCircle;
+  r.c_[0] = o.centre.x(), r.c_[1] = o.centre.y(), r.c_[2] = o.radius, r.c_[3] = (o.ccw ? 1 : -1) * o.speed / o.radius,
+  r.c_[4] = o.phase;
+  return r;
+}
+
+BaseTrajectory BaseTrajectory::figure_eight(const BaseFigureEightOptions& o, const std::string& where) {
+  validate(o, where);
+  BaseTrajectory r;
+  r.kind_ = Kind::kFigureEight;
+  r.c_[0] = o.centre.x(), r.c_[1] = o.centre.y(), r.c_[2] = o.amplitude, r.c_[3] = 2 * M_PI / o.period;
+  return r;
+}
+
+BaseTrajectory BaseTrajectory::sine(const BaseSineOptions& o, const std::string& where) {
+  validate(o, where);
+  BaseTrajectory r;
+  r.kind_ = Kind::kSine;
+  r.c_[0] = o.start.x(), r.c_[1] = o.start.y(), r.c_[2] = o.speed, r.c_[3] = o.amplitude,
+  r.c_[4] = o.wavenumber * o.speed;
+  return r;
+}
+
+BaseTrajectory BaseTrajectory::line(const Eigen::Vector2d& start, double heading, double speed) {
+  return line(BaseLineOptions{start, heading, speed});
 }
 
 BaseTrajectory BaseTrajectory::circle(const Eigen::Vector2d& centre, double radius, double speed, double phase,
                                       bool ccw) {
-  require_finite(centre, "centre");
-  require(radius > 0 && std::isfinite(radius), "radius", "must be > 0", radius);
-  require(speed > 0 && std::isfinite(speed), "speed", "must be > 0 (v_d > 0 of 3.126)", speed);
-  require(std::isfinite(phase), "phase", "must be finite", phase);
-  BaseTrajectory r;
-  r.kind_ = Kind::kCircle;
-  r.c_[0] = centre.x(), r.c_[1] = centre.y(), r.c_[2] = radius, r.c_[3] = (ccw ? 1 : -1) * speed / radius,
-  r.c_[4] = phase;
-  return r;
+  return circle(BaseCircleOptions{centre, radius, speed, phase, ccw});
 }
 
 BaseTrajectory BaseTrajectory::figure_eight(const Eigen::Vector2d& centre, double amplitude, double period) {
-  require_finite(centre, "centre");
-  require(amplitude > 0 && std::isfinite(amplitude), "amplitude", "must be > 0", amplitude);
-  require(period > 0 && std::isfinite(period), "period", "must be > 0", period);
-  BaseTrajectory r;
-  r.kind_ = Kind::kFigureEight;
-  r.c_[0] = centre.x(), r.c_[1] = centre.y(), r.c_[2] = amplitude, r.c_[3] = 2 * M_PI / period;
-  return r;
+  return figure_eight(BaseFigureEightOptions{centre, amplitude, period});
 }
 
 BaseTrajectory BaseTrajectory::sine(const Eigen::Vector2d& start, double speed_x, double amplitude,
                                     double wavenumber) {
-  require_finite(start, "start");
-  require(speed_x > 0 && std::isfinite(speed_x), "speed", "must be > 0 (v_d > 0 of 3.126)", speed_x);
-  require(std::isfinite(amplitude), "amplitude", "must be finite", amplitude);
-  require(std::isfinite(wavenumber), "wavenumber", "must be finite", wavenumber);
-  BaseTrajectory r;
-  r.kind_ = Kind::kSine;
-  r.c_[0] = start.x(), r.c_[1] = start.y(), r.c_[2] = speed_x, r.c_[3] = amplitude, r.c_[4] = wavenumber * speed_x;
-  return r;
+  return sine(BaseSineOptions{start, speed_x, amplitude, wavenumber});
 }
 
 BaseTrajectory BaseTrajectory::waypoints(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p,
                                          const Eigen::Vector2d& v0, const Eigen::Vector2d& v1, double min_speed) {
-  if (t.size() < 2) throw ModelError("reference.t: needs at least 2 waypoints, got " + std::to_string(t.size()));
+  return waypoints(t, p, BaseWaypointOptions{v0, v1, min_speed});
+}
+
+BaseTrajectory BaseTrajectory::waypoints(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p,
+                                         const BaseWaypointOptions& o, const std::string& where) {
+  if (t.size() < 2) refuse(where, "t", "needs at least 2 waypoints, got " + std::to_string(t.size()));
   if (t.size() != p.size())
-    throw ModelError("reference.points: needs one point per time (" + std::to_string(t.size()) + "), got " +
-                     std::to_string(p.size()));
+    refuse(where, "points", "needs one point per time (" + std::to_string(t.size()) + "), got " + std::to_string(p.size()));
   for (size_t i = 0; i < t.size(); ++i) {
-    require(std::isfinite(t[i]), "t", "must be finite", t[i]);
-    if (i > 0) require(t[i] > t[i - 1], "t", "must be strictly increasing (t[" + std::to_string(i) + "])", t[i]);
-    require_finite(p[i], "points[" + std::to_string(i) + "]");
+    const std::string at = "[" + std::to_string(i) + "]";
+    if (!std::isfinite(t[i])) refuse(where, "t" + at, "must be finite, got " + format_value(t[i]));
+    if (i > 0 && !(t[i] > t[i - 1]))
+      refuse(where, "t" + at, "must be > t[" + std::to_string(i - 1) + "] (strictly increasing), got " + format_value(t[i]));
+    if (!p[i].allFinite()) refuse(where, "points" + at, "must be finite");
   }
-  require_finite(v0, "start_velocity");
-  require_finite(v1, "end_velocity");
-  require(min_speed > 0 && std::isfinite(min_speed), "min_speed", "must be > 0", min_speed);
+  validate(o, where);
+  const Eigen::Vector2d &v0 = o.start_velocity, &v1 = o.end_velocity;
+  const double min_speed = o.min_speed;
   BaseTrajectory r;
   r.kind_ = Kind::kWaypoints;
   r.knots_ = t;
@@ -130,14 +141,14 @@ BaseTrajectory BaseTrajectory::waypoints(const std::vector<double>& t, const std
       const double tk = t[i] + (t[i + 1] - t[i]) * k / 64.0;
       const double v = r.path(tk).col(1).norm();
       if (!(v >= min_speed))
-        throw ModelError("reference.points: the spline's speed falls to " + format_value(v) + " m/s at t = " + format_value(tk) +
-                         " s, below min_speed " + format_value(min_speed) + " (v_d > 0 of 3.126)");
+        refuse(where, "points", "the spline's speed falls to " + format_value(v) + " m/s at t = " + format_value(tk) +
+                                    " s, below min_speed " + format_value(min_speed) + " (v_d > 0 of 3.126)");
     }
   return r;
 }
 
-BaseTrajectory& BaseTrajectory::with_x_icr(double x_icr) {
-  require(std::isfinite(x_icr), "x_icr", "must be finite", x_icr);
+BaseTrajectory& BaseTrajectory::with_x_icr(double x_icr, const std::string& name) {
+  if (!std::isfinite(x_icr)) options::refuse(name, "must be finite, got " + format_value(x_icr));
   x_icr_ = x_icr;
   return *this;
 }

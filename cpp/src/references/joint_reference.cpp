@@ -71,15 +71,6 @@ class Checker {
   FeasibilityReport& r_;
 };
 
-void validate(const JointReferenceOptions& o) {
-  if (!(std::isfinite(o.dt) && o.dt > 0)) throw ModelError("simulation.dt: must be > 0, got " + std::to_string(o.dt));
-  options::validate_value(o.steps, "simulation.steps", sim::step_domain(), {}, options::Placement::kOwnTable, "");
-  if (!std::isfinite(o.t0)) throw ModelError("simulation.t0: must be finite");
-  if (!o.initial_guess.allFinite()) throw ModelError("trajectory.initial_guess: must be finite");
-  if (!o.weights.allFinite() || (o.weights.array() < 0).any())
-    throw ModelError("trajectory.ik_weights: must be finite and >= 0");
-}
-
 }  // namespace
 
 std::string LimitViolation::message() const {
@@ -108,7 +99,7 @@ JointReference::JointReference(const ArmModel& model, const CartesianPath& path,
     : t0_(o.t0), dt_(o.dt) {
   require_seven_joints(model, "JointReference");
   path.validate();
-  validate(o);
+  mobman::validate(o);  // t0, dt, steps: the grid's keys (the Python arguments)
   report = FeasibilityReport{};
   const SrsIk ik(model);
   Checker check(model, report);

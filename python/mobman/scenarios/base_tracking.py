@@ -11,7 +11,7 @@ import numpy as np
 
 from mobman import _core, plots
 from mobman.base import SkidSteer
-from mobman.config import Domain, number, renamed, settings
+from mobman.config import Domain, number, settings
 from mobman.scenarios import Result, settle_time
 from mobman.toml_file import read_toml
 
@@ -37,6 +37,13 @@ def _reference(config: dict) -> tuple[dict, str]:
     if name not in refs:
         raise ValueError(f"reference: must be one of {sorted(refs) + ['file']}, got {name!r}")
     return refs[name], f"references.{name}"
+
+
+def _check_references(config: dict) -> None:
+    """Every [references.*] table, chosen or not, read through its declaration: a bad value in a table the run
+    does not use is refused too, not silently ignored."""
+    for name, table in config["references"].items():
+        _core.references.BaseTrajectory.from_dict(dict(table), 0.0, f"references.{name}")
 
 
 def _model(vehicle: SkidSteer, table: dict) -> SkidSteer:
@@ -94,9 +101,9 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
         raise ValueError(f"base-tracking: has no modes, got --mode {mode!r}")
     vehicle = _vehicle(config)
     model = _model(vehicle, config["model"])
+    _check_references(config)
     reference, where = _reference(config)
-    with renamed({"reference": where}):  # the trajectories' own checks say "reference"
-        trajectory = _core.references.BaseTrajectory.from_dict(dict(reference), model.params["x_icr"], where)
+    trajectory = _core.references.BaseTrajectory.from_dict(dict(reference), model.params["x_icr"], where)
     settle = settle_time(config)
     start = time.perf_counter()
     log = vehicle.simulate(trajectory, config["duration"], config["dt"], gains=config["controller"], model=model,

@@ -102,9 +102,43 @@ def step_metrics(t: np.ndarray, y: np.ndarray, size: float, band: float = 0.02) 
             "step_overshoot_pct": float(max(0.0, (np.max(y * np.sign(size)) - abs(size)) / abs(size) * 100.0))}
 
 
+# The tables each design reads besides [variant] ([payload] only with variant.payload = true).
+_TABLES = {"seed": {"plant", "payload", "controller", "mass_estimator", "inertia_estimator", "reference", "simulation",
+                    "step"},
+           "consistent": {"plant", "payload", "consistent"},
+           "direct": {"plant", "controller", "mass_estimator", "inertia_estimator", "reference", "simulation", "step",
+                      "direct"}}
+
+
+def _unread_subtables(variant: dict) -> set[str]:
+    """The tables of [consistent] that its runs do not read with these variant keys."""
+    if not variant["slalom"]:
+        return {"consistent.slalom"} | ({"consistent.saturation_study"} if variant["payload"] else set())
+    return {"consistent.line", "consistent.saturation_study", "consistent.reference"}
+
+
+def _refuse_unread(config: dict, design: str) -> None:
+    """A key a mode or the user set in a table this variant does not read would be ignored: refused."""
+    v = config["variant"]
+    payload = v["payload"] and design != "direct"
+    unread = _unread_subtables(v) if design == "consistent" else set()
+    for key in sorted(getattr(config, "given", ())):
+        table = key.split(".")[0]
+        if any(key.startswith(t + ".") for t in unread):
+            refuse_override(config, key, f"with variant.slalom = {str(v['slalom']).lower()} and variant.payload = "
+                                         f"{str(v['payload']).lower()}")
+        elif table == "payload" and not payload:
+            refuse_override(config, key, f"with variant.design = {design!r} and variant.payload = "
+                                         f"{str(config['variant']['payload']).lower()}")
+        elif table != "variant" and table not in _TABLES[design]:
+            refuse_override(config, key, f"with variant.design = {design!r}")
+
+
 def run(config: dict, out: Path, mode: str | None) -> Result:
     design = config["variant"]["design"]
     mode = mode or (DEFAULT_MODE if design == "seed" else design)  # the label of the run: what ran
+    if design in _TABLES:
+        _refuse_unread(config, design)
     if design == "consistent":
         return _run_consistent(config, out, mode)
     if design == "direct":
@@ -239,8 +273,7 @@ def _simulate_consistent(config: dict, vehicle, reference_key: str, payload: dic
         sources.update({"consistent.duration": f"{study}.duration", "consistent.initial_pose": f"{study}.initial_pose"})
     with renamed(sources):
         options = _experiments.BaseMracOptions.from_dict(options, "consistent")
-    with renamed({"reference": reference_key}):  # the trajectories' own checks say "reference"
-        trajectory = _references.BaseTrajectory.from_dict(dict(reference), vehicle.params["x_icr"], reference_key)
+    trajectory = _references.BaseTrajectory.from_dict(dict(reference), vehicle.params["x_icr"], reference_key)
     return logged(_experiments.run_base_mrac(vehicle, vehicle, trajectory, options), vehicle.params["x_icr"])
 
 

@@ -31,6 +31,10 @@ struct BaseTrackingOptions {
                                   "body [v_x, v_y, omega] at t = 0 [m/s, m/s, rad/s]"),
                            option("controller", &S::controller, "the motion controller's gains"));
   }
+  // The velocity loop's bandwidths below the sampling rate of dt.
+  void check(const std::string& where) const {
+    controller.velocity.check_rate(simulation.dt, options::join(where, "controller"), options::join(where, "dt"));
+  }
 };
 
 // The constrained plant's state at a pose and a body velocity (it keeps v_x and omega).

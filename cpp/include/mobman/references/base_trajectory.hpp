@@ -13,13 +13,94 @@
 #include <vector>
 
 #include "mobman/model/model_error.hpp"
+#include "mobman/options.hpp"
 #include "mobman/references/base_reference_sample.hpp"
 
 namespace mobman {
 
+// The parameters of each kind, declared once (mobman/options.hpp): the
+// factories below check them against these declarations under `where` (the
+// table the trajectory came from), and Python reads a [references.*] table
+// through them.
+struct BaseLineOptions {
+  Eigen::Vector2d start = Eigen::Vector2d::Constant(kUnset);
+  double heading = kUnset, speed = kUnset;
+  static auto fields() {
+    using S = BaseLineOptions;
+    using namespace options;
+    return std::make_tuple(option("start", &S::start, finite(), "start point [m]"),
+                           option("heading", &S::heading, finite(), "heading [rad]"),
+                           option("speed", &S::speed, positive(), "speed (v_d > 0 of 3.126) [m/s]"));
+  }
+};
+
+struct BaseCircleOptions {
+  Eigen::Vector2d centre = Eigen::Vector2d::Constant(kUnset);
+  double radius = kUnset, speed = kUnset, phase = kUnset;
+  bool ccw = true;
+  static auto fields() {
+    using S = BaseCircleOptions;
+    using namespace options;
+    return std::make_tuple(option("centre", &S::centre, finite(), "centre [m]"),
+                           option("radius", &S::radius, positive(), "radius [m]"),
+                           option("speed", &S::speed, positive(), "speed (v_d > 0 of 3.126) [m/s]"),
+                           option("phase", &S::phase, finite(), "polar angle at t = 0 [rad]"),
+                           option("ccw", &S::ccw, "counter-clockwise"));
+  }
+};
+
+struct BaseFigureEightOptions {
+  Eigen::Vector2d centre = Eigen::Vector2d::Constant(kUnset);
+  double amplitude = kUnset, period = kUnset;
+  static auto fields() {
+    using S = BaseFigureEightOptions;
+    using namespace options;
+    return std::make_tuple(option("centre", &S::centre, finite(), "centre [m]"),
+                           option("amplitude", &S::amplitude, positive(), "half width A [m]"),
+                           option("period", &S::period, positive(), "period [s]"));
+  }
+};
+
+struct BaseSineOptions {
+  Eigen::Vector2d start = Eigen::Vector2d::Constant(kUnset);
+  double speed = kUnset, amplitude = kUnset, wavenumber = kUnset;
+  static auto fields() {
+    using S = BaseSineOptions;
+    using namespace options;
+    return std::make_tuple(option("start", &S::start, finite(), "start point [m]"),
+                           option("speed", &S::speed, positive(), "speed along x (v_d > 0 of 3.126) [m/s]"),
+                           option("amplitude", &S::amplitude, finite(), "amplitude A [m]"),
+                           option("wavenumber", &S::wavenumber, finite(), "wavenumber k [rad/m]"));
+  }
+};
+
+// The scalars of a waypoint spline (its times and points are lists).
+struct BaseWaypointOptions {
+  Eigen::Vector2d start_velocity = Eigen::Vector2d::Constant(kUnset);
+  Eigen::Vector2d end_velocity = Eigen::Vector2d::Constant(kUnset);
+  double min_speed = kUnset;
+  static auto fields() {
+    using S = BaseWaypointOptions;
+    using namespace options;
+    return std::make_tuple(option("start_velocity", &S::start_velocity, finite(), "velocity at the first point [m/s]"),
+                           option("end_velocity", &S::end_velocity, finite(), "velocity at the last point [m/s]"),
+                           option("min_speed", &S::min_speed, positive(),
+                                  "the spline's speed may not fall below it (v_d > 0 of 3.126) [m/s]"));
+  }
+};
+
 class BaseTrajectory {
  public:
   enum class Kind { kLine, kCircle, kFigureEight, kSine, kWaypoints };
+
+  // Each kind from its options, checked against their declaration; errors
+  // name where.<key> (ModelError).
+  static BaseTrajectory line(const BaseLineOptions& o, const std::string& where = "reference");
+  static BaseTrajectory circle(const BaseCircleOptions& o, const std::string& where = "reference");
+  static BaseTrajectory figure_eight(const BaseFigureEightOptions& o, const std::string& where = "reference");
+  static BaseTrajectory sine(const BaseSineOptions& o, const std::string& where = "reference");
+  static BaseTrajectory waypoints(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p,
+                                  const BaseWaypointOptions& o, const std::string& where = "reference");
 
   // Straight line from `start` with heading `heading` at constant `speed` > 0.
   static BaseTrajectory line(const Eigen::Vector2d& start, double heading, double speed);
@@ -38,8 +119,9 @@ class BaseTrajectory {
   static BaseTrajectory waypoints(const std::vector<double>& t, const std::vector<Eigen::Vector2d>& p,
                                   const Eigen::Vector2d& v0, const Eigen::Vector2d& v1, double min_speed);
 
-  // The guide point's ICR abscissa used to turn P into the CoM reference.
-  BaseTrajectory& with_x_icr(double x_icr);
+  // The guide point's ICR abscissa used to turn P into the CoM reference
+  // (`name` in the error if not finite).
+  BaseTrajectory& with_x_icr(double x_icr, const std::string& name = "x_icr");
 
   Kind kind() const noexcept { return kind_; }
   // End of the trajectory's definition [s] (infinity for the periodic and unbounded kinds).

@@ -35,10 +35,12 @@
 #include <vector>
 
 #include "mobman/control/arm/joint_gains.hpp"
+#include "mobman/model/parameter_check.hpp"
 #include "mobman/options.hpp"
 #include "mobman/kinematics/ik_srs.hpp"
 #include "mobman/references/cartesian_path.hpp"
 #include "mobman/sim/log.hpp"
+#include "mobman/sim/loop.hpp"
 
 namespace mobman {
 
@@ -70,6 +72,16 @@ struct JointReferenceOptions {
   sim::StepCount steps = 1;  // samples t0 + k dt, k = 0 .. steps - 1 (sim::step_domain())
   Vector7d initial_guess = Vector7d::Zero();  // for ik_nearest at t0
   Vector7d weights = Vector7d::Ones();        // ik_nearest's joint weights
+  // The grid's keys as the loop's (sim::LoopSettings) declares them.
+  static auto fields() {
+    using S = JointReferenceOptions;
+    using namespace options;
+    return std::make_tuple(option("t0", &S::t0, declared_domain<sim::LoopSettings>("t0"), "first sample [s]"),
+                           option("dt", &S::dt, declared_domain<sim::LoopSettings>("dt"), "grid step [s]"),
+                           option("steps", &S::steps, declared_domain<sim::LoopSettings>("steps"), "samples"),
+                           option("initial_guess", &S::initial_guess, finite(), "ik_nearest's start at t0 [rad]"),
+                           option("ik_weights", &S::weights, non_negative(), "ik_nearest's joint weights"));
+  }
 };
 
 // The [trajectory] table of an arm experiment: the flange path and the IK
@@ -82,8 +94,10 @@ struct ArmPathOptions {
     using S = ArmPathOptions;
     using namespace options;
     return std::make_tuple(inline_options("path", &S::path, "the flange path"),
-                           option("initial_guess", &S::initial_guess, finite(), "ik_nearest's start at t0 [rad]"),
-                           option("ik_weights", &S::ik_weights, non_negative(), "ik_nearest's joint weights"));
+                           option("initial_guess", &S::initial_guess, declared_domain<JointReferenceOptions>("initial_guess"),
+                                  "ik_nearest's start at t0 [rad]"),
+                           option("ik_weights", &S::ik_weights, declared_domain<JointReferenceOptions>("ik_weights"),
+                                  "ik_nearest's joint weights"));
   }
   // The reference options on the grid of `loop` (t0, dt, steps).
   JointReferenceOptions on_grid(double t0, double dt, sim::StepCount steps) const;

@@ -5,11 +5,14 @@
 #include <cmath>
 #include <string>
 
+#include "mobman/model/parameter_check.hpp"
+#include "mobman/sim/loop.hpp"
+
 namespace mobman {
 namespace {
 
 void require(bool ok, const std::string& field, const std::string& what, double v) {
-  if (!ok) throw ModelError(field + ": " + what + ", got " + std::to_string(v));
+  if (!ok) throw ModelError(field + ": " + what + ", got " + format_value(v));
 }
 
 // Pole of the first-order model with 2 % settling time t_s: exp(-a t_s) = 0.02.
@@ -23,23 +26,22 @@ void VelocityMracOptions::check(const std::string& where) const {
                      std::to_string(estimator.gamma.size()));
 }
 
-void VelocityMracOptions::check_rate(double dt, const std::string& where) const {
-  require(dt > 0 && std::isfinite(dt), "dt", "must be > 0", dt);
+void VelocityMracOptions::check_rate(double dt, const std::string& where, const std::string& dt_key) const {
+  require_declared<sim::SimulationOptions>(dt, dt_key, "dt");
   for (const auto& [k, ts] : {std::pair<const char*, double>{"settling_time_v", settling_time_v},
                               {"settling_time_w", settling_time_w}})
     require(pole_from_settling(ts) * dt < 0.5, options::join(where, k), "must be > -ln(0.02) dt / 0.5 = " +
-            std::to_string(-std::log(0.02) * dt / 0.5) + " s", ts);
+            format_value(-std::log(0.02) * dt / 0.5) + " s", ts);
   require(current_bandwidth * dt < 1.0, options::join(where, "current_bandwidth"),
-          "must be in (0, 1/dt = " + std::to_string(1.0 / dt) + ") rad/s", current_bandwidth);
+          "must be in (0, 1/dt = " + format_value(1.0 / dt) + ") rad/s", current_bandwidth);
 }
 
 VelocityMrac::VelocityMrac(const BaseParams& model, const VelocityMracOptions& options, double dt)
-    : unit_(model),
+    : unit_((model.validate(), validate(options, "controller"), options.check_rate(dt), model)),
       opt_(options),
       dt_(dt),
-      est_((validate(options, "controller"), options.check_rate(dt), options.estimator)),
+      est_(options.estimator),
       drive_(model, options.current_bandwidth) {
-  unit_.validate();
   unit_.mass = 1.0;
   a_ << pole_from_settling(opt_.settling_time_v), pole_from_settling(opt_.settling_time_w);
   decay_ = (-a_ * dt_).array().exp().matrix();

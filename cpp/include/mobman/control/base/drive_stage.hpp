@@ -9,20 +9,26 @@
 #include <algorithm>
 
 #include "mobman/base/electric_drive.hpp"
+#include "mobman/model/parameter_check.hpp"
 #include "mobman/sim/log.hpp"
 
 namespace mobman {
+
+// The allowed bandwidths w_c of the current loop [rad/s], declared here once:
+// every options struct with a current_bandwidth reads it.
+inline options::Domain current_bandwidth_domain() { return options::positive(); }
 
 // I^2 t protection of the drive amplifier: the current limit folds back from
 // the peak to the continuous current (Table 2.10) as the thermal budget
 // E_max = (i_peak^2 - i_cont^2) t_peak is used up, e' = i^2 - i_cont^2,
 // e in [0, E_max]; limit = i_peak - (i_peak - i_cont) e / E_max. A cold
-// drive holds the peak current for about t_peak seconds.
+// drive holds the peak current for about t_peak seconds. The constructors
+// check their parameters (ModelError naming the key).
 class CurrentLimiter {
  public:
   CurrentLimiter() = default;
-  explicit CurrentLimiter(const BaseParams& p) noexcept
-      : peak_(p.peak_current),
+  explicit CurrentLimiter(const BaseParams& p)
+      : peak_((p.validate(), p.peak_current)),
         cont_(p.continuous_current),
         budget_((p.peak_current * p.peak_current - p.continuous_current * p.continuous_current) *
                 p.peak_current_time) {}
@@ -55,8 +61,9 @@ class CurrentLimiter {
 class CurrentController {
  public:
   CurrentController() = default;
-  CurrentController(const BaseParams& p, double bandwidth) noexcept
-      : emf_(2 * p.back_emf_constant * p.gear_ratio),
+  CurrentController(const BaseParams& p, double bandwidth)
+      : emf_((p.validate(), require_in(bandwidth, "current_bandwidth", current_bandwidth_domain()),
+              2 * p.back_emf_constant * p.gear_ratio)),
         kp_(2 * p.armature_inductance * bandwidth),
         ki_(2 * p.armature_resistance * bandwidth),
         u_max_(side_voltage_limit(p)) {}
@@ -88,7 +95,7 @@ class CurrentController {
 class DriveStage {
  public:
   DriveStage() = default;
-  DriveStage(const BaseParams& p, double current_bandwidth) noexcept
+  DriveStage(const BaseParams& p, double current_bandwidth)
       : torque_per_amp_(p.wheel_torque_per_amp()), limiter_(p), current_(p, current_bandwidth) {}
 
   void reset() noexcept {

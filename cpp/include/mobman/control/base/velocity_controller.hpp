@@ -19,6 +19,7 @@
 #include "mobman/base/reduced_dynamics.hpp"
 #include "mobman/control/base/drive_stage.hpp"
 #include "mobman/options.hpp"
+#include "mobman/sim/loop.hpp"
 
 namespace mobman {
 
@@ -32,31 +33,31 @@ struct VelocityControllerGains {
     using namespace options;
     return std::make_tuple(option("velocity_bandwidth", &S::bandwidth, positive(), "K_p of the velocity loop [1/s]"),
                            option("velocity_integral", &S::integral, non_negative(), "K_i of the velocity loop [1/s^2]"),
-                           option("current_bandwidth", &S::current_bandwidth, positive(),
+                           option("current_bandwidth", &S::current_bandwidth, current_bandwidth_domain(),
                                   "bandwidth of the drive's current loop [rad/s]"),
                            option("model_feedforward", &S::model_feedforward, "Cbar eta + Rbar of (3.121) fed forward"));
   }
-  // The discrete loops at period dt: each bandwidth below the sampling rate.
-  void check_rate(double dt) const {
-    if (!(bandwidth * dt < 0.5))
-      throw ModelError("controller.velocity_bandwidth: must be < 0.5/dt = " + format_value(0.5 / dt) + ", got " +
-                       format_value(bandwidth));
-    if (!(current_bandwidth * dt < 1.0))
-      throw ModelError("controller.current_bandwidth: must be < 1/dt = " + format_value(1.0 / dt) + ", got " +
-                       format_value(current_bandwidth));
-  }
+  // The discrete loops at period dt: each bandwidth below the sampling rate;
+  // errors name where.<key> and dt_key (the table and key of dt).
+  void check_rate(double dt, const std::string& where = "controller", const std::string& dt_key = "dt") const;
 };
+
+inline void VelocityControllerGains::check_rate(double dt, const std::string& where, const std::string& dt_key) const {
+  require_declared<sim::SimulationOptions>(dt, dt_key, "dt");
+  if (!(bandwidth * dt < 0.5))
+    options::refuse(options::join(where, "velocity_bandwidth"),
+                    "must be < 0.5/dt = " + format_value(0.5 / dt) + ", got " + format_value(bandwidth));
+  if (!(current_bandwidth * dt < 1.0))
+    options::refuse(options::join(where, "current_bandwidth"),
+                    "must be < 1/dt = " + format_value(1.0 / dt) + ", got " + format_value(current_bandwidth));
+}
 
 class VelocityController {
  public:
   VelocityController() = default;
+  // Checks model, gains and dt first (ModelError naming controller.<key> or dt).
   VelocityController(const BaseParams& model, const VelocityControllerGains& g, double dt)
-      : p_(model), g_(g), dt_(dt), drive_(model, g.current_bandwidth) {
-    p_.validate();
-    if (!(dt > 0 && std::isfinite(dt))) throw ModelError("controller.dt: must be > 0, got " + std::to_string(dt));
-    validate(g_, "controller");
-    g_.check_rate(dt);
-  }
+      : p_(checked(model, g, dt)), g_(g), dt_(dt), drive_(model, g.current_bandwidth) {}
 
   void reset() noexcept {
     integral_.setZero();
@@ -86,6 +87,13 @@ class VelocityController {
   Eigen::Vector2d current_limit() const noexcept { return drive_.current_limit(); }
 
  private:
+  static const BaseParams& checked(const BaseParams& model, const VelocityControllerGains& g, double dt) {
+    model.validate();
+    validate(g, "controller");
+    g.check_rate(dt);
+    return model;
+  }
+
   BaseParams p_;
   VelocityControllerGains g_;
   double dt_ = 0;

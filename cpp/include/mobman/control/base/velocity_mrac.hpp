@@ -82,7 +82,8 @@ struct VelocityMracOptions {
         option("settling_time_v", &S::settling_time_v, positive(), "2 % settling time of v's reference model [s]"),
         option("settling_time_w", &S::settling_time_w, positive(), "2 % settling time of omega's reference model [s]"),
         option("filter_pole", &S::filter_pole, positive(), "lambda of the parametric model's 1/(s + lambda) [1/s]"),
-        option("current_bandwidth", &S::current_bandwidth, positive(), "bandwidth of the drive's current loop [rad/s]"),
+        option("current_bandwidth", &S::current_bandwidth, current_bandwidth_domain(),
+               "bandwidth of the drive's current loop [rad/s]"),
         option("prefilter", &S::prefilter, "r = eta_c + eta_d_dot / a (the reference's acceleration fed forward)"),
         option("freeze_when_saturated", &S::freeze_when_saturated, "estimator frozen while the drive limits the current"),
         option("measured_lateral_velocity", &S::measured_lateral_velocity,
@@ -92,8 +93,8 @@ struct VelocityMracOptions {
   // Two estimated parameters [m, J].
   void check(const std::string& where) const;
   // The sampled loops at period dt must be faster than the reference models;
-  // throws ModelError naming where.<key>.
-  void check_rate(double dt, const std::string& where = "controller") const;
+  // throws ModelError naming where.<key>, or dt_key (the table and key of dt).
+  void check_rate(double dt, const std::string& where = "controller", const std::string& dt_key = "dt") const;
 };
 
 class VelocityMrac {
