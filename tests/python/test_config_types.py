@@ -46,19 +46,15 @@ def test_a_value_of_the_wrong_kind_is_refused_naming_the_key(tmp_path, name, key
         config.load(SCENARIOS[name], user)
 
 
-# Vectors are checked by the options they go into: a boolean entry too. Open
-# finding (docs/testing.md): the options' vectors take a boolean as 1.0 or 0.0
-# (the config layer compares only the list's type); the option validation's
-# owner has it.
-ACCEPTED = pytest.mark.xfail(strict=True, reason="a boolean inside a vector option is taken as a number")
+# Vectors are checked by the options they go into: a boolean entry too.
 VECTOR_CASES = [
     pytest.param("arm-hold", None, "initial_error = [true, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]", "initial_error",
-                 marks=ACCEPTED, id="initial_error"),
+                 id="initial_error"),
     pytest.param("arm-hold", None, "[controller]\nnatural_frequency = [1.0, 1.0, 1.0, true, 1.0, 1.0, 1.0]",
-                 "controller.natural_frequency", marks=ACCEPTED, id="controller.natural_frequency"),
+                 "controller.natural_frequency", id="controller.natural_frequency"),
     pytest.param("mrac", "consistent", "[consistent.estimator]\ninitial = [true, 5.0]",
                  "consistent.estimator.initial", id="consistent.estimator.initial"),
-    pytest.param("kinematics", None, "pose_q = [0.0, 0.0, false, 0.0, 0.0, 0.0, 0.0]", "pose_q", marks=ACCEPTED,
+    pytest.param("kinematics", None, "pose_q = [0.0, 0.0, false, 0.0, 0.0, 0.0, 0.0]", "pose_q",
                  id="pose_q"),
 ]
 
