@@ -5,6 +5,7 @@
 #include "expose.hpp"
 #include "mobman/model/model_scaling.hpp"
 #include "options.hpp"
+#include "mobman/dynamics/environment.hpp"
 #include "mobman/io/urdf.hpp"
 
 namespace mobman::py_bind {
@@ -81,6 +82,32 @@ Joint joint_from_dict(const py::dict& d, size_t i) {
   return j;
 }
 
+// The options of a URDF load: `locked` a dict {joint name: position} or None.
+UrdfOptions urdf_options(py::handle locked, bool include_below_tip) {
+  UrdfOptions o;
+  o.include_below_tip = include_below_tip;
+  if (locked.is_none()) return o;
+  if (!py::isinstance<py::dict>(locked))
+    throw py::type_error("locked: expected a dict {joint name: position}, got " +
+                         std::string(py::str(py::type::handle_of(locked).attr("__name__"))));
+  for (const auto& [k, v] : locked.cast<py::dict>()) {
+    if (!py::isinstance<py::str>(k))
+      throw py::type_error("locked: joint names must be str, got " + std::string(py::repr(k)));
+    const std::string name = py::str(k);
+    o.locked[name] = as_number(v, "locked['" + name + "']");
+  }
+  return o;
+}
+
+const char* kUrdfDoc =
+    "Chain from base_link to tip_link of a URDF (io/urdf.hpp). Each moving body includes what hangs off the chain "
+    "below it: links through fixed joints, and through revolute, continuous and prismatic joints locked at "
+    "locked[name] (default 0; within their limits; a mimic joint follows its master). include_below_tip (default "
+    "True: the real robot's mass) keeps the tool, hand and fingers below tip_link in the last body; False leaves "
+    "them out, for a tool modelled as a payload. Joints above a base that is not the root are locked the same way "
+    "(root_gravity is then the root's gravity in the base frame). merged_links and locked_joints report what was "
+    "taken.";
+
 Array limits_array(const VectorJ& v) {
   Array out(std::vector<py::ssize_t>{v.size()});
   std::copy(v.data(), v.data() + v.size(), out.mutable_data());
@@ -124,8 +151,22 @@ void expose_model(py::module_& m, PyArm& arm) {
           "optional lower, upper [rad], velocity [rad/s], acceleration [rad/s^2], torque_nominal, torque_peak [N m], "
           "friction (seed 3.57) viscous [N m s/rad], coulomb, static_friction [N m], stribeck_velocity, "
           "smoothing_velocity [rad/s].")
-      .def_static("from_urdf_file", &load_urdf_file, py::arg("path"), py::arg("base_link"), py::arg("tip_link"))
-      .def_static("from_urdf_string", &load_urdf_string, py::arg("xml"), py::arg("base_link"), py::arg("tip_link"))
+      .def_static(
+          "from_urdf_file",
+          [](const std::string& path, const std::string& base, const std::string& tip, py::handle locked,
+             bool include_below_tip) {
+            return load_urdf_file(path, base, tip, urdf_options(locked, include_below_tip));
+          },
+          py::arg("path"), py::arg("base_link"), py::arg("tip_link"), py::kw_only(), py::arg("locked") = py::none(),
+          py::arg("include_below_tip").noconvert() = true, kUrdfDoc)
+      .def_static(
+          "from_urdf_string",
+          [](const std::string& xml, const std::string& base, const std::string& tip, py::handle locked,
+             bool include_below_tip) {
+            return load_urdf_string(xml, base, tip, urdf_options(locked, include_below_tip));
+          },
+          py::arg("xml"), py::arg("base_link"), py::arg("tip_link"), py::kw_only(), py::arg("locked") = py::none(),
+          py::arg("include_below_tip").noconvert() = true, kUrdfDoc)
       .def("to_urdf", &to_urdf, "URDF text of this model (17 significant digits: loading it gives the model back).")
       .def("_scaled", [](const ArmModel& a, const ModelScaling& s) { return scaled_model(a, s, "scaling"); },
            py::arg("scaling"))
@@ -139,6 +180,34 @@ void expose_model(py::module_& m, PyArm& arm) {
       .def_property_readonly("mass", &ArmModel::total_mass, "Total mass of the moving links [kg].")
       .def_property_readonly("stretched_reach", &ArmModel::stretched_reach,
                              "Base-to-tip distance with the chain stretched along a line [m].")
+      .def_property_readonly(
+          "merged_links",
+          [](const ArmModel& a) {
+            py::dict out;
+            for (const auto& l : a.extraction().merged_links) out[py::str(l.link)] = l.body;
+            return out;
+          },
+          "{URDF link: link of the moving body it is part of} for every link merged into a body (fixed to it, or "
+          "attached through locked joints); empty for a model not taken from a URDF.")
+      .def_property_readonly(
+          "locked_joints",
+          [](const ArmModel& a) {
+            py::dict out;
+            for (const auto& j : a.extraction().locked_joints) out[py::str(j.name)] = j.position;
+            return out;
+          },
+          "{joint: position [rad; m if prismatic]} of every URDF joint locked: above the base (root first), then off "
+          "the chain.")
+      .def_property_readonly(
+          "root_link", [](const ArmModel& a) { return a.extraction().root_link; },
+          "The URDF's root link (the base itself or above it; empty for a model not taken from a URDF).")
+      .def_property_readonly(
+          "base_in_root", [](const ArmModel& a) { return matrix4(a.extraction().base_in_root); },
+          "Pose (4x4) of the base frame in the URDF root's frame, the joints above the base locked.")
+      .def_property_readonly(
+          "root_gravity", [](const ArmModel& a) { return Eigen::Vector3d(root_gravity(a)); },
+          "Standard gravity (0, 0, -9.81) of the URDF root's frame in the base frame [m/s^2]: (0, 0, -9.81) for a "
+          "base that is the root or aligned with it; pass it as gravity= for an arm whose base is not.")
       .def_property_readonly("joint_names", [](const ArmModel& a) { return joint_strings(a, &Joint::name); })
       .def_property_readonly("link_names", [](const ArmModel& a) { return joint_strings(a, &Joint::link_name); })
       .def_property_readonly(

@@ -37,8 +37,17 @@ class Arm(_core.Arm):
         return cls(_dh_model_from_config(cfg))
 
     @classmethod
-    def from_urdf(cls, path: str | os.PathLike, base_link: str, tip_link: str) -> "Arm":
+    def from_urdf(cls, path: str | os.PathLike, base_link: str, tip_link: str, *,
+                  locked: dict[str, float] | None = None, include_below_tip: bool = True) -> "Arm":
         """Chain between two links of a URDF file (revolute, continuous and fixed joints).
+
+        Each moving body includes what hangs off the chain below it, movable joints there
+        locked at ``locked[name]`` (default 0) and merged rigidly; ``include_below_tip``
+        (default True, because the hand and fingers are the real robot's mass) keeps what
+        hangs below ``tip_link`` in the last body, False leaves it out (a tool modelled as
+        a payload). For a base below the URDF's root, the joints above it are locked the
+        same way and ``root_gravity`` is the root's gravity in the base frame (pass it as
+        ``gravity=``). ``merged_links`` and ``locked_joints`` report what was taken.
 
         A path that cannot be read raises the OSError of the system (FileNotFoundError,
         IsADirectoryError, PermissionError, naming the path); a file that is not a valid
@@ -48,17 +57,20 @@ class Arm(_core.Arm):
         with open(path, "rb") as f:
             data = f.read()
         try:
-            return cls(_core.Arm.from_urdf_string(data, base_link, tip_link))
+            return cls(_core.Arm.from_urdf_string(data, base_link, tip_link, locked=locked,
+                                                  include_below_tip=include_below_tip))
         except ValueError as e:
             raise type(e)(f"{os.fsdecode(path)}: {e}") from None
 
     @classmethod
-    def from_urdf_string(cls, xml: str | bytes, base_link: str, tip_link: str) -> "Arm":
-        """Chain between two links of a URDF document given as text (or its UTF-8 bytes)."""
+    def from_urdf_string(cls, xml: str | bytes, base_link: str, tip_link: str, *,
+                         locked: dict[str, float] | None = None, include_below_tip: bool = True) -> "Arm":
+        """Chain between two links of a URDF document given as text (or its UTF-8 bytes); as from_urdf."""
         if isinstance(xml, str):
             # Lone surrogates pass into the bytes, for the loader to refuse with their offset.
             xml = xml.encode("utf-8", "surrogatepass")
-        return cls(_core.Arm.from_urdf_string(xml, base_link, tip_link))
+        return cls(_core.Arm.from_urdf_string(xml, base_link, tip_link, locked=locked,
+                                              include_below_tip=include_below_tip))
 
     def scaled(self, scaling) -> "Arm":
         """A perturbed copy (link masses, inertias, friction x the factors of a

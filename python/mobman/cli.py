@@ -43,9 +43,26 @@ def _info(args: argparse.Namespace) -> int:
     from mobman.arm import Arm
     from mobman.report import model_report
 
-    arm = Arm.from_urdf(args.urdf, args.base_link, args.tip_link) if args.urdf else Arm.lwa3()
+    if not args.urdf and (args.lock or args.without_below_tip):
+        raise ValueError("--lock and --without-below-tip apply to --urdf")
+    arm = (Arm.from_urdf(args.urdf, args.base_link, args.tip_link, locked=_locked(args.lock),
+                         include_below_tip=not args.without_below_tip) if args.urdf else Arm.lwa3())
     print(model_report(arm))
     return 0
+
+
+def _locked(pairs: list[str]) -> dict[str, float]:
+    """--lock NAME=POSITION (repeatable) as {name: position}."""
+    out = {}
+    for pair in pairs:
+        name, sep, value = pair.rpartition("=")
+        if not sep or not name:
+            raise ValueError(f"--lock: expected NAME=POSITION, got {pair!r}")
+        try:
+            out[name] = float(value)
+        except ValueError:
+            raise ValueError(f"--lock {name}: expected a number, got {value!r}") from None
+    return out
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -83,6 +100,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--urdf", help="a URDF file instead of the packaged LWA3")
     p.add_argument("--base-link", default="base_link")
     p.add_argument("--tip-link", default="flange")
+    p.add_argument("--lock", action="append", default=[], metavar="JOINT=POSITION",
+                   help="position [rad, m] of a joint off the chain or above the base (default 0); repeatable")
+    p.add_argument("--without-below-tip", action="store_true",
+                   help="leave out what hangs below the tip link (default: merged into the last body)")
     p.set_defaults(func=_info)
 
     p = sub.add_parser("run", help="run one scenario")

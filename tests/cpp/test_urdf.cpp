@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "mobman/dynamics/gravity.hpp"
 #include "mobman/kinematics/forward_kinematics.hpp"
 #include "mobman/model/model_domain.hpp"
 #include "test_support.hpp"
@@ -81,10 +82,12 @@ TEST(Urdf, RefusesWhatIsNotASerialRevoluteChain) {
   EXPECT_NE(error_of(floating, "base", "a").find("floating"), std::string::npos);
   const std::string massless = robot(link("base", false) + link("a", false) + joint("j1", "revolute", "base", "a"));
   EXPECT_NE(error_of(massless, "base", "a").find("no <inertial>"), std::string::npos);
+  // A side branch through a joint that one position cannot lock.
   const std::string branch = robot(link("base", false) + link("a") + link("b") + link("c") +
                                    joint("j1", "revolute", "base", "a") + joint("j2", "revolute", "a", "b") +
-                                   joint("j3", "revolute", "a", "c"));
-  EXPECT_NE(error_of(branch, "base", "b").find("side branch"), std::string::npos);
+                                   joint("j3", "floating", "a", "c"));
+  EXPECT_NE(error_of(branch, "base", "b").find("joint 'j3' is floating and off the chain: it cannot be locked"),
+            std::string::npos);
   const std::string fixed_only = robot(link("base", false) + link("tool", false) + joint("j", "fixed", "base", "tool"));
   EXPECT_NE(error_of(fixed_only, "base", "tool").find("no revolute joint"), std::string::npos);
   EXPECT_THROW(load_urdf_file("/nonexistent.urdf", "a", "b"), ModelError);
@@ -95,6 +98,145 @@ TEST(Urdf, FixedSideBranchesAreMerged) {
                                 joint("j1", "revolute", "base", "a") + joint("jc", "fixed", "a", "cam") +
                                 joint("jt", "fixed", "a", "tip"));
   EXPECT_DOUBLE_EQ(load_urdf_string(xml, "base", "tip").total_mass(), 3.0);
+}
+
+std::string error_of(const std::string& xml, const std::string& base, const std::string& tip,
+                     const UrdfOptions& options) {
+  try {
+    load_urdf_string(xml, base, tip, options);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// base -j1-> a -jt(fixed)-> tip -jh(fixed)-> hand -f1(prismatic)-> left, -f2(mimic of f1)-> right.
+std::string with_hand(const std::string& f1_type = "prismatic", const std::string& f1_origin = "0.1 0 0.2") {
+  const std::string f1 = "<joint name=\"f1\" type=\"" + f1_type + "\"><parent link=\"hand\"/><child link=\"left\"/>"
+                         "<origin xyz=\"" + f1_origin + "\" rpy=\"0.3 -0.2 0.1\"/><axis xyz=\"0 1 0\"/>"
+                         "<limit lower=\"0\" upper=\"0.04\" effort=\"10\" velocity=\"1\"/></joint>";
+  const std::string f2 = "<joint name=\"f2\" type=\"prismatic\"><parent link=\"hand\"/><child link=\"right\"/>"
+                         "<origin xyz=\"0 0.1 0\"/><axis xyz=\"0 -1 0\"/><mimic joint=\"f1\" multiplier=\"0.5\" offset=\"0.01\"/>"
+                         "<limit lower=\"0\" upper=\"0.04\" effort=\"10\" velocity=\"1\"/></joint>";
+  return robot(link("base", false) + link("a") + link("tip", false) + link("hand") + link("left") + link("right") +
+               joint("j1", "revolute", "base", "a") + joint("jt", "fixed", "a", "tip") +
+               joint("jh", "fixed", "tip", "hand") + f1 + f2);
+}
+
+TEST(Urdf, WhatHangsBelowTheTipIsMergedWithItsJointsLocked) {
+  const ArmModel m = load_urdf_string(with_hand(), "base", "tip");
+  EXPECT_DOUBLE_EQ(m.total_mass(), 6.0);  // a, hand and both fingers
+  const ChainExtraction& ex = m.extraction();
+  std::vector<std::string> merged;
+  for (const auto& l : ex.merged_links) {
+    EXPECT_EQ(l.body, "a");
+    merged.push_back(l.link);
+  }
+  EXPECT_EQ(merged, (std::vector<std::string>{"tip", "hand", "left", "right"}));
+  ASSERT_EQ(ex.locked_joints.size(), 2u);
+  EXPECT_EQ(ex.locked_joints[0].name, "f1");
+  EXPECT_EQ(ex.locked_joints[0].position, 0.0);
+  EXPECT_EQ(ex.locked_joints[1].name, "f2");
+  EXPECT_DOUBLE_EQ(ex.locked_joints[1].position, 0.01);  // the mimic: 0.5 * 0 + 0.01
+  EXPECT_EQ(ex.root_link, "base");
+
+  // Locked at 0.03: the same body as f1 fixed 0.03 further along its axis
+  // (y of its frame: rpy (0.3, -0.2, 0.1) turns it) and f2 at 0.5 * 0.03 + 0.01.
+  const ArmModel at = load_urdf_string(with_hand(), "base", "tip", UrdfOptions{{{"f1", 0.03}}, true});
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Vector3d o = Eigen::Vector3d(0.1, 0, 0.2) + R * Eigen::Vector3d(0, 0.03, 0);
+  std::ostringstream xyz;
+  xyz.precision(17);
+  xyz << o.x() << " " << o.y() << " " << o.z();
+  std::string moved = with_hand("fixed", xyz.str());
+  const std::string f2_at = "<origin xyz=\"0 0.1 0\"/>";
+  moved.replace(moved.find(f2_at), f2_at.size(), "<origin xyz=\"0 0.075 0\"/>");  // 0.1 - (0.5 * 0.03 + 0.01)
+  const std::string mimic = "<mimic joint=\"f1\" multiplier=\"0.5\" offset=\"0.01\"/>";
+  moved.erase(moved.find(mimic), mimic.size());
+  const std::string prismatic = "\"f2\" type=\"prismatic\"";
+  moved.replace(moved.find(prismatic), prismatic.size(), "\"f2\" type=\"fixed\"");
+  const Inertial &got = at.joint(0).link, want = load_urdf_string(moved, "base", "tip").joint(0).link;
+  EXPECT_LT((got.com - want.com).norm(), 1e-15);
+  EXPECT_LT((got.inertia - want.inertia).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_GT((got.com - m.joint(0).link.com).norm(), 1e-3);  // the fingers did move
+  EXPECT_DOUBLE_EQ(at.extraction().locked_joints[1].position, 0.025);
+
+  // Left out: the last body is the tip link's own (none) and its link's; the tip frame is the same.
+  const ArmModel bare = load_urdf_string(with_hand(), "base", "tip", UrdfOptions{{}, false});
+  EXPECT_DOUBLE_EQ(bare.total_mass(), 1.5);
+  EXPECT_TRUE(bare.extraction().locked_joints.empty());
+  ASSERT_EQ(bare.extraction().merged_links.size(), 1u);
+  EXPECT_EQ(bare.extraction().merged_links[0].link, "tip");
+  EXPECT_EQ(bare.tip_placement().matrix(), m.tip_placement().matrix());
+}
+
+TEST(Urdf, LockedPositionsAreCheckedNamingTheJoint) {
+  const auto err = [](const std::map<std::string, double>& locked) {
+    return error_of(with_hand(), "base", "tip", UrdfOptions{locked, true});
+  };
+  EXPECT_NE(err({{"nope", 0.0}}).find("locked: 'nope' is not a joint of the document; joints locked here: f1, f2"),
+            std::string::npos);
+  EXPECT_NE(err({{"j1", 0.0}}).find("'j1' is a joint of the chain"), std::string::npos);
+  EXPECT_NE(err({{"jh", 0.0}}).find("'jh' is a fixed joint"), std::string::npos);
+  EXPECT_NE(err({{"f1", 0.05}}).find("joint 'f1' at 0.05 m: outside its limits [0, 0.04]"),
+            std::string::npos);
+  EXPECT_NE(err({{"f1", -1e-9}}).find("outside its limits"), std::string::npos);
+  EXPECT_NE(err({{"f1", std::nan("")}}).find("joint 'f1' at nan m: must be finite"), std::string::npos);
+  EXPECT_NE(err({{"f2", 0.01}}).find("'f2' mimics 'f1': give the position of 'f1'"), std::string::npos);
+  // f1 at 0.04 puts its mimic at 0.5 * 0.04 + 0.01 = 0.03: inside; the limits of f2 are checked too.
+  EXPECT_EQ(err({{"f1", 0.04}}), "");
+  std::string tight = with_hand();
+  tight.replace(tight.rfind("upper=\"0.04\""), 13, "upper=\"0.02\"");
+  EXPECT_NE(error_of(tight, "base", "tip", UrdfOptions{{{"f1", 0.04}}, true})
+                .find("joint 'f2' at 0.03 m (mimic of 'f1' at 0.04: 0.5 * 0.04 + 0.01): outside its limits [0, 0.02]"),
+            std::string::npos);
+  // Left out, the fingers are not locked: naming one is refused.
+  EXPECT_NE(error_of(with_hand(), "base", "tip", UrdfOptions{{{"f1", 0.0}}, false}).find("'f1' is not part of the model"),
+            std::string::npos);
+  // A default of 0 outside the limits says so.
+  std::string raised = with_hand();
+  raised.replace(raised.find("lower=\"0\""), 9, "lower=\"0.01\"");
+  EXPECT_NE(error_of(raised, "base", "tip").find("joint 'f1' at 0 m (the default: give its position in locked)"),
+            std::string::npos);
+  // A joint whose type one number cannot lock, below the tip.
+  EXPECT_NE(error_of(with_hand("planar"), "base", "tip").find("joint 'f1' is planar and off the chain"),
+            std::string::npos);
+}
+
+TEST(Urdf, ATipNotBelowTheBaseNamesBothAndThePath) {
+  const std::string xml = with_hand();
+  EXPECT_NE(error_of(xml, "hand", "a").find("tip_link: 'a' is not below base_link 'hand': the path up from the tip, "
+                                            "'a' -> 'base', ends at the root without passing it"),
+            std::string::npos);
+}
+
+// root -t(revolute)-> torso -j1-> a -j2-> b: the arm from the torso, t locked,
+// has the torques of the whole chain's joints j1, j2 with t at that position
+// under the root's gravity.
+TEST(Urdf, ABaseBelowTheRootTakesItsGravityFromTheRoot) {
+  const std::string xml = robot(link("root", false) + link("torso") + link("a") + link("b") +
+                                joint("t", "revolute", "root", "torso", "1 0 0") + joint("j1", "revolute", "torso", "a") +
+                                joint("j2", "revolute", "a", "b", "0 0 1"));
+  const ArmModel whole = load_urdf_string(xml, "root", "b");
+  std::mt19937 rng(7);
+  for (int s = 0; s < 10; ++s) {
+    const Eigen::VectorXd q = test::random_q(whole, rng);
+    const ArmModel arm = load_urdf_string(xml, "torso", "b", UrdfOptions{{{"t", q(0)}}, true});
+    EXPECT_EQ(arm.extraction().root_link, "root");
+    ASSERT_EQ(arm.extraction().locked_joints.size(), 1u);
+    EXPECT_EQ(arm.extraction().locked_joints[0].position, q(0));
+    VectorJ g_whole, g_arm;
+    gravity(whole, q, g_whole);
+    gravity(arm, q.tail(2), g_arm, root_gravity(arm));
+    EXPECT_LT((g_arm - g_whole.tail(2)).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_GT((root_gravity(arm) - kStandardGravity).norm(), 1e-3);
+    // The base's pose in the root frame: the torso's frame in the whole model's kinematics.
+    const Pose torso = load_urdf_string(xml, "root", "torso").joint(0).placement;
+    EXPECT_LT((arm.extraction().base_in_root.p - torso.p).norm(), 1e-15);
+  }
+  EXPECT_EQ(root_gravity(whole), kStandardGravity);
 }
 
 void expect_same(const ArmModel& a, const ArmModel& b) {
@@ -259,6 +401,34 @@ TEST(UrdfHostile, EveryMergedOrLoadedInertialIsValidated) {
   }
 }
 
+// What real files carry (the Panda's panda_link8, the TALOS wrist sensor):
+// massless frames and point masses are parts of a body; the body is validated whole.
+TEST(Urdf, PointMassesAndMasslessFramesArePartsOfABody) {
+  const std::string zero = R"(ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0")";
+  const std::string xml = robot(link("base", false) + inertial_link("a", "0", zero) + inertial_link("frame", "0", zero) +
+                                inertial_link("point", "0.5", zero, "0.1 0 0") + link("heavy") +
+                                joint("j", "revolute", "base", "a") + fixed("f", "a", "frame") +
+                                fixed("p", "frame", "point", "0 0.2 0") + fixed("h", "a", "heavy"));
+  const ArmModel m = load_urdf_string(xml, "base", "frame");
+  EXPECT_DOUBLE_EQ(m.total_mass(), 2.0);
+  // The point mass's first moment: 0.5 kg at (0.001, 0.2, 0) + (0.1, 0, 0) in a's frame (the body frame
+  // is a's turned onto the joint axis: compare lengths); its inertia about the com is the parallel-axis term.
+  const std::string without = robot(link("base", false) + inertial_link("a", "0", zero) + link("heavy") +
+                                    joint("j", "revolute", "base", "a") + fixed("h", "a", "heavy"));
+  const Inertial &b = m.joint(0).link, h = load_urdf_string(without, "base", "a").joint(0).link;
+  EXPECT_NEAR((2.0 * b.com - 1.5 * h.com).norm(), 0.5 * Eigen::Vector3d(0.101, 0.2, 0).norm(), 1e-15);
+  EXPECT_NEAR(combine(h, Inertial{0.5, (2.0 * b.com - 1.5 * h.com) / 0.5, Eigen::Matrix3d::Zero()}).inertia(0, 0),
+              b.inertia(0, 0), 1e-15);
+  // A point mass alone is no rigid body: the model refuses the body, naming the joint.
+  const std::string alone = robot(link("base", false) + inertial_link("a", "0.5", zero) + joint("j", "revolute", "base", "a"));
+  expect_refused(alone, "base", "a", {"joints[0] (j).link.inertia", "positive definite"});
+  // A massless inertial with an inertia is no part either.
+  const std::string good = R"(ixx="0.02" iyy="0.03" izz="0.015" ixy="0.001" ixz="0" iyz="0")";
+  const std::string ghost = robot(link("base", false) + link("a") + inertial_link("g", "0", good) +
+                                  joint("j", "revolute", "base", "a") + fixed("f", "a", "g"));
+  expect_refused(ghost, "base", "a", {"link 'g' <inertial>.mass", "must be > 0"});
+}
+
 TEST(UrdfHostile, HugeOriginsAndLimitsAreRefusedNamingTheJoint) {
   const std::string xml = three_link();
   for (const std::string huge : {"1e300", "-1e300", "1e4", "1.0000001e3"}) {
@@ -415,6 +585,26 @@ TEST(Urdf, RoundTrips) {
   for (int s = 0; s < 20; ++s) {
     const ArmModel r = test::random_chain(rng, 1 + s % kMaxDof);
     expect_same(r, load_urdf_string(to_urdf(r), r.base_link(), r.tip_link()));
+  }
+}
+
+// Placements near the rpy singularity (pitch = +-pi/2, Baxter's wrist is 1e-11 from it) keep every digit.
+TEST(Urdf, PlacementsNearPitchNinetyDegreesRoundTrip) {
+  std::mt19937 rng(5);
+  for (double eps : {0.0, 1e-13, 1e-11, 1e-8, 1e-5}) {
+    for (double sign : {1.0, -1.0}) {
+      std::vector<Joint> js = test::random_chain(rng, 4).joints();
+      for (size_t i = 0; i < js.size(); ++i)
+        js[i].placement.R = (Eigen::AngleAxisd(0.3 * static_cast<double>(i) - 0.5, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(sign * (M_PI / 2 - eps), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(1.1 - 0.4 * static_cast<double>(i), Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+      const ArmModel m("r", "base", "tip", js, Pose{});
+      const ArmModel back = load_urdf_string(to_urdf(m), "base", "tip");
+      for (int i = 0; i < m.dof(); ++i)
+        EXPECT_LT((back.joint(i).placement.R - m.joint(i).placement.R).cwiseAbs().maxCoeff(), 1e-15)
+            << "eps " << eps << " joint " << i;
+    }
   }
 }
 

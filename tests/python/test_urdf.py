@@ -37,6 +37,38 @@ def test_sub_chain(lwa3):
     np.testing.assert_allclose(sub.frames(q[:, :4])[:, 3, :3, 3], lwa3.frames(q)[:, 3, :3, 3], atol=1e-14)
 
 
+def test_a_sub_chain_carries_the_rest_of_the_arm_locked(lwa3):
+    """The joints below the tip are locked (at 0 or as given) and their links merged into the last body."""
+    sub = mobman.Arm.from_urdf(str(URDF), "base_link", "link_4", locked={"joint_6": 0.7})
+    assert sub.mass == pytest.approx(lwa3.mass, abs=1e-12)
+    assert sub.locked_joints == {"joint_5": 0.0, "joint_6": 0.7, "joint_7": 0.0}
+    assert sub.merged_links == {"link_5": "link_4", "link_6": "link_4", "link_7": "link_4", "flange": "link_4"}
+    q = random_q(lwa3, 5)
+    q[:, 4:] = [0.0, 0.7, 0.0]
+    np.testing.assert_allclose(sub.gravity(q[:, :4]), lwa3.gravity(q)[:, :4], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(sub.mass_matrix(q[:, :4]), lwa3.mass_matrix(q)[:, :4, :4], rtol=0, atol=1e-12)
+    bare = mobman.Arm.from_urdf(str(URDF), "base_link", "link_4", include_below_tip=False)
+    assert bare.mass == pytest.approx(sum(i["mass"] for i in lwa3.link_inertials[:4]), abs=1e-12)
+    assert bare.locked_joints == {} and bare.merged_links == {}
+
+
+def test_a_model_not_taken_from_a_urdf_reports_nothing_taken(lwa3):
+    assert lwa3.merged_links == {} and lwa3.locked_joints == {} and lwa3.root_link == ""
+    np.testing.assert_array_equal(lwa3.base_in_root, np.eye(4))
+    np.testing.assert_array_equal(lwa3.root_gravity, [0, 0, -9.81])
+
+
+def test_a_movable_side_branch_is_locked_and_merged():
+    xml = _robot(LINK.format("a") + LINK.format("b") + LINK.format("c") + LINK.format("d")
+                 + JOINT.format("j", "revolute", "a", "b") + JOINT.format("k", "revolute", "b", "c")
+                 + JOINT.format("m", "revolute", "b", "d"))
+    arm = mobman.Arm.from_urdf_string(xml, "a", "c", locked={"m": 0.5})
+    assert arm.locked_joints == {"m": 0.5} and arm.merged_links == {"d": "b"}
+    assert arm.mass == pytest.approx(3.0)
+    with pytest.raises(ValueError, match=r"locked: joint 'm' at 1.5 rad: outside its limits \[-1, 1\]"):
+        mobman.Arm.from_urdf_string(xml, "a", "c", locked={"m": 1.5})
+
+
 def _robot(body):
     return f'<robot name="r">{body}</robot>'
 
@@ -59,8 +91,8 @@ JOINT = ('<joint name="{0}" type="{1}"><parent link="{2}"/><child link="{3}"/><a
     (_robot(LINK.format("a") + '<link name="b"/>' + JOINT.format("j", "revolute", "a", "b")), "a", "b",
      "no <inertial>"),
     (_robot(LINK.format("a") + LINK.format("b") + LINK.format("c") + JOINT.format("j", "revolute", "a", "b")
-            + JOINT.format("k", "revolute", "b", "c") + LINK.format("d") + JOINT.format("m", "revolute", "b", "d")),
-     "a", "c", "side branch"),
+            + JOINT.format("k", "revolute", "b", "c") + LINK.format("d") + JOINT.format("m", "floating", "b", "d")),
+     "a", "c", "joint 'm' is floating and off the chain: it cannot be locked"),
 ])
 def test_urdf_refusals(xml, base, tip, match):
     with pytest.raises(ValueError, match=match):

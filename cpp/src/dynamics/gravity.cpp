@@ -49,4 +49,8 @@ void gravity(const ArmModel& model, const VectorRef& q, VectorJ& g, const Eigen:
   chain::dispatch(model, [&](auto K) { gravity_kernel<decltype(K)>(model, q.data(), g, gvec); });
 }
 
+Eigen::Vector3d root_gravity(const ArmModel& model) {
+  return model.extraction().base_in_root.R.transpose() * kStandardGravity;
+}
+
 }  // namespace mobman

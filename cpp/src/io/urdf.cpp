@@ -10,8 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <urdf_parser/urdf_parser.h>
+
+#include "mobman/model/model_domain.hpp"
 
 namespace mobman {
 namespace {
@@ -63,13 +66,8 @@ Inertial to_inertial(const urdf::Link& link) {
   Eigen::Matrix3d I;
   I << u.ixx, u.ixy, u.ixz, u.ixy, u.iyy, u.iyz, u.ixz, u.iyz, u.izz;
   in.inertia = O.R * I * O.R.transpose();
-  validate_inertial(in, "urdf: link '" + link.name + "' <inertial>");
+  validate_inertial_part(in, "urdf: link '" + link.name + "' <inertial>");
   return in;
-}
-
-// Adds to `body` the inertial of `link` (if it has one), whose frame has pose X in the body frame.
-void add_inertial(const urdf::Link& link, const Pose& X, Inertial& body) {
-  if (link.inertial) body = combine(body, transform(to_inertial(link), X));
 }
 
 // Rotation taking the z axis onto the unit vector a (the joint axis).
@@ -90,26 +88,6 @@ std::string type_name(int type) {
     case urdf::Joint::PLANAR: return "planar";
     case urdf::Joint::FIXED: return "fixed";
     default: return "unknown";
-  }
-}
-
-// Adds to `body` the inertials of `link` (pose X in the body frame) and of
-// everything attached to it by fixed joints, except the child `skip`. A loop,
-// not a recursion: a fixed side chain may be as deep as the file is long.
-void merge_rigid_subtree(const urdf::ModelInterface& m, const urdf::Link& link, const Pose& X, const std::string& skip,
-                         Inertial& body) {
-  std::vector<std::pair<const urdf::Link*, Pose>> todo{{&link, X}};
-  while (!todo.empty()) {
-    const auto [l, P] = todo.back();
-    todo.pop_back();
-    add_inertial(*l, P, body);
-    for (const auto& j : l->child_joints) {
-      if (l == &link && j->child_link_name == skip) continue;
-      if (j->type != urdf::Joint::FIXED)
-        throw ModelError("urdf: link '" + l->name + "' has a side branch through " + type_name(j->type) +
-                         " joint '" + j->name + "': a serial chain from base_link to tip_link is required");
-      todo.emplace_back(m.getLink(j->child_link_name).get(), P * joint_origin(*j));
-    }
   }
 }
 
@@ -170,7 +148,185 @@ JointFriction to_friction(const urdf::Joint& j) {
   return F;
 }
 
-ArmModel build(const urdf::ModelInterface& m, const std::string& base_link, const std::string& tip_link) {
+Eigen::Vector3d unit_axis(const urdf::Joint& j) {
+  const Eigen::Vector3d a(j.axis.x, j.axis.y, j.axis.z);
+  if (!a.allFinite() || a.stableNorm() < 1e-12)
+    throw ModelError("urdf: joint '" + j.name + "' has a zero or non-finite axis");
+  return a.stableNormalized();
+}
+
+// The positions of the joints a load locks (off the chain, above the base),
+// from the caller's map, and the record of them.
+class Locks {
+ public:
+  Locks(const urdf::ModelInterface& m, const std::map<std::string, double>& given,
+        const std::vector<urdf::JointConstSharedPtr>& chain)
+      : m_(m), given_(given) {
+    for (const auto& j : chain) chain_.insert(j->name);
+  }
+
+  // Pose of j's child link frame in its parent link frame, j at its locked position.
+  Pose child_pose(const urdf::Joint& j) {
+    const Pose origin = joint_origin(j);
+    if (j.type == urdf::Joint::FIXED) return origin;
+    if (!is_lockable(j.type))
+      throw ModelError("urdf: joint '" + j.name + "' is " + type_name(j.type) +
+                       " and off the chain: it cannot be locked (one position per joint: revolute, continuous, "
+                       "prismatic or fixed joints only)");
+    const double q = position(j);
+    locked_.push_back({j.name, q});
+    const Eigen::Vector3d a = unit_axis(j);
+    Pose motion;
+    if (j.type == urdf::Joint::PRISMATIC)
+      motion.p = q * a;
+    else
+      motion.R = Eigen::AngleAxisd(q, a).toRotationMatrix();
+    return origin * motion;
+  }
+
+  // Every name the caller gave must be a joint this load locked (or a mimic's master).
+  void require_all_used() const {
+    for (const auto& [name, _] : given_) {
+      if (used_.count(name)) continue;
+      const auto j = m_.getJoint(name);
+      std::string why = !j ? "not a joint of the document"
+                        : chain_.count(name) ? "a joint of the chain (only joints off it are locked)"
+                        : j->type == urdf::Joint::FIXED ? "a fixed joint"
+                                                        : "not part of the model (neither above base_link nor "
+                                                          "attached below a moving link of the chain)";
+      std::string here;
+      for (const auto& l : locked_) here += (here.empty() ? "" : ", ") + l.name;
+      throw ModelError("locked: '" + name + "' is " + why + "; joints locked here: " + (here.empty() ? "none" : here));
+    }
+  }
+
+  std::vector<ChainExtraction::LockedJoint> take() { return std::move(locked_); }
+
+ private:
+  static bool is_lockable(int type) { return is_moving(type) || type == urdf::Joint::PRISMATIC; }
+
+  // A mimic follows its master, which must be lockable itself.
+  double position(const urdf::Joint& j) {
+    if (!j.mimic) return given_or_zero(j);
+    const std::string& master_name = j.mimic->joint_name;
+    const std::string what = "urdf: joint '" + j.name + "' mimics '" + master_name + "'";
+    if (given_.count(j.name))
+      throw ModelError("locked: '" + j.name + "' mimics '" + master_name + "': give the position of '" +
+                       master_name + "'");
+    const auto master = m_.getJoint(master_name);
+    if (!master) throw ModelError(what + ", which is not a joint of the document");
+    if (chain_.count(master_name)) throw ModelError(what + ", a joint of the chain: it cannot be locked");
+    if (master->mimic || !is_lockable(master->type))
+      throw ModelError(what + ", which is " + (master->mimic ? "a mimic joint" : type_name(master->type)) +
+                       ": it cannot be locked");
+    const double qm = given_or_zero(*master);
+    return checked(j, j.mimic->multiplier * qm + j.mimic->offset,
+                   " (mimic of '" + master_name + "' at " + format_value(qm) + ": " +
+                       format_value(j.mimic->multiplier) + " * " + format_value(qm) + " + " +
+                       format_value(j.mimic->offset) + ")");
+  }
+
+  double given_or_zero(const urdf::Joint& j) {
+    const auto it = given_.find(j.name);
+    if (it == given_.end()) return checked(j, 0.0, " (the default: give its position in locked)");
+    used_.insert(j.name);
+    return checked(j, it->second, "");
+  }
+
+  // q within the model's domain and within j's limits; `note` says where q comes from.
+  static double checked(const urdf::Joint& j, double q, const std::string& note) {
+    const bool prismatic = j.type == urdf::Joint::PRISMATIC;
+    const double bound = prismatic ? model_domain::kLength : model_domain::kPosition;
+    const std::string at =
+        "locked: joint '" + j.name + "' at " + format_value(q) + (prismatic ? " m" : " rad") + note;
+    if (!(std::abs(q) <= bound)) throw ModelError(at + ": must be finite, |q| <= " + format_value(bound));
+    if (j.type != urdf::Joint::CONTINUOUS && j.limits && !(q >= j.limits->lower && q <= j.limits->upper))
+      throw ModelError(at + ": outside its limits [" + format_value(j.limits->lower) + ", " +
+                       format_value(j.limits->upper) + "]");
+    return q;
+  }
+
+  const urdf::ModelInterface& m_;
+  const std::map<std::string, double>& given_;
+  std::set<std::string> chain_, used_;
+  std::vector<ChainExtraction::LockedJoint> locked_;
+};
+
+// Adds to `body` (the moving body of the link `body_link`) the inertial of
+// `link` (if it has one), whose frame has pose X in the body frame; records
+// the link unless it is the body's own.
+void merge_link(const urdf::Link& link, const Pose& X, const std::string& body_link, ChainExtraction& ex,
+                Inertial& body) {
+  if (link.inertial) {
+    const Inertial part = to_inertial(link);
+    if (part.mass > 0.0) body = combine(body, transform(part, X));
+  }
+  if (link.name != body_link) ex.merged_links.push_back({link.name, body_link});
+}
+
+// merge_link of `link` and of everything attached below it, except the child
+// `skip`, movable joints locked. A loop, not a recursion: a side chain may be
+// as deep as the file is long.
+void merge_subtree(const urdf::ModelInterface& m, const urdf::Link& link, const Pose& X, const std::string& skip,
+                   const std::string& body_link, Locks& locks, ChainExtraction& ex, Inertial& body) {
+  std::vector<std::pair<const urdf::Link*, Pose>> todo{{&link, X}};
+  while (!todo.empty()) {
+    const auto [l, P] = todo.back();
+    todo.pop_back();
+    merge_link(*l, P, body_link, ex, body);
+    // Locked in urdfdom's order of the children, pushed reversed so that they are visited in it.
+    const size_t first = todo.size();
+    for (const auto& j : l->child_joints) {
+      if (l == &link && j->child_link_name == skip) continue;
+      todo.emplace_back(m.getLink(j->child_link_name).get(), P * locks.child_pose(*j));
+    }
+    std::reverse(todo.begin() + static_cast<std::ptrdiff_t>(first), todo.end());
+  }
+}
+
+// The joints from base down to tip; names both links and the path up from
+// the tip when the base is not on it.
+std::vector<urdf::JointConstSharedPtr> chain_path(const urdf::ModelInterface& m, const urdf::Link& base,
+                                                  const urdf::Link& tip) {
+  std::vector<urdf::JointConstSharedPtr> path;
+  std::string walked = "'" + tip.name + "'";
+  for (const urdf::Link* l = &tip; l->name != base.name;) {
+    if (!l->parent_joint)
+      throw ModelError("tip_link: '" + tip.name + "' is not below base_link '" + base.name +
+                       "': the path up from the tip, " + walked + ", ends at the root without passing it");
+    path.push_back(l->parent_joint);
+    l = m.getLink(l->parent_joint->parent_link_name).get();
+    walked += " -> '" + l->name + "'";
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Pose of the base in the root frame, the joints above the base locked (root first).
+Pose base_in_root(const urdf::ModelInterface& m, const urdf::Link& base, Locks& locks) {
+  std::vector<urdf::JointConstSharedPtr> above;
+  for (const urdf::Link* l = &base; l->parent_joint; l = m.getLink(l->parent_joint->parent_link_name).get())
+    above.push_back(l->parent_joint);
+  Pose X;
+  for (auto it = above.rbegin(); it != above.rend(); ++it) X = X * locks.child_pose(**it);
+  return X;
+}
+
+// A path joint as a model joint: X is the pose of its parent link frame in the current body frame.
+Joint chain_joint(const urdf::Joint& uj, const Pose& X, Pose& Ra) {
+  Ra = Pose{};
+  Ra.R = z_onto(unit_axis(uj));
+  Joint j;
+  j.name = uj.name;
+  j.link_name = uj.child_link_name;
+  j.placement = X * joint_origin(uj) * Ra;
+  j.limits = to_limits(uj);
+  j.friction = to_friction(uj);
+  return j;
+}
+
+ArmModel build(const urdf::ModelInterface& m, const std::string& base_link, const std::string& tip_link,
+               const UrdfOptions& options) {
   auto base = m.getLink(base_link);
   auto tip = m.getLink(tip_link);
   std::string names;
@@ -179,60 +335,48 @@ ArmModel build(const urdf::ModelInterface& m, const std::string& base_link, cons
   if (!tip) throw ModelError("tip_link: unknown link '" + tip_link + "' (links: " + names + ")");
 
   require_tree(m);
-
-  // Path of joints from the base down to the tip.
-  std::vector<urdf::JointConstSharedPtr> path;
-  for (auto l = tip; l->name != base_link; l = l->getParent()) {
-    if (!l->parent_joint)
-      throw ModelError("tip_link: '" + tip_link + "' is not below base_link '" + base_link + "'");
-    path.push_back(l->parent_joint);
-  }
-  std::reverse(path.begin(), path.end());
+  const std::vector<urdf::JointConstSharedPtr> path = chain_path(m, *base, *tip);
+  Locks locks(m, options.locked, path);
+  ChainExtraction ex;
+  ex.root_link = m.getRoot() ? m.getRoot()->name : base_link;
+  ex.base_in_root = base_in_root(m, *base, locks);
 
   std::vector<Joint> joints;
   Pose X;  // pose of the current URDF link frame in the current body frame
   for (size_t k = 0; k < path.size(); ++k) {
-    const auto& uj = path[k];
-    if (uj->mimic) throw ModelError("urdf: joint '" + uj->name + "' is a mimic joint; not supported in a chain");
-    const auto child = m.getLink(uj->child_link_name);
-    const Pose origin = joint_origin(*uj);
-    if (uj->type == urdf::Joint::FIXED) {
-      X = X * origin;
-    } else if (is_moving(uj->type)) {
-      const Eigen::Vector3d a(uj->axis.x, uj->axis.y, uj->axis.z);
-      if (!a.allFinite() || a.stableNorm() < 1e-12)
-        throw ModelError("urdf: joint '" + uj->name + "' has a zero or non-finite axis");
+    const urdf::Joint& uj = *path[k];
+    if (uj.mimic) throw ModelError("urdf: joint '" + uj.name + "' is a mimic joint; not supported in a chain");
+    if (uj.type == urdf::Joint::FIXED) {
+      X = X * joint_origin(uj);
+    } else if (is_moving(uj.type)) {
       Pose Ra;
-      Ra.R = z_onto(a.stableNormalized());
-      Joint j;
-      j.name = uj->name;
-      j.link_name = child->name;
-      j.placement = X * origin * Ra;
-      j.limits = to_limits(*uj);
-      j.friction = to_friction(*uj);
-      joints.push_back(j);
+      joints.push_back(chain_joint(uj, X, Ra));
       X = Ra.inverse();  // child link frame seen from the new body frame
     } else {
-      throw ModelError("urdf: joint '" + uj->name + "' is " + type_name(uj->type) +
+      throw ModelError("urdf: joint '" + uj.name + "' is " + type_name(uj.type) +
                        "; only revolute, continuous and fixed joints are supported");
     }
-    // Once the chain moves, `child` and everything rigidly attached to it off
-    // the path belong to the current body (the next path link has its own step).
-    if (!joints.empty()) {
-      if (child->name == tip_link) {
-        add_inertial(*child, X, joints.back().link);  // what hangs below the tip is not part of the model
-      } else {
-        merge_rigid_subtree(m, *child, X, path[k + 1]->child_link_name, joints.back().link);
-      }
-    }
+    // Once the chain moves, the child and what hangs off the chain below it
+    // belong to the current body (the next path link has its own step).
+    if (joints.empty()) continue;
+    const urdf::Link& child = *m.getLink(uj.child_link_name);
+    Joint& body = joints.back();
+    if (k + 1 < path.size())
+      merge_subtree(m, child, X, path[k + 1]->child_link_name, body.link_name, locks, ex, body.link);
+    else if (options.include_below_tip)
+      merge_subtree(m, child, X, "", body.link_name, locks, ex, body.link);
+    else
+      merge_link(child, X, body.link_name, ex, body.link);
   }
   if (joints.empty())
     throw ModelError("urdf: no revolute joint between '" + base_link + "' and '" + tip_link + "'");
   for (const Joint& j : joints)
     if (!(j.link.mass > 0.0))
       throw ModelError("urdf: link '" + j.link_name + "' (moved by joint '" + j.name +
-                       "') has no <inertial>, neither itself nor a link fixed to it");
-  return ArmModel(m.getName(), base_link, tip_link, std::move(joints), X);
+                       "') has no <inertial>, neither itself nor a link attached to it");
+  locks.require_all_used();
+  ex.locked_joints = locks.take();
+  return ArmModel(m.getName(), base_link, tip_link, std::move(joints), X, std::move(ex));
 }
 
 }  // namespace
@@ -320,18 +464,23 @@ void check_text(const std::string& x) {
 
 }  // namespace
 
-ArmModel load_urdf_string(const std::string& xml, const std::string& base_link, const std::string& tip_link) {
+ArmModel load_urdf_string(const std::string& xml, const std::string& base_link, const std::string& tip_link,
+                          const UrdfOptions& options) {
   check_text(xml);
   urdf::ModelInterfaceSharedPtr m;
   {
     ErrorCollector errors;
     m = urdf::parseURDF(xml);
-    if (!m) throw ModelError("urdf: cannot parse: " + (errors.messages().empty() ? "malformed XML" : errors.messages()));
+    // urdfdom reports some values it cannot read (a mass "nan") and goes on
+    // with a default (an inertial of zeros: a massless frame): refused too.
+    if (!m || !errors.messages().empty())
+      throw ModelError("urdf: cannot parse: " + (errors.messages().empty() ? "malformed XML" : errors.messages()));
   }
-  return build(*m, base_link, tip_link);
+  return build(*m, base_link, tip_link, options);
 }
 
-ArmModel load_urdf_file(const std::string& path, const std::string& base_link, const std::string& tip_link) {
+ArmModel load_urdf_file(const std::string& path, const std::string& base_link, const std::string& tip_link,
+                        const UrdfOptions& options) {
   const auto cannot = [&](const std::string& why) { return ModelError("urdf: cannot read '" + path + "': " + why); };
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw cannot("is a directory");
@@ -341,7 +490,7 @@ ArmModel load_urdf_file(const std::string& path, const std::string& base_link, c
   s << f.rdbuf();
   if (f.bad()) throw cannot("read error");
   try {
-    return load_urdf_string(s.str(), base_link, tip_link);
+    return load_urdf_string(s.str(), base_link, tip_link, options);
   } catch (const ModelError& e) {
     throw ModelError(path + ": " + e.what());
   }
@@ -359,11 +508,14 @@ std::string num(double v) {
 // (+ 0.0 turns -0 into 0.)
 std::string vec(const Eigen::Vector3d& v) { return num(v.x() + 0.0) + " " + num(v.y() + 0.0) + " " + num(v.z() + 0.0); }
 
-// URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
+// URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll). Roll and pitch are read from
+// M = Rz(yaw)^T R = Ry(pitch) Rx(roll), whose second row is (0, cos roll,
+// -sin roll): exact near pitch = +-pi/2 too, where reading roll from R's
+// third row (cos(pitch) times it) loses digits (1e-5 rad on Baxter's wrist).
 Eigen::Vector3d rpy(const Eigen::Matrix3d& R) {
-  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
-  if (std::hypot(R(0, 0), R(1, 0)) < 1e-12) return {std::atan2(-R(1, 2), R(1, 1)), pitch, 0.0};
-  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  const Eigen::Matrix3d M = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
+  return {std::atan2(-M(1, 2), M(1, 1)), std::atan2(-M(2, 0), M(0, 0)), yaw};
 }
 
 std::string origin(const Pose& P) {

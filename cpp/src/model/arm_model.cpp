@@ -175,7 +175,9 @@ void validate_name(const std::string& name, const std::string& field) {
   }
 }
 
-void validate_inertial(const Inertial& in, const std::string& field) {
+namespace {
+
+void validate_mass_and_com(const Inertial& in, const std::string& field) {
   require_finite(in.mass, field + ".mass");
   if (!(in.mass > 0.0)) fail(field + ".mass", "must be > 0 kg, got " + format_value(in.mass));
   if (!(in.mass >= model_domain::kMassMin && in.mass <= model_domain::kMassMax))
@@ -184,6 +186,18 @@ void validate_inertial(const Inertial& in, const std::string& field) {
                               format_value(in.mass));
   if (!in.com.allFinite()) fail(field + ".com", "must be finite");
   validate_position(in.com, field + ".com");
+}
+
+}  // namespace
+
+void validate_inertial_part(const Inertial& in, const std::string& field) {
+  if (!(in.inertia.array() == 0.0).all()) return validate_inertial(in, field);
+  if (in.mass == 0.0) return;  // a frame without mass
+  validate_mass_and_com(in, field);  // a point mass
+}
+
+void validate_inertial(const Inertial& in, const std::string& field) {
+  validate_mass_and_com(in, field);
   const Eigen::Matrix3d& I = in.inertia;
   if (!I.allFinite()) fail(field + ".inertia", "must be finite");
   const double scale = std::max(I.cwiseAbs().maxCoeff(), 1e-300);
@@ -236,12 +250,13 @@ Inertial transform(const Inertial& in, const Pose& X) {
 }
 
 ArmModel::ArmModel(std::string name, std::string base_link, std::string tip_link, std::vector<Joint> joints,
-                   Pose tip_placement)
+                   Pose tip_placement, ChainExtraction extraction)
     : name_(std::move(name)),
       base_link_(std::move(base_link)),
       tip_link_(std::move(tip_link)),
       joints_(std::move(joints)),
-      tip_(tip_placement) {
+      tip_(tip_placement),
+      extraction_(std::move(extraction)) {
   validate();
   for (const Joint& j : joints_) {
     total_mass_ += j.link.mass;
@@ -304,6 +319,7 @@ void ArmModel::validate() const {
     validate_friction(j.friction, f + ".friction");
   }
   require_pose(tip_, "tip_placement");
+  require_pose(extraction_.base_in_root, "extraction.base_in_root");
   validate_unique_names(joints_, base_link_, tip_link_, tip_);
 }
 

@@ -12,7 +12,8 @@ void require_positive(double v, const std::string& field, bool allow_zero) {
 }
 
 ArmModel rebuild(const ArmModel& model, std::vector<Joint> joints) {
-  return ArmModel(model.name(), model.base_link(), model.tip_link(), std::move(joints), model.tip_placement());
+  return ArmModel(model.name(), model.base_link(), model.tip_link(), std::move(joints), model.tip_placement(),
+                  model.extraction());
 }
 
 }  // namespace

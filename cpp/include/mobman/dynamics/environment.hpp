@@ -23,6 +23,14 @@ struct BaseMotion {
 
 inline const Eigen::Vector3d kStandardGravity(0.0, 0.0, -9.81);  // [m/s^2], base frame
 
+class ArmModel;
+
+// Standard gravity along -z of the description's root frame, in the model's
+// base frame (ChainExtraction::base_in_root): kStandardGravity for a base that
+// is the root or aligned with it (every DH model). Pass it as gravity for an
+// arm whose base is not (an arm on a torso, io/urdf.hpp).
+Eigen::Vector3d root_gravity(const ArmModel& model);
+
 struct Environment {
   Eigen::Vector3d gravity = kStandardGravity;  // gravitational acceleration in the base frame [m/s^2]
   BaseMotion base;

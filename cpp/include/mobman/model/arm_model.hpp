@@ -60,6 +60,23 @@ struct Joint {
   JointFriction friction;
 };
 
+// What a model taken out of a larger description (io/urdf.hpp) took from
+// beyond its chain; empty for a model built from a DH table.
+struct ChainExtraction {
+  struct MergedLink {
+    std::string link;  // a link of the description that is no joint's link
+    std::string body;  // the link of the moving body it is rigidly part of
+  };
+  struct LockedJoint {
+    std::string name;
+    double position;  // [rad] or [m] (prismatic)
+  };
+  std::string root_link;                  // the description's root ("": the base itself)
+  Pose base_in_root;                      // base frame in the root frame, joints above the base locked
+  std::vector<MergedLink> merged_links;   // chain order, then depth first
+  std::vector<LockedJoint> locked_joints; // above the base (root first), then off the chain
+};
+
 // One row of a standard DH table (Tz(d) Tx(a) Rx(alpha) after Rz(theta + offset)).
 struct DHRow {
   double d = 0.0, a = 0.0, alpha = 0.0, theta_offset = 0.0;
@@ -70,7 +87,7 @@ class ArmModel {
   // Validates every field (names unique and validate_name, numbers within
   // model_domain.hpp); throws ModelError naming the first bad one.
   ArmModel(std::string name, std::string base_link, std::string tip_link, std::vector<Joint> joints,
-           Pose tip_placement);
+           Pose tip_placement, ChainExtraction extraction = {});
 
   // Standard DH chain: joints[i].placement is overwritten from dh[i-1]
   // (P_0 = I), the tip placement is the last row's offset. The table is kept
@@ -88,6 +105,7 @@ class ArmModel {
   // body_inertia(joint(i).link), computed at construction.
   const BodyInertia& link_inertia(int i) const noexcept { return link_inertia_[static_cast<size_t>(i)]; }
   const std::optional<std::vector<DHRow>>& dh() const noexcept { return dh_; }
+  const ChainExtraction& extraction() const noexcept { return extraction_; }
 
   double total_mass() const noexcept { return total_mass_; }
   // True when every placement (joints and tip) has the form Trans(p) Rx(alpha),
@@ -113,6 +131,7 @@ class ArmModel {
   std::vector<BodyInertia> link_inertia_;
   Pose tip_;
   std::optional<std::vector<DHRow>> dh_;
+  ChainExtraction extraction_;
   double total_mass_ = 0.0;
   bool placements_rotate_about_x_ = false;
 };
@@ -123,6 +142,11 @@ class ArmModel {
 // within the model's domain (model_domain.hpp: mass, principal moments, com).
 // Throws ModelError naming `field`.
 void validate_inertial(const Inertial& in, const std::string& field);
+
+// A part of a rigid body (a URDF link merged into a moving body): as
+// validate_inertial, or a point mass (zero inertia: mass and com as there),
+// or nothing (zero mass and inertia: a frame). The sum is validated as a body.
+void validate_inertial_part(const Inertial& in, const std::string& field);
 
 // Names of the model, its links and joints (URDF identifiers): non-empty
 // UTF-8 without control characters (so that every name can be written to
