@@ -11,6 +11,7 @@
 
 #include "arrays.hpp"
 #include "mobman/model/arm_model.hpp"
+#include "mobman/model/mobile_manipulator.hpp"
 #include "mobman/references/base_trajectory.hpp"
 #include "mobman/references/joint_reference.hpp"
 #include "mobman/sim/run.hpp"
@@ -67,25 +68,26 @@ Array map_configurations(const ArmModel& model, py::handle q, const char* name, 
   return out;
 }
 
-// K batched per-joint inputs (each (..., dof), validated under its own name)
+// K batched inputs (input i: (..., widths[i]), validated under its own name)
 // that must share one batch shape: the states (q, qd, qdd, tau ...) of the
-// dynamics kernels. item(i, k) is input i of state k.
+// dynamics kernels, (q, eta) of the mobile manipulator's. item(i, k) is input
+// i of state k.
 template <size_t K>
 struct StateBatch {
   std::array<Batch, K> inputs;
-  int dof;
+  std::array<int, K> widths;
   const std::vector<py::ssize_t>& batch_shape() const { return inputs[0].batch_shape; }
   py::ssize_t count() const { return inputs[0].count; }
   Eigen::Map<const Eigen::VectorXd> item(size_t i, py::ssize_t k) const {
-    return Eigen::Map<const Eigen::VectorXd>(inputs[i].item(k, dof), dof);
+    return Eigen::Map<const Eigen::VectorXd>(inputs[i].item(k, widths[i]), widths[i]);
   }
 };
 
 namespace detail {
 template <size_t K, size_t... I>
-StateBatch<K> make_states(int dof, const std::array<std::pair<py::handle, const char*>, K>& in,
+StateBatch<K> make_states(const std::array<int, K>& widths, const std::array<std::pair<py::handle, const char*>, K>& in,
                           std::index_sequence<I...>) {
-  return StateBatch<K>{{as_batch(in[I].first, in[I].second, {dof})...}, dof};
+  return StateBatch<K>{{as_batch(in[I].first, in[I].second, {widths[I]})...}, widths};
 }
 template <size_t K, class F, size_t... I>
 void call_with_items(const StateBatch<K>& s, py::ssize_t k, double* out, F& f, std::index_sequence<I...>) {
@@ -94,13 +96,19 @@ void call_with_items(const StateBatch<K>& s, py::ssize_t k, double* out, F& f, s
 }  // namespace detail
 
 template <size_t K>
-StateBatch<K> as_states(const ArmModel& model, const std::array<std::pair<py::handle, const char*>, K>& in) {
-  StateBatch<K> s = detail::make_states<K>(model.dof(), in, std::make_index_sequence<K>{});
+StateBatch<K> as_states(const std::array<int, K>& widths, const std::array<std::pair<py::handle, const char*>, K>& in) {
+  StateBatch<K> s = detail::make_states<K>(widths, in, std::make_index_sequence<K>{});
   for (size_t i = 1; i < K; ++i)
     if (s.inputs[i].batch_shape != s.inputs[0].batch_shape)
       throw py::value_error(std::string(in[i].second) + ": batch shape " + shape_str(s.inputs[i].array) +
                             " does not match " + in[0].second + "'s " + shape_str(s.inputs[0].array));
   return s;
+}
+template <size_t K>
+StateBatch<K> as_states(const ArmModel& model, const std::array<std::pair<py::handle, const char*>, K>& in) {
+  std::array<int, K> widths;
+  widths.fill(model.dof());
+  return as_states(widths, in);
 }
 
 // The names of K inputs as one string for errors: "q, qd, qdd".
@@ -115,9 +123,8 @@ std::string input_names(const std::array<std::pair<py::handle, const char*>, K>&
 // writing an output of trailing shape `out_shape` per state, as
 // map_configurations does (GIL, finiteness).
 template <size_t K, class F>
-Array map_states(const ArmModel& model, const std::array<std::pair<py::handle, const char*>, K>& in,
+Array map_states(const StateBatch<K>& s, const std::array<std::pair<py::handle, const char*>, K>& in,
                  const std::vector<py::ssize_t>& out_shape, const char* domain, F&& f) {
-  const StateBatch<K> s = as_states(model, in);
   Array out = new_output(s.batch_shape(), out_shape);
   py::ssize_t out_size = 1;
   for (auto d : out_shape) out_size *= d;
@@ -129,6 +136,12 @@ Array map_states(const ArmModel& model, const std::array<std::pair<py::handle, c
   }
   check_finite_output(out, input_names(in).c_str(), domain);
   return out;
+}
+
+template <size_t K, class F>
+Array map_states(const ArmModel& model, const std::array<std::pair<py::handle, const char*>, K>& in,
+                 const std::vector<py::ssize_t>& out_shape, const char* domain, F&& f) {
+  return map_states(as_states(model, in), in, out_shape, domain, std::forward<F>(f));
 }
 
 }  // namespace mobman::py_bind

@@ -93,9 +93,56 @@ Array matrix4(const Pose& P) {
   return out;
 }
 
+// The mobile manipulator's class: construction from its parts, the parts
+// and the whole-robot URDF (its kinematics: expose_kinematics.cpp).
+void expose_mobile_manipulator(py::module_& m, PyMobileManipulator& mm) {
+  bind_options<BaseBody>(m, "BaseBody", "The base body's CoM height and roll and pitch inertias (model/mobile_manipulator.hpp).");
+  bind_options<WholeBodyLimits>(m, "WholeBodyLimits", "The whole robot's base and wheel rate limits.");
+  mm.def(py::init([](const ArmModel& arm, const BaseParams& base, py::handle mount, const BaseBody& body,
+                     const WholeBodyLimits& limits, const std::string& name, const std::string& base_link) {
+           const Batch T = as_batch(mount, "mount", {4, 4});
+           if (!T.batch_shape.empty()) throw py::value_error("mount: expected shape (4,4)");
+           const Eigen::Matrix4d M = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(T.array.data());
+           if (M.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+             throw py::value_error("mount: the last row of a homogeneous transform must be [0, 0, 0, 1]");
+           return MobileManipulator(arm, base, body, Pose::from_matrix(M), limits, name, base_link);
+         }),
+         py::arg("arm"), py::arg("base"), py::arg("mount"), py::arg("base_body"), py::arg("limits"),
+         py::arg("name") = "mobile_manipulator", py::arg("base_link") = "mobile_base",
+         "The arm mounted on the base: mount (4,4) is the arm's base frame in the base frame B (at ground level "
+         "below the base's CoM, x forward, z up) [m]; base_body and limits as BaseBody and WholeBodyLimits.")
+      .def_static(
+          "mount_from_xyz_rpy",
+          [](py::handle xyz, py::handle rpy) {
+            Pose P;
+            P.p = vecN<3>(xyz, "xyz");
+            P.R = rotation_from_roll_pitch_yaw(vecN<3>(rpy, "rpy"));
+            return matrix4(P);
+          },
+          py::arg("xyz"), py::arg("rpy"),
+          "The 4x4 transform of a URDF-style origin: xyz [m], rpy [rad] with R = Rz(yaw) Ry(pitch) Rx(roll).")
+      .def(py::init([](const MobileManipulator& other) { return other; }), py::arg("model"),
+           "Copy of another model (used by subclasses' factories).")
+      .def_property_readonly("arm", [](const MobileManipulator& x) { return x.arm(); }, "The arm (a copy).")
+      .def_property_readonly("base", [](const MobileManipulator& x) { return x.base(); },
+                             "The base (a SkidSteer, a copy).")
+      .def_property_readonly("mount", [](const MobileManipulator& x) { return matrix4(x.mount()); },
+                             "The arm's base frame in the base frame B (4,4).")
+      .def_property_readonly("base_body", &MobileManipulator::body)
+      .def_property_readonly("limits", &MobileManipulator::limits)
+      .def_property_readonly("name", &MobileManipulator::name)
+      .def_property_readonly("base_link", &MobileManipulator::base_link)
+      .def_property_readonly("configuration_size", &MobileManipulator::configuration_size,
+                             "Entries of q = [x, y, beta, q_a].")
+      .def_property_readonly("input_size", &MobileManipulator::input_size, "Entries of eta = [v, omega, qd_a].")
+      .def("to_urdf", py::overload_cast<const MobileManipulator&>(&to_urdf),
+           "URDF text of the whole robot: the base link B, a fixed mount_joint, the arm; the planar motion of B is "
+           "not in it (load with a planar root joint: Pinocchio's JointModelPlanar).");
+}
+
 }  // namespace
 
-void expose_model(py::module_& m, PyArm& arm) {
+void expose_model(py::module_& m, PyArm& arm, PyMobileManipulator& mm) {
   bind_options<ModelScaling>(m, "ModelScaling", "A perturbed copy of an arm model (model/model_scaling.hpp).");
   arm.def(py::init([](const ArmModel& other) { return other; }), py::arg("model"),
           "Copy of another model (used by subclasses' factories).")
@@ -126,7 +173,7 @@ void expose_model(py::module_& m, PyArm& arm) {
           "smoothing_velocity [rad/s].")
       .def_static("from_urdf_file", &load_urdf_file, py::arg("path"), py::arg("base_link"), py::arg("tip_link"))
       .def_static("from_urdf_string", &load_urdf_string, py::arg("xml"), py::arg("base_link"), py::arg("tip_link"))
-      .def("to_urdf", &to_urdf, "URDF text of this model (17 significant digits: loading it gives the model back).")
+      .def("to_urdf", py::overload_cast<const ArmModel&>(&to_urdf), "URDF text of this model (17 significant digits: loading it gives the model back).")
       .def("_scaled", [](const ArmModel& a, const ModelScaling& s) { return scaled_model(a, s, "scaling"); },
            py::arg("scaling"))
       .def("_with_friction_smoothing", [](const ArmModel& a, const RealArg& delta) {
@@ -219,6 +266,7 @@ void expose_model(py::module_& m, PyArm& arm) {
     validate_inertial(in, "inertial");
   }, py::arg("mass"), py::arg("com"), py::arg("inertia"),
         "Raise ValueError unless (mass, com, inertia) is a physically valid rigid body.");
+  expose_mobile_manipulator(m, mm);
 }
 
 }  // namespace mobman::py_bind

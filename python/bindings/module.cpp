@@ -20,8 +20,10 @@ PYBIND11_MODULE(_core, m) {
         "a as a float64 array through the boundary's conversion (TypeError, ValueError naming `name`): for "
         "Python code that combines arguments before passing them on.");
   PyArm arm(m, "Arm", "Serial chain of revolute joints (constant model).");
-  expose_model(m, arm);
-  expose_kinematics(arm);
+  PyMobileManipulator mm(m, "MobileManipulator",
+                         "An arm on the skid-steer base through a fixed mount (constant model, seed §3.4).");
+  expose_model(m, arm, mm);
+  expose_kinematics(arm, mm);
   expose_ik(arm);
   expose_dynamics(arm);
   expose_base(m);

@@ -18,6 +18,16 @@ using VectorJ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;        
 using MatrixJ = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
 using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof>;  // rows (linear, angular)
 using ParameterVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParameters, 1>;
+// The mobile manipulator (model/mobile_manipulator.hpp): configuration
+// q = [x, y, beta, q_a] (3 + dof), base-and-joint rates eta = [v, omega, qd_a]
+// (2 + dof), and the nonholonomic Jacobian J_n (6 x (2 + dof)) of (3.138).
+inline constexpr int kMaxWholeBodyConfiguration = kMaxDof + 3;
+inline constexpr int kMaxWholeBodyInputs = kMaxDof + 2;
+using WholeBodyConfiguration = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxWholeBodyConfiguration, 1>;
+using WholeBodyInputs = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxWholeBodyInputs, 1>;
+using WholeBodyJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs>;
+// The holonomic Jacobian J (6 x (3 + dof)): columns [x, y, beta, q_a].
+using HolonomicJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyConfiguration>;
 // Read-only argument of the kernels: any double vector (numpy rows, Eigen vectors).
 using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 

@@ -359,15 +359,8 @@ std::string num(double v) {
 // (+ 0.0 turns -0 into 0.)
 std::string vec(const Eigen::Vector3d& v) { return num(v.x() + 0.0) + " " + num(v.y() + 0.0) + " " + num(v.z() + 0.0); }
 
-// URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
-Eigen::Vector3d rpy(const Eigen::Matrix3d& R) {
-  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
-  if (std::hypot(R(0, 0), R(1, 0)) < 1e-12) return {std::atan2(-R(1, 2), R(1, 1)), pitch, 0.0};
-  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
-}
-
 std::string origin(const Pose& P) {
-  return "<origin xyz=\"" + vec(P.p) + "\" rpy=\"" + vec(rpy(P.R)) + "\"/>";
+  return "<origin xyz=\"" + vec(P.p) + "\" rpy=\"" + vec(roll_pitch_yaw(P.R)) + "\"/>";
 }
 
 // An attribute value: the characters XML reserves, escaped (names are
@@ -427,9 +420,10 @@ void write_link(std::ostream& out, const std::string& name, const Inertial& in) 
 
 }  // namespace
 
-std::string to_urdf(const ArmModel& model) {
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\"?>\n<robot name=\"" << esc(model.name()) << "\">\n";
+namespace {
+
+// The arm's links and joints, from its base link (written first) to the tip.
+void write_chain(std::ostream& out, const ArmModel& model) {
   out << "  <link name=\"" << esc(model.base_link()) << "\"/>\n";
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   // A tip that is the last joint's link (ArmModel allows it when the tip frame's
@@ -453,6 +447,43 @@ std::string to_urdf(const ArmModel& model) {
     out << "  <joint name=\"" << esc(tip_joint_name(model)) << "\" type=\"fixed\">\n    <parent link=\""
         << esc(parent) << "\"/>\n    <child link=\"" << esc(model.tip_link()) << "\"/>\n    "
         << origin(model.tip_placement()) << "\n  </joint>\n  <link name=\"" << esc(model.tip_link()) << "\"/>\n";
+}
+
+// "mount_joint", lengthened until no joint of the arm has that name.
+std::string mount_joint_name(const ArmModel& arm) {
+  std::string name = "mount_joint";
+  const auto taken = [&] {
+    for (const Joint& j : arm.joints())
+      if (j.name == name) return true;
+    return name == tip_joint_name(arm);
+  };
+  while (taken()) name += "_";
+  return name;
+}
+
+}  // namespace
+
+std::string to_urdf(const ArmModel& model) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n<robot name=\"" << esc(model.name()) << "\">\n";
+  write_chain(out, model);
+  out << "</robot>\n";
+  return out.str();
+}
+
+std::string to_urdf(const MobileManipulator& model) {
+  const BaseParams& b = model.base();
+  Inertial base;
+  base.mass = b.mass;
+  base.com = Eigen::Vector3d(0.0, 0.0, model.body().com_height);
+  base.inertia = Eigen::Vector3d(model.body().roll_inertia, model.body().pitch_inertia, b.yaw_inertia).asDiagonal();
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n<robot name=\"" << esc(model.name()) << "\">\n";
+  write_link(out, model.base_link(), base);
+  out << "  <joint name=\"" << esc(mount_joint_name(model.arm())) << "\" type=\"fixed\">\n    <parent link=\""
+      << esc(model.base_link()) << "\"/>\n    <child link=\"" << esc(model.arm().base_link()) << "\"/>\n    "
+      << origin(model.mount()) << "\n  </joint>\n";
+  write_chain(out, model.arm());
   out << "</robot>\n";
   return out.str();
 }

@@ -32,13 +32,6 @@ void require_limit(double v, double bound, const std::string& field, const char*
   if (!std::isinf(v)) require_bounded(v, bound, field, unit);
 }
 
-void require_pose(const Pose& P, const std::string& field) {
-  if (!P.R.allFinite() || !P.p.allFinite()) fail(field, "must be finite");
-  validate_position(P.p, field + ".p");
-  const double err = (P.R.transpose() * P.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (err > 1e-9 || P.R.determinant() < 0.0)
-    fail(field + ".rotation", "must be a proper rotation matrix (orthonormality error " + format_value(err) + ")");
-}
 
 // A model value, its bound (model_domain.hpp) and its unit, for the messages.
 struct BoundedValue {
@@ -156,6 +149,14 @@ void validate_position(const Eigen::Vector3d& p, const std::string& field) {
     if (!(std::abs(p(k)) <= model_domain::kLength))
       fail(field, std::string("|") + axis[k] + "| must be <= " + format_value(model_domain::kLength) +
                       " m (the model's domain), got " + format_value(p(k)));
+}
+
+void validate_pose(const Pose& P, const std::string& field) {
+  if (!P.R.allFinite() || !P.p.allFinite()) fail(field, "must be finite");
+  validate_position(P.p, field + ".p");
+  const double err = (P.R.transpose() * P.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (err > 1e-9 || P.R.determinant() < 0.0)
+    fail(field + ".rotation", "must be a proper rotation matrix (orthonormality error " + format_value(err) + ")");
 }
 
 void require_utf8(std::string_view s, const std::string& field) {
@@ -298,12 +299,12 @@ void ArmModel::validate() const {
     validate_name(j.name, "joints[" + std::to_string(i) + "].name");
     validate_name(j.link_name, "joints[" + std::to_string(i) + "].link_name");
     const std::string f = "joints[" + std::to_string(i) + "] (" + j.name + ")";
-    require_pose(j.placement, f + ".placement");
+    validate_pose(j.placement, f + ".placement");
     validate_limits(j.limits, f + ".limits");
     validate_inertial(j.link, f + ".link");
     validate_friction(j.friction, f + ".friction");
   }
-  require_pose(tip_, "tip_placement");
+  validate_pose(tip_, "tip_placement");
   validate_unique_names(joints_, base_link_, tip_link_, tip_);
 }
 

@@ -31,6 +31,7 @@
 #include <string>
 
 #include "mobman/model/arm_model.hpp"
+#include "mobman/model/mobile_manipulator.hpp"
 
 namespace mobman {
 
@@ -42,5 +43,13 @@ ArmModel load_urdf_string(const std::string& xml, const std::string& base_link, 
 // back; names escaped for XML. A tip that is the last joint's link is written
 // as that link's frame (the last joint's axis and inertial expressed in it).
 std::string to_urdf(const ArmModel& model);
+
+// URDF text of the whole robot: the base link (the base frame B, at ground
+// level, with the base's mass, centre of mass and inertias), a fixed joint
+// "mount_joint" to the arm's base link at the mount pose, then the arm as
+// above. The planar motion of B in the world is not a URDF joint: load it
+// with a planar root joint (Pinocchio: JointModelPlanar; its configuration
+// [x, y, cos beta, sin beta, q_a] and velocity [v, v_y, omega] in B).
+std::string to_urdf(const MobileManipulator& model);
 
 }  // namespace mobman

@@ -139,6 +139,9 @@ void require_utf8(std::string_view s, const std::string& field);
 // Each coordinate within +-model_domain::kLength; throws ModelError naming
 // `field`, the coordinate and the bound.
 void validate_position(const Eigen::Vector3d& p, const std::string& field);
+// ModelError naming `field` unless P is finite, its origin within
+// validate_position's bound and its rotation a proper rotation matrix (1e-9).
+void validate_pose(const Pose& P, const std::string& field);
 
 // Inertial of a solid cylinder of the given mass, diameter and length whose
 // axis is the local z axis, centred at `com`.

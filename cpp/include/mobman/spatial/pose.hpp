@@ -1,6 +1,8 @@
 #pragma once
 // Rigid transform (rotation + translation) as 12 doubles: cheaper to compose
 // than a 4x4 Eigen::Isometry3d and free of alignment requirements.
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -26,6 +28,23 @@ struct Pose {
     return Pose{T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>()};
   }
 };
+
+// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (URDF's rpy; the seed's
+// Euler angles of (3.131), docs/seed-errata.md), pitch in [-pi/2, pi/2]. At
+// the singularity |pitch| = pi/2 only roll -/+ yaw is defined: yaw is set to 0.
+inline Eigen::Vector3d roll_pitch_yaw(const Eigen::Matrix3d& R) noexcept {
+  const double cos_pitch = std::hypot(R(0, 0), R(1, 0));
+  const double pitch = std::atan2(-R(2, 0), cos_pitch);
+  if (cos_pitch < 1e-12) return {std::atan2(-R(1, 2), R(1, 1)), pitch, 0.0};
+  return {std::atan2(R(2, 1), R(2, 2)), pitch, std::atan2(R(1, 0), R(0, 0))};
+}
+
+// R = Rz(yaw) Ry(pitch) Rx(roll) from rpy = [roll, pitch, yaw] (URDF's <origin rpy>).
+inline Eigen::Matrix3d rotation_from_roll_pitch_yaw(const Eigen::Vector3d& rpy) noexcept {
+  return (Eigen::AngleAxisd(rpy(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy(1), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy(0), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
 
 // This pose followed by a rotation of angle q about the local z axis, computed
 // from (cos q, sin q) with 6 multiplications: the joint step of every chain.

@@ -1,0 +1,31 @@
+#include "mobman/kinematics/whole_body_forward_kinematics.hpp"
+
+#include <cassert>
+#include <cmath>
+
+namespace mobman {
+
+Pose base_pose(double x, double y, double beta) noexcept {
+  const double c = std::cos(beta), s = std::sin(beta);
+  Pose B;
+  B.R << c, -s, 0, s, c, 0, 0, 0, 1;
+  B.p << x, y, 0.0;
+  return B;
+}
+
+Pose arm_base_pose(const MobileManipulator& model, const VectorRef& q) noexcept {
+  assert(q.size() == model.configuration_size());
+  return base_pose(q(0), q(1), q(2)) * model.mount();
+}
+
+Pose whole_body_forward_kinematics(const MobileManipulator& model, const VectorRef& q) noexcept {
+  return arm_base_pose(model, q) * forward_kinematics(model.arm(), q.tail(model.arm_dof()));
+}
+
+Vector6d task_vector(const Pose& end_effector) noexcept {
+  Vector6d xi;
+  xi << end_effector.p, roll_pitch_yaw(end_effector.R);
+  return xi;
+}
+
+}  // namespace mobman

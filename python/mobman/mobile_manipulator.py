@@ -1,0 +1,129 @@
+"""The arm on the skid-steer base as one robot: mobman.MobileManipulator.
+
+Whole-body kinematics of the seed's nonholonomic mobile manipulator (§3.4):
+q = [x, y, beta, q_a] (3.128-3.130), eta = [v, omega, qd_a] (3.134-3.137),
+the end-effector in the world (3.131-3.133) and xi' = J_n(q) eta (3.138).
+Frames and units: docs/mobile-manipulator.md. Arrays in, arrays out;
+batches are leading dimensions (``mm.fk(Q)`` with Q (N, 10) gives (N, 4, 4)).
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from mobman import _core
+from mobman.arm import DATA, Arm
+from mobman.base import SkidSteer
+from mobman.toml_file import read_toml
+
+_TOP_KEYS = {"name", "arm", "base", "mount", "base_body", "limits"}
+
+
+class MobileManipulator(_core.MobileManipulator):
+    """An arm (mobman.Arm) on a skid-steer base (mobman.SkidSteer) through a fixed mount.
+
+    ``mm.arm`` and ``mm.base`` are the parts, ``mm.mount`` (4, 4) the arm's base
+    frame in the base frame B (on the ground below the base's centre of mass,
+    x forward, z up). The base moves as the skid-steer constraint allows:
+    lateral body velocity -x_ICR omega (x_ICR of the base's parameters).
+    """
+
+    @classmethod
+    def lwa3_rmp400(cls) -> "MobileManipulator":
+        """The seed's robot: the LWA3 on the RMP400 (data/lwa3_rmp400.toml)."""
+        with (DATA / "lwa3_rmp400.toml").open("rb") as f:
+            data = f.read()
+        from mobman.toml_file import parse_toml
+        return cls.from_config(parse_toml(data, "lwa3_rmp400.toml"), Path(str(DATA)), "lwa3_rmp400.toml")
+
+    @classmethod
+    def from_toml(cls, path: str | os.PathLike) -> "MobileManipulator":
+        """A robot from a TOML file laid out as data/lwa3_rmp400.toml (the arm's and the
+        base's files are found next to it, then among mobman's data files)."""
+        path = Path(path)
+        return cls.from_config(read_toml(path, os.fspath(path)), path.parent, os.fspath(path))
+
+    @classmethod
+    def from_config(cls, cfg: dict, folder: Path, where: str = "robot") -> "MobileManipulator":
+        """A robot from the parsed tables of such a file; `folder` is where its part files are looked for first."""
+        if not isinstance(cfg, dict):
+            raise ValueError(f"{where}: expected a table")
+        extra = sorted(set(cfg) - _TOP_KEYS)
+        if extra:
+            raise ValueError(f"{where}: unknown key(s) {extra}; allowed: {sorted(_TOP_KEYS)}")
+        for key in ("arm", "base", "mount", "base_body", "limits"):
+            if not isinstance(cfg.get(key), dict):
+                raise ValueError(f"{where}: missing table [{key}]")
+        name = cfg.get("name", "mobile_manipulator")
+        if not isinstance(name, str):
+            raise ValueError(f"{where}.name: expected a string, got {name!r}")
+        arm = _arm(cfg["arm"], folder, f"{where}.arm")
+        base = _base(cfg["base"], folder, f"{where}.base")
+        mount = _mount(cfg["mount"], f"{where}.mount")
+        body = _core.BaseBody.from_dict(cfg["base_body"], where=f"{where}.base_body")
+        limits = _core.WholeBodyLimits.from_dict(cfg["limits"], where=f"{where}.limits")
+        return cls(_core.MobileManipulator(arm, base, mount, body, limits, name))
+
+    @property
+    def arm(self) -> Arm:
+        """The arm (a copy)."""
+        return Arm(super().arm)
+
+    @property
+    def base(self) -> SkidSteer:
+        """The base (a copy)."""
+        return SkidSteer(super().base)
+
+    def __repr__(self) -> str:
+        return (f"MobileManipulator({self.name!r}, arm={self.arm.name!r} ({self.arm.dof} joints), "
+                f"base mass={self.base.params['mass']:.1f} kg)")
+
+
+def _part_file(table: dict, key: str, folder: Path, where: str) -> Path:
+    value = table.get(key)
+    if not isinstance(value, str) or not value:
+        raise ValueError(f"{where}.{key}: expected a file name, got {value!r}")
+    for candidate in (folder / value, Path(str(DATA)) / value):
+        if candidate.is_file():
+            return candidate
+    raise ValueError(f"{where}.{key}: no file {value!r} in {os.fspath(folder)} or among mobman's data files")
+
+
+def _only(table: dict, allowed: set, where: str) -> None:
+    extra = sorted(set(table) - allowed)
+    if extra:
+        raise ValueError(f"{where}: unknown key(s) {extra}; allowed: {sorted(allowed)}")
+
+
+def _arm(table: dict, folder: Path, where: str) -> Arm:
+    """[arm]: dh = a DH data file (as data/lwa3.toml), or urdf = a file with base_link and tip_link."""
+    if "dh" in table:
+        _only(table, {"dh"}, where)
+        path = _part_file(table, "dh", folder, where)
+        return Arm.from_dh_config(read_toml(path, os.fspath(path)))
+    _only(table, {"urdf", "base_link", "tip_link"}, where)
+    path = _part_file(table, "urdf", folder, where)
+    links = [table.get(k) for k in ("base_link", "tip_link")]
+    for k, v in zip(("base_link", "tip_link"), links):
+        if not isinstance(v, str):
+            raise ValueError(f"{where}.{k}: expected a link name, got {v!r}")
+    return Arm.from_urdf(path, *links)
+
+
+def _base(table: dict, folder: Path, where: str) -> SkidSteer:
+    _only(table, {"file"}, where)
+    return SkidSteer.from_toml(_part_file(table, "file", folder, where))
+
+
+def _mount(table: dict, where: str) -> np.ndarray:
+    """[mount] xyz [m] and rpy [rad] (R = Rz(yaw) Ry(pitch) Rx(roll), as URDF) as a 4x4 transform."""
+    _only(table, {"xyz", "rpy"}, where)
+    for k in ("xyz", "rpy"):
+        if k not in table:
+            raise ValueError(f"{where}: missing key '{k}'")
+    try:
+        return _core.MobileManipulator.mount_from_xyz_rpy(table["xyz"], table["rpy"])
+    except (TypeError, ValueError) as e:
+        raise type(e)(f"{where}.{e}") from None
