@@ -19,9 +19,10 @@
 namespace mobman::py_bind {
 
 using PyArm = py::class_<ArmModel>;
+using PyMobileManipulator = py::class_<MobileManipulator>;
 
-void expose_model(py::module_& m, PyArm& arm);
-void expose_kinematics(PyArm& arm);
+void expose_model(py::module_& m, PyArm& arm, PyMobileManipulator& mm);
+void expose_kinematics(PyArm& arm, PyMobileManipulator& mm);
 void expose_ik(PyArm& arm);
 void expose_dynamics(PyArm& arm);
 void expose_base(py::module_& m);

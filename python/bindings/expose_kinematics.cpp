@@ -59,7 +59,7 @@ void expose_whole_body_kinematics(PyMobileManipulator& mm) {
           "task_vector",
           [](const MobileManipulator& m, py::handle q) {
             return map_whole_body(m, q, {6}, [&](const auto& qk, double* o) {
-              Eigen::Map<Vector6d>(o) = task_vector(whole_body_forward_kinematics(m, qk));
+              Eigen::Map<Vector6d>{o} = task_vector(whole_body_forward_kinematics(m, qk));
             });
           },
           py::arg("q"),
@@ -107,7 +107,7 @@ void expose_whole_body_kinematics(PyMobileManipulator& mm) {
           "jacobian_derivative_times_eta",
           [](const MobileManipulator& m, py::handle q, py::handle eta) {
             return map_whole_body_motion(m, q, eta, {6}, [&](const auto& qk, const auto& ek, double* o) {
-              Eigen::Map<Vector6d>(o) = whole_body_jacobian_derivative_times_velocity(m, qk, ek);
+              Eigen::Map<Vector6d>{o} = whole_body_jacobian_derivative_times_velocity(m, qk, ek);
             });
           },
           py::arg("q"), py::arg("eta"),

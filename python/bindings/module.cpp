@@ -22,11 +22,11 @@ PYBIND11_MODULE(_core, m) {
   PyArm arm(m, "Arm", "Serial chain of revolute joints (constant model).");
   PyMobileManipulator mm(m, "MobileManipulator",
                          "An arm on the skid-steer base through a fixed mount (constant model, seed §3.4).");
+  expose_base(m);  // first: the mobile manipulator's signatures name the base's class
   expose_model(m, arm, mm);
   expose_kinematics(arm, mm);
   expose_ik(arm);
   expose_dynamics(arm);
-  expose_base(m);
   py::module_ control = m.def_submodule("control", "Controllers and their options (cpp/include/mobman/control).");
   expose_control(control);
   py::module_ plants = m.def_submodule("plants", "Plants and their options (cpp/include/mobman/plants).");

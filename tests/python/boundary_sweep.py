@@ -58,7 +58,7 @@ def callables() -> list[str]:
                 found += [f"{prefix}{name}.{m}" for m in _class_callables(obj)]
             elif callable(obj):
                 found.append(f"{prefix}{name}")
-    for cls in (mobman.Arm, mobman.SkidSteer):
+    for cls in (mobman.Arm, mobman.SkidSteer, mobman.MobileManipulator):
         found += [f"mobman.{cls.__name__}.{m}" for m in _class_callables(cls) if not m.startswith("_") and m != "__init__"]
     return sorted(set(found))
 
@@ -78,6 +78,10 @@ def _class_callables(cls) -> list[str]:
 def context() -> SimpleNamespace:
     c = SimpleNamespace()
     c.arm = mobman.Arm.lwa3()
+    c.mm = mobman.MobileManipulator.lwa3_rmp400()
+    c.q_mm = np.concatenate([[0.5, -0.2, 0.3], np.linspace(-0.5, 0.5, 7)])
+    c.eta = np.linspace(-0.4, 0.4, 9)
+    c.base_body, c.whole_body_limits = c.mm.base_body, c.mm.limits
     c.q = np.array([0.1, 0.5, -0.2, 1.2, 0.3, 0.8, -0.4])
     c.qd = np.array([0.2, -0.1, 0.3, 0.1, -0.2, 0.4, 0.1])
     c.T = c.arm.fk(c.q)
@@ -122,7 +126,7 @@ def context() -> SimpleNamespace:
     return c
 
 
-_ARM = ["fk", "frames", "com", "mass_matrix", "arm_angle"]
+_ARM = ["fk", "frames", "com", "mass_matrix", "arm_angle", "manipulability", "manipulability_gradient"]
 E = {f"Arm.{m}": (lambda m: lambda c: (getattr(c.arm, m), [c.q], {}))(m) for m in _ARM}
 E.update({
     "Arm.__init__": lambda c: (_core.Arm, [c.arm], {}),
@@ -268,6 +272,21 @@ E.update({
     "experiments.planar_direct_step_response": lambda c: (_core.experiments.planar_direct_step_response,
                                                           [c.planar_plant, c.direct_controller, np.array([1.0, 2, 3, 4]),
                                                            c.step, 1e-3], {}),
+    # the mobile manipulator
+    "MobileManipulator.__init__": lambda c: (_core.MobileManipulator,
+                                             [c.mm.arm, c.mm.base, c.mm.mount, c.mm.base_body, c.mm.limits], {}),
+    **{f"MobileManipulator.{m}": (lambda m: lambda c: (getattr(c.mm, m), [c.q_mm], {}))(m)
+       for m in ("fk", "task_vector", "jacobian", "holonomic_jacobian")},
+    **{f"MobileManipulator.{m}": (lambda m: lambda c: (getattr(c.mm, m), [c.q_mm, c.eta], {}))(m)
+       for m in ("configuration_rate", "jacobian_derivative_times_eta")},
+    "MobileManipulator.mount_from_xyz_rpy": lambda c: (_core.MobileManipulator.mount_from_xyz_rpy,
+                                                       [np.array([0.3, 0.0, 0.53]), np.array([0.1, 0.2, 0.3])], {}),
+    "MobileManipulator.to_urdf": lambda c: (c.mm.to_urdf, [], {}),
+    "mobman.MobileManipulator.lwa3_rmp400": lambda c: (mobman.MobileManipulator.lwa3_rmp400, [], {}),
+    "mobman.MobileManipulator.from_toml": lambda c: (mobman.MobileManipulator.from_toml,
+                                                     [mobman.arm.DATA / "lwa3_rmp400.toml"], {}),
+    "mobman.MobileManipulator.from_config": lambda c: (mobman.MobileManipulator.from_config,
+                                                       [config.defaults("lwa3_rmp400.toml"), mobman.arm.DATA], {}),
     # the Python classes
     "mobman.Arm.lwa3": lambda c: (mobman.Arm.lwa3, [], {}),
     "mobman.Arm.from_dh_config": lambda c: (mobman.Arm.from_dh_config, [config.defaults("lwa3.toml")], {}),

@@ -11,7 +11,7 @@ MobileManipulator::MobileManipulator(ArmModel arm, BaseParams base, BaseBody bod
       limits_(limits),
       name_(std::move(name)),
       base_link_(std::move(base_link)) {
-  arm_.validate();
+  // (an ArmModel is valid by construction)
   base_.validate();
   validate(body_, "base_body");
   validate_pose(mount_, "mount");
