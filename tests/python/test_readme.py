@@ -48,6 +48,11 @@ def test_readme_python_snippets_do_what_their_comments_say():
     np.testing.assert_allclose(a["M"] @ qdd + a["C"] @ qd + arm.gravity(q), a["tau"], atol=1e-9)  # rnea = M qdd + C qd + g
     assert a["A"].shape == (14, 14) and a["B"].shape == (14, 7)
     assert a["kinetic"] == pytest.approx(0.5 * qd @ a["M"] @ qd, rel=1e-12)
+    # the end-effector in the world is the base pose @ mount @ arm.fk(q); J_n is (6, 9)
+    c, s = np.cos(0.3), np.sin(0.3)
+    base_pose = np.array([[c, -s, 0, 1.0], [s, c, 0, 2.0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    np.testing.assert_allclose(a["T_world"], base_pose @ a["mm"].mount @ arm.fk(q), atol=1e-12)
+    assert a["Jn"].shape == (6, 9)
     # v = 0.5 m/s, omega = 0.2 rad/s (3.86): wheel speeds (v -+ c omega) / r, c = 0.31 m, r = 0.265 m
     assert (a["wl"], a["wr"]) == pytest.approx(((0.5 - 0.062) / 0.265, (0.5 + 0.062) / 0.265), rel=1e-12)
     assert (a["v"], a["w"]) == pytest.approx((0.5, 0.2), rel=1e-12)
