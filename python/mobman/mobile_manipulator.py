@@ -16,7 +16,7 @@ import numpy as np
 from mobman import _core
 from mobman.arm import DATA, Arm
 from mobman.base import SkidSteer
-from mobman.toml_file import read_toml
+from mobman.toml_file import parse_toml, read_toml
 
 _TOP_KEYS = {"name", "arm", "base", "mount", "base_body", "limits"}
 
@@ -33,9 +33,7 @@ class MobileManipulator(_core.MobileManipulator):
     @classmethod
     def lwa3_rmp400(cls) -> "MobileManipulator":
         """The seed's robot: the LWA3 on the RMP400 (data/lwa3_rmp400.toml)."""
-        with (DATA / "lwa3_rmp400.toml").open("rb") as f:
-            data = f.read()
-        from mobman.toml_file import parse_toml
+        data = (DATA / "lwa3_rmp400.toml").read_bytes()
         return cls.from_config(parse_toml(data, "lwa3_rmp400.toml"), Path(str(DATA)), "lwa3_rmp400.toml")
 
     @classmethod
@@ -54,8 +52,10 @@ class MobileManipulator(_core.MobileManipulator):
         if extra:
             raise ValueError(f"{where}: unknown key(s) {extra}; allowed: {sorted(_TOP_KEYS)}")
         for key in ("arm", "base", "mount", "base_body", "limits"):
-            if not isinstance(cfg.get(key), dict):
+            if key not in cfg:
                 raise ValueError(f"{where}: missing table [{key}]")
+            if not isinstance(cfg[key], dict):
+                raise ValueError(f"{where}.{key}: expected a table, got {cfg[key]!r}")
         name = cfg.get("name", "mobile_manipulator")
         if not isinstance(name, str):
             raise ValueError(f"{where}.name: expected a string, got {name!r}")
