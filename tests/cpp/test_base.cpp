@@ -6,11 +6,14 @@
 #include <random>
 
 #include "alloc_counter.hpp"
+#include "test_support.hpp"
 #include "mobman/io/number_table.hpp"
 #include "mobman/experiments/base_tracking.hpp"
 
 namespace mobman {
 namespace {
+
+using test::refusal;
 
 // The packaged data file sits next to the packaged URDF.
 std::string data_file(const std::string& name) {
@@ -99,14 +102,6 @@ TEST(BaseParams, ALoadedFileNamesItselfInItsErrors) {
 }
 
 TEST(DriveStage, ItsPartsCheckTheirParametersAtConstruction) {
-  auto refusal = [](auto&& f) {
-    try {
-      f();
-    } catch (const ModelError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   EXPECT_EQ(refusal([] { DriveStage(rmp400(), 2000.0); }), "");
   for (const double w : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
     EXPECT_EQ(refusal([&] { DriveStage(rmp400(), w); }).rfind("current_bandwidth: must be > 0, got ", 0), 0u) << w;
@@ -378,34 +373,26 @@ TEST(BaseTrajectory, WaypointsPassThroughAndBadOnesAreRefused) {
   EXPECT_LT((w.path(10.0).col(0) - Eigen::Vector2d(2, 0)).norm(), 1e-12);
   EXPECT_LT((w.path(0.0).col(1) - Eigen::Vector2d(0.2, 0)).norm(), 1e-12);
   EXPECT_DOUBLE_EQ(w.end_time(), 10.0);
-  auto msg = [](auto&& f) {
-    try {
-      f();
-    } catch (const ModelError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(msg([] { BaseTrajectory::waypoints({0, 5, 5}, {{0, 0}, {1, 0}, {2, 0}}, {1, 0}, {1, 0}, 0.01); })
+  EXPECT_NE(refusal([] { BaseTrajectory::waypoints({0, 5, 5}, {{0, 0}, {1, 0}, {2, 0}}, {1, 0}, {1, 0}, 0.01); })
                 .find("reference.t"),
             std::string::npos);
-  EXPECT_NE(msg([] { BaseTrajectory::waypoints({0, 5}, {{0, 0}, {1, 0}}, {0, 0}, {0.2, 0}, 0.01); })
+  EXPECT_NE(refusal([] { BaseTrajectory::waypoints({0, 5}, {{0, 0}, {1, 0}}, {0, 0}, {0.2, 0}, 0.01); })
                 .find("speed falls"),
             std::string::npos);
-  EXPECT_NE(msg([] { BaseTrajectory::circle({0, 0}, -1, 1, 0, true); }).find("reference.radius"), std::string::npos);
-  EXPECT_NE(msg([] { BaseTrajectory::line({0, 0}, 0, 0); }).find("reference.speed"), std::string::npos);
+  EXPECT_NE(refusal([] { BaseTrajectory::circle({0, 0}, -1, 1, 0, true); }).find("reference.radius"), std::string::npos);
+  EXPECT_NE(refusal([] { BaseTrajectory::line({0, 0}, 0, 0); }).find("reference.speed"), std::string::npos);
   // The table the trajectory came from names its keys (not "reference" whatever it is).
-  EXPECT_EQ(msg([] { BaseTrajectory::line(BaseLineOptions{{0, 0}, 0, 0}, "references.line"); }),
+  EXPECT_EQ(refusal([] { BaseTrajectory::line(BaseLineOptions{{0, 0}, 0, 0}, "references.line"); }),
             "references.line.speed: must be > 0, got 0");
-  EXPECT_EQ(msg([] { BaseTrajectory::circle(BaseCircleOptions{{0, std::nan("")}, 1, 1, 0, true}, "c"); }),
+  EXPECT_EQ(refusal([] { BaseTrajectory::circle(BaseCircleOptions{{0, std::nan("")}, 1, 1, 0, true}, "c"); }),
             "c.centre: entry 1 must be finite, got nan");
-  EXPECT_EQ(msg([] { BaseTrajectory::figure_eight(BaseFigureEightOptions{{0, 0}, 1, -5}, "r8"); }),
+  EXPECT_EQ(refusal([] { BaseTrajectory::figure_eight(BaseFigureEightOptions{{0, 0}, 1, -5}, "r8"); }),
             "r8.period: must be > 0, got -5");
-  EXPECT_EQ(msg([] { BaseTrajectory::sine(BaseSineOptions{{0, 0}, 0.1, 1, INFINITY}, "s"); }),
+  EXPECT_EQ(refusal([] { BaseTrajectory::sine(BaseSineOptions{{0, 0}, 0.1, 1, INFINITY}, "s"); }),
             "s.wavenumber: must be finite, got inf");
-  EXPECT_EQ(msg([] { BaseTrajectory::waypoints({0, 5, 5}, {{0, 0}, {1, 0}, {2, 0}}, BaseWaypointOptions{{1, 0}, {1, 0}, 0.01}, "w"); }),
+  EXPECT_EQ(refusal([] { BaseTrajectory::waypoints({0, 5, 5}, {{0, 0}, {1, 0}, {2, 0}}, BaseWaypointOptions{{1, 0}, {1, 0}, 0.01}, "w"); }),
             "w.t[2]: must be > t[1] (strictly increasing), got 5");
-  EXPECT_EQ(msg([] { BaseTrajectory::waypoints({0, 5}, {{0, 0}, {1, 0}}, BaseWaypointOptions{{1, 0}, {1, 0}, 0.0}, "w"); }),
+  EXPECT_EQ(refusal([] { BaseTrajectory::waypoints({0, 5}, {{0, 0}, {1, 0}}, BaseWaypointOptions{{1, 0}, {1, 0}, 0.0}, "w"); }),
             "w.min_speed: must be > 0, got 0");
 }
 

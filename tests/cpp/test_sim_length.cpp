@@ -24,16 +24,7 @@
 namespace mobman {
 namespace {
 
-// The message of the ModelError that f throws ("" if none).
-template <class F>
-std::string refusal(F&& f) {
-  try {
-    f();
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::refusal;
 
 #define EXPECT_REFUSED(call, text) EXPECT_NE(refusal([&] { (void)(call); }).find(text), std::string::npos) \
     << "'" << refusal([&] { (void)(call); }) << "' lacks '" << (text) << "'"

@@ -2,12 +2,24 @@
 // Shared fixtures of the C++ tests: the packaged LWA3 model and random chains.
 #include <initializer_list>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "mobman/io/urdf.hpp"
 #include "mobman/model/arm_model.hpp"
 
 namespace mobman::test {
+
+// The message of the ModelError that f throws ("" if none).
+template <class F>
+std::string refusal(F&& f) {
+  try {
+    f();
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 inline const ArmModel& lwa3() {
   static const ArmModel model = load_urdf_file(MOBMAN_LWA3_URDF, "base_link", "flange");

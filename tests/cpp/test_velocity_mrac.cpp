@@ -8,11 +8,14 @@
 #include <cstdlib>
 
 #include "alloc_counter.hpp"
+#include "test_support.hpp"
 #include "mobman/io/number_table.hpp"
 #include "mobman/experiments/base_mrac.hpp"
 
 namespace mobman {
 namespace {
+
+using test::refusal;
 
 std::string data_file(const std::string& name) {
   std::string p = MOBMAN_LWA3_URDF;
@@ -161,14 +164,6 @@ TEST(VelocityMrac, BadOptionsRefused) {
 }
 
 TEST(VelocityMrac, RateChecksNameTheKeysWhereTheValuesLive) {
-  auto refusal = [](auto&& f) {
-    try {
-      f();
-    } catch (const ModelError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   const VelocityMracOptions o = options(150, 4.25);
   EXPECT_EQ(refusal([&] { o.check_rate(-1e-3, "consistent.controller", "consistent.dt"); }),
             "consistent.dt: must be > 0, got -0.001");

@@ -17,6 +17,8 @@
 namespace mobman {
 namespace {
 
+using test::refusal;
+
 std::string data_file(const std::string& name) {
   std::string p = MOBMAN_LWA3_URDF;
   return p.substr(0, p.find_last_of('/') + 1) + name;
@@ -190,31 +192,23 @@ TEST(WholeBodyKinematics, KernelsDoNotAllocate) {
   EXPECT_TRUE(std::isfinite(sink));
 }
 
-std::string construction_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(MobileManipulator, RefusesABadMountLimitsOrBaseLinkNamingTheField) {
   Pose bad_mount;
   bad_mount.R(0, 1) = 0.5;
-  EXPECT_NE(construction_error([&] { robot(test::lwa3(), bad_mount); }).find("mount.rotation"), std::string::npos);
+  EXPECT_NE(refusal([&] { robot(test::lwa3(), bad_mount); }).find("mount.rotation"), std::string::npos);
   Pose far;
   far.p.x() = 1e9;
-  EXPECT_NE(construction_error([&] { robot(test::lwa3(), far); }).find("mount.p"), std::string::npos);
-  EXPECT_NE(construction_error([&] {
+  EXPECT_NE(refusal([&] { robot(test::lwa3(), far); }).find("mount.p"), std::string::npos);
+  EXPECT_NE(refusal([&] {
               MobileManipulator(test::lwa3(), rmp400(0), BaseBody{0.3, 10, 12}, Pose{}, WholeBodyLimits{-1, 1, 1});
             }).find("limits.base_speed"),
             std::string::npos);
-  EXPECT_NE(construction_error([&] {
+  EXPECT_NE(refusal([&] {
               MobileManipulator(test::lwa3(), rmp400(0), BaseBody{0.3, kUnset, 12}, Pose{}, WholeBodyLimits{1, 1, 1});
             }).find("base_body.roll_inertia"),
             std::string::npos);
-  EXPECT_NE(construction_error([&] {
+  EXPECT_NE(refusal([&] {
               MobileManipulator(test::lwa3(), rmp400(0), BaseBody{0.3, 10, 12}, Pose{}, WholeBodyLimits{1, 1, 1},
                                 "mm", test::lwa3().base_link());
             }).find("base_link"),
