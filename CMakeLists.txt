@@ -43,6 +43,26 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(orocos_kdl REQUIRED)
 find_package(urdfdom REQUIRED)
+# ProxSuite's dense ProxQP, the solver of the whole-body QP resolver
+# (control/whole_body/qp_resolution.hpp): header-only, from the proxsuite
+# wheel (pyproject.toml's build requirements) whose cmeel.prefix holds its
+# headers and CMake files, as the pin wheel does for Pinocchio. Looked up
+# there through the Python interpreter that has the wheel when it is not on
+# CMAKE_PREFIX_PATH already. Only the scalar component: the vectorized ones
+# need simde.
+find_package(proxsuite 0.6 CONFIG QUIET COMPONENTS proxsuite)
+if(NOT proxsuite_FOUND)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter)
+  execute_process(
+    COMMAND ${Python_EXECUTABLE} -c
+      "import importlib.util, pathlib; print(pathlib.Path(importlib.util.find_spec('proxsuite').origin).parents[4])"
+    OUTPUT_VARIABLE MOBMAN_PROXSUITE_PREFIX OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _mobman_proxsuite_rc)
+  if(NOT _mobman_proxsuite_rc EQUAL 0)
+    message(FATAL_ERROR "ProxSuite not found: pip install proxsuite into ${Python_EXECUTABLE}'s environment "
+                        "(make does), or pass its cmeel.prefix in CMAKE_PREFIX_PATH")
+  endif()
+  find_package(proxsuite 0.6 CONFIG REQUIRED COMPONENTS proxsuite PATHS ${MOBMAN_PROXSUITE_PREFIX} NO_DEFAULT_PATH)
+endif()
 
 include(GNUInstallDirs)
 
@@ -59,6 +79,11 @@ target_include_directories(mobman_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${
 # Private: urdfdom (only cpp/src/io/urdf.cpp includes it); the library is
 # static, so its imported target still reaches consumers' link lines.
 target_link_libraries(mobman_core PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} PRIVATE urdfdom::urdfdom_model)
+# ProxSuite is header-only and only cpp/src/control/whole_body/qp_resolution.cpp
+# includes it: its headers, not its target, so that the installed package's
+# consumers need no ProxSuite (mobman's headers do not include it).
+target_include_directories(mobman_core SYSTEM PRIVATE
+  $<TARGET_PROPERTY:proxsuite::proxsuite,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_features(mobman_core PUBLIC cxx_std_17)
 target_compile_options(mobman_core PRIVATE -Wall -Wextra)
 # Eigen's ABI across the library boundary: the alignment (and so the layout

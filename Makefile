@@ -10,7 +10,7 @@ VENV := .venv
 BUILD := build/cpp
 JOBS ?= $(shell nproc)
 DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev liburdfdom-dev \
-                libgtest-dev libbenchmark-dev python3-pykdl python3-venv ninja-build
+                libgtest-dev libbenchmark-dev libcereal-dev python3-pykdl python3-venv ninja-build
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all demo test system-deps venv install cpp-test py-test sanitize fuzz bench mutate clean
@@ -58,8 +58,11 @@ install: venv $(INSTALL_STAMP)
 demo: install
 	$(VENV)/bin/mobman demo --out mobman-out
 
-cpp-test: system-deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON
+# The C++ builds find ProxSuite (a build requirement, pyproject.toml) in .venv.
+CMAKE_PY := -DPython_EXECUTABLE=$(abspath $(VENV))/bin/python
+
+cpp-test: system-deps $(BUILD_DEPS_STAMP)
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON $(CMAKE_PY)
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
@@ -76,8 +79,8 @@ test: install cpp-test py-test
 SANITIZE_BUILD := build/sanitize
 SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-sanitize: system-deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DMOBMAN_SANITIZE=ON -DMOBMAN_BUILD_TESTS=ON
+sanitize: system-deps $(BUILD_DEPS_STAMP)
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DMOBMAN_SANITIZE=ON -DMOBMAN_BUILD_TESTS=ON $(CMAKE_PY)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
 
@@ -97,7 +100,7 @@ fuzz: install
 # recompiles what includes its file (minutes). Report: build/mutation/.
 MUTANTS ?=
 mutate: install
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON $(CMAKE_PY)
 	cmake --build $(BUILD) -j $(JOBS) --target mobman_tests
 	$(VENV)/bin/python tests/mutation/run.py --build $(BUILD) $(if $(MUTANTS),--only $(MUTANTS))
 
@@ -108,9 +111,9 @@ mutate: install
 BENCH_CPU ?= 1
 bench: install
 	@pin=$$($(VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["platlib"])')/cmeel.prefix; \
-	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_BENCH=ON -DMOBMAN_PIN_PREFIX=$$pin && \
+	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_BENCH=ON -DMOBMAN_PIN_PREFIX=$$pin $(CMAKE_PY) && \
 	cmake -S . -B build/bench-native -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_BENCH=ON -DMOBMAN_NATIVE=ON \
-	  -DMOBMAN_PIN_PREFIX=$$pin
+	  -DMOBMAN_PIN_PREFIX=$$pin $(CMAKE_PY)
 	cmake --build build/bench -j $(JOBS)
 	cmake --build build/bench-native -j $(JOBS)
 	taskset -c $(BENCH_CPU) $(VENV)/bin/python bench/compare.py \

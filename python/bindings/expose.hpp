@@ -31,6 +31,11 @@ void expose_plants(py::module_& m);
 void expose_references(py::module_& m);
 void expose_sim(py::module_& m);
 void expose_experiments(py::module_& m);
+void expose_whole_body(py::module_& m, py::module_& control, py::module_& plants, py::module_& references,
+                       py::module_& experiments);
+
+// One pose from a (4, 4) array: a proper rotation and the last row [0, 0, 0, 1] (ValueError naming `name`).
+Pose pose_arg(py::handle h, const char* name);
 
 // The first `rows` samples of every channel: name -> (rows,) or (rows, width).
 py::dict log_to_dict(const sim::Log& log, py::ssize_t rows);

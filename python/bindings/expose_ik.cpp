@@ -64,6 +64,21 @@ const SrsIk& solver_for(const ArmModel& m) {
   return *e.solver;
 }
 
+Vector7d vector7_arg(py::handle h, const char* name) {
+  const Batch b = as_batch(h, name, {7});
+  if (!b.batch_shape.empty()) throw py::value_error(std::string(name) + ": expected shape (7,), got " + shape_str(b.array));
+  return Eigen::Map<const Vector7d>(b.array.data());
+}
+
+[[noreturn]] void fail(IkStatus s, double out_of_reach) {
+  std::ostringstream m;
+  m << "T: " << to_string(s);
+  if (s == IkStatus::kTooFar || s == IkStatus::kTooClose) m << " by " << out_of_reach << " m";
+  throw py::value_error(m.str());
+}
+
+}  // namespace
+
 Pose pose_arg(py::handle h, const char* name) {
   const Batch b = as_batch(h, name, {4, 4});
   if (!b.batch_shape.empty())
@@ -84,20 +99,6 @@ Pose pose_arg(py::handle h, const char* name) {
   return P;
 }
 
-Vector7d vector7_arg(py::handle h, const char* name) {
-  const Batch b = as_batch(h, name, {7});
-  if (!b.batch_shape.empty()) throw py::value_error(std::string(name) + ": expected shape (7,), got " + shape_str(b.array));
-  return Eigen::Map<const Vector7d>(b.array.data());
-}
-
-[[noreturn]] void fail(IkStatus s, double out_of_reach) {
-  std::ostringstream m;
-  m << "T: " << to_string(s);
-  if (s == IkStatus::kTooFar || s == IkStatus::kTooClose) m << " by " << out_of_reach << " m";
-  throw py::value_error(m.str());
-}
-
-}  // namespace
 
 void expose_ik(PyArm& arm) {
   arm.def(

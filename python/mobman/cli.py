@@ -74,6 +74,9 @@ def _run(args: argparse.Namespace) -> int:
 def _demo(args: argparse.Namespace) -> int:
     results = scenarios.run_all(out=_output_dir(args.out))
     print(scenarios.summary_table(results))
+    for r in results:
+        if r.table:
+            print(f"\n{r.name}:\n{r.table}")
     print(f"figures and metrics.json in {args.out}/")
     return 0
 

@@ -461,3 +461,170 @@ def mrac_direct_parameters(logs: dict, bounds: dict, path: Path) -> Path:
     axes[1].set_xlabel("t [s]")
     axes[0].set_title("Parameter convergence: direct and indirect forms (implied m, I)")
     return _save(fig, path)
+
+
+# ---------------------------------------------------------------- the mobile manipulator (whole-body runs)
+
+def _base_outline(mm) -> np.ndarray:
+    """The base's footprint in its frame B, (5, 2) closed: the wheel contact rectangle (axles a and b,
+    half track c) grown by the tyre radius, the outline drawn for the RMP400 (its body is not modelled)."""
+    p = mm.base.params
+    r = p["wheel_radius"]
+    x0, x1, y = -p["rear_axle"] - r, p["front_axle"] + r, p["half_track"] + 0.3 * r
+    return np.array([[x0, -y], [x1, -y], [x1, y], [x0, y], [x0, -y]])
+
+
+def _in_world(q_b: np.ndarray, points_B: np.ndarray) -> np.ndarray:
+    """Points (k, 2) of B in the world at base pose q_b = [x, y, beta]."""
+    c, s = np.cos(q_b[2]), np.sin(q_b[2])
+    return points_B @ np.array([[c, s], [-s, c]]) + q_b[:2]
+
+
+def _arm_points(mm, q: np.ndarray) -> np.ndarray:
+    """(..., n + 2, 3): the mount point on the deck, the joint origins and the flange, in the world."""
+    frames = mm.arm.frames(q[..., 3:])                       # (..., n + 1, 4, 4) in the arm's frame A
+    c, s = np.cos(q[..., 2]), np.sin(q[..., 2])
+    B = np.zeros(q.shape[:-1] + (4, 4))
+    B[..., 0, 0], B[..., 0, 1], B[..., 1, 0], B[..., 1, 1] = c, -s, s, c
+    B[..., 2, 2] = B[..., 3, 3] = 1.0
+    B[..., 0, 3], B[..., 1, 3] = q[..., 0], q[..., 1]
+    A = B @ mm.mount                                          # (..., 4, 4)
+    joints = (A[..., None, :, :] @ frames)[..., :3, 3]
+    return np.concatenate([A[..., None, :3, 3], joints], axis=-2)
+
+
+def whole_body_path(log: dict, path: Path, title: str = "") -> Path:
+    """The end-effector path in 3-D (desired and actual) with the base's path on the ground."""
+    d, p, q = log["desired_position"], log["ee_position"], log["q"]
+    fig = plt.figure(figsize=(7.5, 6))
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(d[:, 0], d[:, 1], d[:, 2], "k--", lw=1.2, label="desired end-effector")
+    ax.plot(p[:, 0], p[:, 1], p[:, 2], color="tab:blue", lw=1.0, label="end-effector")
+    ax.plot(q[:, 0], q[:, 1], np.zeros(len(q)), color="tab:orange", lw=1.5, label="base (on the ground)")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    pts = np.vstack([d, p, np.column_stack([q[:, :2], np.zeros(len(q))])])
+    mid, span = (pts.max(axis=0) + pts.min(axis=0)) / 2, np.ptp(pts, axis=0).max() / 2
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
+        setter(c - span, c + span)
+    ax.set_zlim(0.0, 2 * span)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_title(title or "End-effector and base paths (world)")
+    return _save(fig, path)
+
+
+def whole_body_top_view(mm, log: dict, path: Path, title: str = "", footprints: int = 9) -> Path:
+    """Top view: the paths, and the base's footprint and arm (projected) at `footprints` instants."""
+    q, p, d = log["q"], log["ee_position"], log["desired_position"]
+    fig, ax = plt.subplots(figsize=(7, 6.5))
+    ax.plot(d[:, 0], d[:, 1], "k--", lw=1.0, label="desired end-effector")
+    ax.plot(p[:, 0], p[:, 1], color="tab:blue", lw=0.8, label="end-effector")
+    ax.plot(q[:, 0], q[:, 1], color="tab:orange", lw=1.5, label="base")
+    outline = _base_outline(mm)
+    for k, i in enumerate(np.linspace(0, len(q) - 1, footprints).astype(int)):
+        ax.plot(*_in_world(q[i], outline).T, color="tab:gray", lw=1.0, label="footprint" if k == 0 else None)
+        ax.plot(*_arm_points(mm, q[i])[:, :2].T, color="tab:green", lw=1.0, marker=".", ms=3,
+                label="arm (projected)" if k == 0 else None)
+        ax.annotate(f"{log['t'][i]:.0f} s", q[i, :2], fontsize=7, color="tab:gray")
+    ax.set_aspect("equal", adjustable="datalim")
+    return _save_single(fig, ax, path, title or "Top view (world)", "x [m]", "y [m]")
+
+
+def whole_body_joints(mm, log: dict, path: Path, title: str = "") -> Path:
+    """The arm's joint angles against their limits."""
+    t, q_a = log["t"], log["q"][:, 3:]
+    lo, hi = mm.arm.lower_limits, mm.arm.upper_limits
+    n = q_a.shape[1]
+    fig, axes = plt.subplots((n + 1) // 2, 2, figsize=(10, 1.9 * ((n + 1) // 2)), sharex=True)
+    for i, ax in enumerate(axes.flat):
+        if i >= n:
+            ax.axis("off")
+            continue
+        ax.plot(t, q_a[:, i], color="tab:blue", lw=1.0)
+        for limit in (lo[i], hi[i]):
+            if np.isfinite(limit):
+                ax.axhline(limit, color="tab:red", ls="--", lw=0.8)
+        ax.set_ylabel(f"q{i + 1} [rad]")
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    fig.suptitle(title or "Joint angles and their limits (dashed)")
+    return _save(fig, path)
+
+
+def whole_body_comparison(mm, logs: dict, path: Path, title: str = "") -> Path:
+    """The arm's manipulability and the joint-limit margin against time for every resolver."""
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
+    lo, hi = mm.arm.lower_limits, mm.arm.upper_limits
+    finite = np.isfinite(lo) & np.isfinite(hi)
+    for name, log in logs.items():
+        q_a = log["q"][:, 3:]
+        ax1.plot(log["t"], mm.arm.manipulability(q_a), lw=1.0, label=name)
+        ax2.plot(log["t"], np.minimum(q_a - lo, hi - q_a)[:, finite].min(axis=1), lw=1.0, label=name)
+    ax1.set_ylabel("manipulability w")
+    ax2.set_ylabel("joint-limit margin [rad]")
+    ax2.set_xlabel("t [s]")
+    for ax in (ax1, ax2):
+        ax.grid(alpha=0.3)
+    ax1.legend(ncol=4, fontsize=8)
+    fig.suptitle(title or "Manipulability and joint-limit margin of every resolver")
+    return _save(fig, path)
+
+
+def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float = 4.0, dpi: int = 60) -> Path:
+    """A GIF of the whole robot (base box, wheels, arm links) and the end-effector's trail,
+    sampled at `fps` frames per simulated second (matplotlib's animation, Pillow writer)."""
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    t, q = log["t"], log["q"]
+    index = np.unique(np.searchsorted(t, np.arange(t[0], t[-1] + 1e-9, 1.0 / fps)).clip(0, len(t) - 1))
+    arm = _arm_points(mm, q[index])                            # (frames, n + 2, 3)
+    p = mm.base.params
+    outline = _base_outline(mm)
+    deck = mm.mount[2, 3]
+    wheels_B = np.array([[p["front_axle"], p["half_track"]], [p["front_axle"], -p["half_track"]],
+                         [-p["rear_axle"], p["half_track"]], [-p["rear_axle"], -p["half_track"]]])
+    fig = plt.figure(figsize=(6, 5))
+    ax = fig.add_subplot(projection="3d")
+    pts = np.vstack([arm.reshape(-1, 3), log["desired_position"]])
+    mid, span = (pts.max(axis=0) + pts.min(axis=0)) / 2, max(np.ptp(pts[:, :2], axis=0).max() / 2, 1.0)
+    ax.set_xlim(mid[0] - span, mid[0] + span)
+    ax.set_ylim(mid[1] - span, mid[1] + span)
+    ax.set_zlim(0.0, max(2.0, pts[:, 2].max()))
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_zlabel("z [m]")
+    d = log["desired_position"]
+    ax.plot(d[:, 0], d[:, 1], d[:, 2], "k--", lw=0.8)
+    bottom, = ax.plot([], [], [], color="tab:gray", lw=1.2)
+    top, = ax.plot([], [], [], color="tab:gray", lw=1.2)
+    wheels, = ax.plot([], [], [], "o", color="black", ms=5)
+    links, = ax.plot([], [], [], "-o", color="tab:green", lw=2.5, ms=3)
+    trail, = ax.plot([], [], [], color="tab:blue", lw=1.0)
+    label = ax.set_title("")
+
+    def draw(k):
+        qb = q[index[k], :3]
+        box = _in_world(qb, outline)
+        bottom.set_data_3d(box[:, 0], box[:, 1], np.full(5, p["wheel_radius"]))
+        top.set_data_3d(box[:, 0], box[:, 1], np.full(5, deck))
+        w = _in_world(qb, wheels_B)
+        wheels.set_data_3d(w[:, 0], w[:, 1], np.full(4, p["wheel_radius"]))
+        links.set_data_3d(arm[k, :, 0], arm[k, :, 1], arm[k, :, 2])
+        tip = arm[: k + 1, -1]
+        trail.set_data_3d(tip[:, 0], tip[:, 1], tip[:, 2])
+        label.set_text(f"{title}  t = {t[index[k]]:.1f} s" if title else f"t = {t[index[k]]:.1f} s")
+        return bottom, top, wheels, links, trail
+
+    FuncAnimation(fig, draw, frames=len(index), blit=False).save(path, writer=PillowWriter(fps=10), dpi=dpi)
+    plt.close(fig)
+    return path
+
+
+def whole_body_figures(mm, log: dict, out: Path, title: str) -> list[Path]:
+    """Every figure of one whole-body run."""
+    return [whole_body_path(log, out / "whole_body_path.png", title),
+            whole_body_top_view(mm, log, out / "whole_body_top_view.png", title),
+            whole_body_joints(mm, log, out / "whole_body_joints.png", title),
+            whole_body_animation(mm, log, out / "whole_body.gif", title)]

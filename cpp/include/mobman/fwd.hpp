@@ -28,6 +28,9 @@ using WholeBodyInputs = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxWholeBod
 using WholeBodyJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs>;
 // The holonomic Jacobian J (6 x (3 + dof)): columns [x, y, beta, q_a].
 using HolonomicJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyConfiguration>;
+// A square matrix over eta (projectors, weights) and a basis of J_n's null
+// space (columns; 2 + dof - rank of them).
+using WholeBodyMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxWholeBodyInputs, kMaxWholeBodyInputs>;
 // Read-only argument of the kernels: any double vector (numpy rows, Eigen vectors).
 using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 

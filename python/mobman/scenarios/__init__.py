@@ -19,7 +19,7 @@ from pathlib import Path
 from mobman._core.sim import SimulationOptions
 from mobman.config import Domain, load, modes
 
-_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold"]
+_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold", "whole_body"]
 
 
 @dataclass
@@ -28,6 +28,7 @@ class Result:
     metrics: dict
     figures: list[str] = field(default_factory=list)
     headline: str = ""  # one short sentence for the summary table
+    table: str = ""     # a comparison of variants, printed by `mobman demo` below the summary
 
     def summary_line(self) -> str:
         return f"{self.name}: {self.headline} ({self.metrics.get('wall_time_s', 0):.2f} s)"

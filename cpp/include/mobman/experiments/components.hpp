@@ -12,20 +12,24 @@
 #include "mobman/control/base/base_tracking_controller.hpp"
 #include "mobman/control/base/velocity_command.hpp"
 #include "mobman/control/interface.hpp"
+#include "mobman/control/whole_body/whole_body_controller.hpp"
 #include "mobman/plants/arm_plant.hpp"
 #include "mobman/plants/constrained_plant.hpp"
 #include "mobman/plants/decoupled_planar_plant.hpp"
 #include "mobman/plants/free_body_plant.hpp"
+#include "mobman/plants/whole_body_kinematic_plant.hpp"
 #include "mobman/references/base_steps.hpp"
 #include "mobman/references/base_trajectory.hpp"
 #include "mobman/references/joint_reference.hpp"
+#include "mobman/references/whole_body_task.hpp"
 
 namespace mobman::components {
 
-using Plants = std::tuple<ArmPlant, FreeBodyPlant, ConstrainedPlant, DecoupledPlanarPlant>;
-using Controllers = std::tuple<ComputedTorque, PdGravity, PiBaseTracking, MracBaseTracking, MracVelocityStep>;
+using Plants = std::tuple<ArmPlant, FreeBodyPlant, ConstrainedPlant, DecoupledPlanarPlant, WholeBodyKinematicPlant>;
+using Controllers =
+    std::tuple<ComputedTorque, PdGravity, PiBaseTracking, MracBaseTracking, MracVelocityStep, WholeBodyController>;
 using ContinuousControllers = std::tuple<PlanarMrac, PlanarDirectMrac>;
-using References = std::tuple<JointReference, BaseTrajectory, PoseStep, NoBaseMotion>;
+using References = std::tuple<JointReference, BaseTrajectory, PoseStep, NoBaseMotion, WholeBodyTask>;
 
 namespace detail {
 template <class... P>
@@ -47,6 +51,7 @@ static_assert(is_controller_for<PiBaseTracking, FreeBodyPlant, BaseTrajectory>::
 static_assert(is_controller_for<PiBaseTracking, ConstrainedPlant, BaseTrajectory>::value);
 static_assert(is_controller_for<MracBaseTracking, FreeBodyPlant, BaseTrajectory>::value);
 static_assert(is_controller_for<MracVelocityStep, FreeBodyPlant, NoBaseMotion>::value);
+static_assert(is_controller_for<WholeBodyController, WholeBodyKinematicPlant, WholeBodyTask>::value);
 static_assert(is_continuous_controller_for<PlanarMrac, DecoupledPlanarPlant, BaseTrajectory>::value);
 static_assert(is_continuous_controller_for<PlanarDirectMrac, DecoupledPlanarPlant, PoseStep>::value);
 

@@ -1,0 +1,266 @@
+#include "mobman/control/whole_body/whole_body_resolver.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+
+#include "mobman/base/skid_steer_kinematics.hpp"
+#include "mobman/control/whole_body/pose_error.hpp"
+#include "mobman/control/whole_body/qp_resolution.hpp"
+#include "mobman/kinematics/manipulability.hpp"
+#include "mobman/kinematics/whole_body_forward_kinematics.hpp"
+#include "mobman/kinematics/whole_body_jacobian.hpp"
+
+namespace mobman {
+namespace {
+
+using TaskByInput = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxWholeBodyInputs, 6>;  // n x 6
+
+// The weighted right pseudo-inverse W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 as
+// a solver of J eta = rhs: `w_inv` is diag(W^-1). Returns false when the
+// 6 x 6 system is not numerically positive definite.
+struct RightInverse {
+  TaskByInput WJt;                // W^-1 J^T
+  Eigen::LLT<Matrix6d> llt;
+  bool factor(const WholeBodyJacobian& J, const WholeBodyInputs& w_inv, double lambda2) noexcept {
+    WJt = w_inv.asDiagonal() * J.transpose();
+    Matrix6d A = J * WJt;
+    A.diagonal().array() += lambda2;
+    llt.compute(A);
+    return llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 1e-12 * std::sqrt(A.trace());
+  }
+  void solve(const Vector6d& rhs, WholeBodyInputs& eta) const noexcept { eta = WJt * llt.solve(rhs); }
+  // eta += (I - J^# J) s: the part of s that does not move the task.
+  void add_projected(const WholeBodyJacobian& J, const WholeBodyInputs& s, WholeBodyInputs& eta) const noexcept {
+    eta += s - WJt * llt.solve(J * s);
+  }
+};
+
+double smallest_singular_value(const WholeBodyJacobian& J) noexcept {
+  const Matrix6d JJt = J * J.transpose();
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eig(JJt, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
+}
+
+// Maciejewski and Klein's damping: 0 above eps, growing to lambda_max at s = 0.
+double damping_squared(double s, double eps, double lambda_max) noexcept {
+  if (s >= eps) return 0.0;
+  const double r = s / eps;
+  return (1.0 - r * r) * lambda_max * lambda_max;
+}
+
+}  // namespace
+
+void QpOptions::check(const std::string& where) const {
+  if (!(damper_stop < damper_influence))
+    options::refuse(options::key_of<QpOptions>(where, "damper_stop"),
+                    "must be < damper_influence (" + format_value(damper_influence) + "), got " +
+                        format_value(damper_stop));
+}
+
+WholeBodyResolver::WholeBodyResolver(const MobileManipulator& model, ResolverKind kind,
+                                     const WholeBodyResolverOptions& options)
+    : model_(model), kind_(kind), options_(options) {
+  validate(options_, "options");
+  manipulability_only_ = options_.objective;
+  manipulability_only_.joint_limits = manipulability_only_.heading = manipulability_only_.obstacles = 0.0;
+  arm_objective_ = manipulability_only_;
+  arm_objective_.joint_limits = options_.objective.joint_limits;
+  const int n = model_.input_size();
+  rate_limits_.resize(n);
+  rate_limits_(0) = model_.limits().base_speed;
+  rate_limits_(1) = model_.limits().base_yaw_rate;
+  rate_limits_.tail(model_.arm_dof()) = model_.arm().velocity_limits();
+  partition_.resize(n);
+  for (int i = 0; i < n; ++i) partition_(i) = i;
+  if (kind_ == ResolverKind::kQp) qp_ = std::make_unique<QpResolution>(model_, options_.qp, options_.objective);
+}
+
+WholeBodyResolver::~WholeBodyResolver() = default;
+WholeBodyResolver::WholeBodyResolver(WholeBodyResolver&&) noexcept = default;
+WholeBodyResolver& WholeBodyResolver::operator=(WholeBodyResolver&&) noexcept = default;
+
+Vector6d WholeBodyResolver::task_command(const VectorRef& q, const Pose& desired,
+                                         const Vector6d& desired_twist) const noexcept {
+  Vector6d nu = pose_error(desired, whole_body_forward_kinematics(model_, q));
+  nu.head<3>() *= options_.position_gain;
+  nu.tail<3>() *= options_.orientation_gain;
+  return nu + desired_twist;
+}
+
+double WholeBodyResolver::scale_into_limits(WholeBodyInputs& eta) const noexcept {
+  double ratio = (eta.array().abs() / rate_limits_.array()).maxCoeff();
+  const Eigen::Vector2d wheels = wheel_speeds(model_.base(), eta(0), eta(1));
+  ratio = std::max(ratio, wheels.cwiseAbs().maxCoeff() / model_.limits().wheel_speed);
+  if (!(ratio > 1.0)) return 1.0;
+  eta /= ratio;
+  return 1.0 / ratio;
+}
+
+const ResolverReport& WholeBodyResolver::step(const VectorRef& q, const Pose& desired, const Vector6d& desired_twist,
+                                              WholeBodyInputs& eta) noexcept {
+  WholeBodyJacobian Jn;
+  whole_body_jacobian(model_, q, Jn);
+  const Vector6d nu = task_command(q, desired, desired_twist);
+  report_ = ResolverReport{};
+  report_.min_singular_value = smallest_singular_value(Jn);
+  report_.singular = report_.min_singular_value < options_.singular_threshold;
+  solve(q, Jn, nu, eta);
+  if (!eta.allFinite()) {  // non-finite inputs: stop rather than pass NaN on
+    eta.setZero(model_.input_size());
+    report_.solved = false;
+  }
+  if (kind_ != ResolverKind::kQp) report_.rate_scale = scale_into_limits(eta);
+  return report_;
+}
+
+void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
+                              WholeBodyInputs& eta) noexcept {
+  const int n = model_.input_size();
+  const double alpha = options_.null_space_gain;
+  const double dls2 =
+      damping_squared(report_.min_singular_value, options_.singular_threshold, options_.max_damping);
+  WholeBodyInputs w_inv = WholeBodyInputs::Ones(n), gradient;
+  RightInverse inv;
+  // Undamped where J J^T factors, the dls damping where it does not.
+  const auto factor = [&](double lambda2) {
+    if (inv.factor(Jn, w_inv, lambda2)) return;
+    report_.damping = std::sqrt(std::max(dls2, options_.singular_threshold * options_.singular_threshold));
+    inv.factor(Jn, w_inv, report_.damping * report_.damping);
+  };
+  switch (kind_) {
+    case ResolverKind::kPinv:
+    case ResolverKind::kProjectedGradient:
+    case ResolverKind::kDls: {
+      const SecondaryObjectiveOptions& H = kind_ == ResolverKind::kPinv ? manipulability_only_ : options_.objective;
+      report_.objective = secondary_objective(model_, H, q, Jn, gradient);
+      if (kind_ == ResolverKind::kDls) report_.damping = std::sqrt(dls2);
+      factor(report_.damping * report_.damping);
+      inv.solve(nu, eta);
+      inv.add_projected(Jn, alpha * gradient, eta);
+      return;
+    }
+    case ResolverKind::kWpinv: {
+      report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
+      const double m = manipulability(model_.arm(), q.tail(model_.arm_dof()));
+      const double s = std::min(1.0, m / options_.wpinv.manipulability_reference);
+      w_inv.head<2>().setConstant(1.0 / (1.0 + (options_.wpinv.base_weight - 1.0) * s * s));
+      factor(0.0);
+      inv.solve(nu, eta);
+      inv.add_projected(Jn, alpha * w_inv.cwiseProduct(gradient), eta);
+      return;
+    }
+    case ResolverKind::kPriority:
+      task_priority(q, Jn, nu, eta);
+      return;
+    case ResolverKind::kReducedGradient:
+      reduced_gradient(q, Jn, nu, eta);
+      return;
+    case ResolverKind::kQp: {
+      report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
+      report_.solved = qp_->solve(q, Jn, nu, eta, report_.iterations);
+      if (report_.solved) return;
+      // The dls solution within the limits, reported as not solved.
+      report_.damping = std::sqrt(dls2);
+      factor(dls2);
+      inv.solve(nu, eta);
+      report_.rate_scale = scale_into_limits(eta);
+      return;
+    }
+  }
+}
+
+void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
+                                      WholeBodyInputs& eta) noexcept {
+  const int n = model_.input_size();
+  RightInverse inv;
+  if (!inv.factor(Jn, WholeBodyInputs::Ones(n), 0.0)) {
+    report_.damping = options_.max_damping;
+    inv.factor(Jn, WholeBodyInputs::Ones(n), report_.damping * report_.damping);
+  }
+  inv.solve(nu, eta);
+  // The second level: heading and the nearest obstacle inside d_0, as rows
+  // (an inactive row is zero, and so is its share of the step).
+  const SecondaryObjectiveOptions& o = options_.objective;
+  Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxWholeBodyInputs> J2 =
+      Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxWholeBodyInputs>::Zero(2, n);
+  Eigen::Vector2d nu2 = Eigen::Vector2d::Zero();
+  WholeBodyRow row;
+  if (options_.priority.heading_gain > 0) {
+    const double phi = heading_angle(model_, q, Jn, row);
+    J2.row(0) = row;
+    nu2(0) = -options_.priority.heading_gain * phi;
+  }
+  double nearest = o.obstacle_influence;
+  for (int k = 0; k < o.obstacle_count() && options_.priority.obstacle_gain > 0; ++k) {
+    const double d = obstacle_clearance(model_, o.obstacle(k), o.base_radius, q, row);
+    if (d >= nearest) continue;
+    nearest = d;
+    J2.row(1) = row;
+    nu2(1) = options_.priority.obstacle_gain * (o.obstacle_influence - d);
+  }
+  // J2 N1 (N1 = I - J^+ J, symmetric and idempotent) and its damped right inverse.
+  Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxWholeBodyInputs> J2N(2, n);
+  for (int r = 0; r < 2; ++r) {
+    WholeBodyInputs projected = WholeBodyInputs::Zero(n);
+    inv.add_projected(Jn, J2.row(r).transpose(), projected);
+    J2N.row(r) = projected.transpose();
+  }
+  Eigen::Matrix2d A = J2N * J2N.transpose();
+  A.diagonal().array() += options_.priority.damping * options_.priority.damping;
+  const Eigen::LLT<Eigen::Matrix2d> llt(A);
+  // The third level: alpha grad H of the arm's objective, without what would move level 2.
+  WholeBodyInputs gradient;
+  report_.objective = secondary_objective(model_, arm_objective_, q, Jn, gradient);
+  const WholeBodyInputs g = options_.null_space_gain * gradient;
+  const WholeBodyInputs z = J2N.transpose() * llt.solve(nu2 - J2 * eta) + g - J2N.transpose() * llt.solve(J2N * g);
+  inv.add_projected(Jn, z, eta);
+}
+
+void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
+                                         WholeBodyInputs& eta) noexcept {
+  const int n = model_.input_size(), nb = n - 6;
+  const auto columns_of = [&](int first, int count, auto& out) {
+    for (int k = 0; k < count; ++k) out.col(k) = Jn.col(partition_(first + k));
+  };
+  Matrix6d JA;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs> JB(6, nb);
+  columns_of(0, 6, JA);
+  Eigen::PartialPivLU<Matrix6d> lu(JA);
+  if (!(lu.rcond() >= options_.rg.min_conditioning)) {
+    // Pick the 6 most independent columns (column-pivoting QR's order).
+    const Eigen::ColPivHouseholderQR<WholeBodyJacobian> qr(Jn);
+    const auto& perm = qr.colsPermutation().indices();
+    for (int i = 0; i < n; ++i) partition_(i) = perm(i);
+    std::sort(partition_.data(), partition_.data() + 6);
+    std::sort(partition_.data() + 6, partition_.data() + n);
+    columns_of(0, 6, JA);
+    lu.compute(JA);
+  }
+  columns_of(6, nb, JB);
+  WholeBodyInputs gradient;
+  report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
+  Vector6d gA;
+  WholeBodyInputs gB(nb);
+  for (int k = 0; k < 6; ++k) gA(k) = gradient(partition_(k));
+  for (int k = 0; k < nb; ++k) gB(k) = gradient(partition_(6 + k));
+  if (!(lu.rcond() > 1e-12)) {  // every 6 columns singular: the damped solution
+    report_.damping = options_.max_damping;
+    RightInverse inv;
+    inv.factor(Jn, WholeBodyInputs::Ones(n), report_.damping * report_.damping);
+    inv.solve(nu, eta);
+    return;
+  }
+  // J_A^-1 J_B, then eta_B = alpha (g_B - (J_A^-1 J_B)^T g_A), eta_A = J_A^-1 (nu - J_B eta_B).
+  const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs> JAinvJB = lu.solve(JB);
+  const WholeBodyInputs etaB = options_.null_space_gain * (gB - JAinvJB.transpose() * gA);
+  const Vector6d etaA = lu.solve(nu - JB * etaB);
+  eta.resize(n);
+  for (int k = 0; k < 6; ++k) eta(partition_(k)) = etaA(k);
+  for (int k = 0; k < nb; ++k) eta(partition_(6 + k)) = etaB(k);
+}
+
+}  // namespace mobman
