@@ -534,7 +534,7 @@ def whole_body_top_view(mm, log: dict, path: Path, title: str = "", footprints: 
 def whole_body_joints(mm, log: dict, path: Path, title: str = "") -> Path:
     """The arm's joint angles against their limits."""
     t, q_a = log["t"], log["q"][:, 3:]
-    lo, hi = mm.arm.lower_limits, mm.arm.upper_limits
+    lo, hi = mm.arm.joint_limits
     n = q_a.shape[1]
     fig, axes = plt.subplots((n + 1) // 2, 2, figsize=(10, 1.9 * ((n + 1) // 2)), sharex=True)
     for i, ax in enumerate(axes.flat):
@@ -556,7 +556,7 @@ def whole_body_joints(mm, log: dict, path: Path, title: str = "") -> Path:
 def whole_body_comparison(mm, logs: dict, path: Path, title: str = "") -> Path:
     """The arm's manipulability and the joint-limit margin against time for every resolver."""
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
-    lo, hi = mm.arm.lower_limits, mm.arm.upper_limits
+    lo, hi = mm.arm.joint_limits
     finite = np.isfinite(lo) & np.isfinite(hi)
     for name, log in logs.items():
         q_a = log["q"][:, 3:]

@@ -37,6 +37,7 @@ WholeBodyResolverOptions resolver_options() {
   o.position_gain = 5.0;
   o.orientation_gain = 5.0;
   o.null_space_gain = 1.0;
+  o.null_space_share = 0.5;
   o.singular_threshold = 0.02;
   o.max_damping = 0.05;
   o.objective.manipulability = 1.0;
@@ -47,8 +48,7 @@ WholeBodyResolverOptions resolver_options() {
   o.objective.obstacle_circles << 1.5, 0.8, 0.3;
   o.objective.base_radius = 0.68;
   o.objective.obstacle_influence = 0.5;
-  o.wpinv.base_weight = 50.0;
-  o.wpinv.manipulability_reference = 0.1;
+  o.wpinv.base_weight = 5.0;
   o.priority.heading_gain = 1.0;
   o.priority.obstacle_gain = 1.0;
   o.priority.damping = 1e-3;
@@ -344,6 +344,7 @@ TEST(WholeBodyResolver, PriorityTurnsTheBaseTowardsTheEndEffector) {
   WholeBodyResolverOptions o = resolver_options();
   o.objective.obstacle_circles.resize(0);
   o.priority.heading_gain = 0.1;  // slow enough for the arm's joint-rate limits (no rate scaling)
+  o.null_space_share = 1.0;       // nor a bound on the second level
   WholeBodyResolver r(mm, ResolverKind::kPriority, o);
   std::mt19937 rng(11);
   for (int trial = 0; trial < 50; ++trial) {
@@ -392,9 +393,9 @@ TEST(WholeBodyResolver, RefusesBadOptionsByName) {
   o.objective.obstacle_circles << 1, 2, -0.5;
   EXPECT_NE(refusal([&] { WholeBodyResolver(mm, ResolverKind::kProjectedGradient, o); }).find("radius must be > 0"), std::string::npos);
   o = resolver_options();
-  o.wpinv.base_weight = 0.5;
+  o.wpinv.base_weight = 0.0;
   EXPECT_EQ(refusal([&] { WholeBodyResolver(mm, ResolverKind::kWpinv, o); }),
-            "options.wpinv.base_weight: must be >= 1, got 0.5");
+            "options.wpinv.base_weight: must be > 0, got 0");
 }
 
 }  // namespace

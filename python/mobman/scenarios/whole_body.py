@@ -74,7 +74,7 @@ def simulate(mm: MobileManipulator, options) -> tuple[dict, dict | None, float]:
 
 def joint_limit_margin(mm: MobileManipulator, q_a: np.ndarray) -> np.ndarray:
     """min over the joints of the distance to the nearer limit [rad], per sample (joints with finite limits)."""
-    lo, hi = mm.arm.lower_limits, mm.arm.upper_limits
+    lo, hi = mm.arm.joint_limits
     finite = np.isfinite(lo) & np.isfinite(hi)
     margin = np.minimum(q_a - lo, hi - q_a)[:, finite]
     return margin.min(axis=1) if margin.size else np.full(len(q_a), np.inf)

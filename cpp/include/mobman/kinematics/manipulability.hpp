@@ -16,6 +16,8 @@ double manipulability(const ArmModel& model, const VectorRef& q) noexcept;
 // [z_j x (p - o_j); z_j]: for i <= j, dJ_j/dq_i = [z_i x J_j,lin; z_i x z_j],
 // for i > j, [z_j x J_i,lin; 0]). Defined everywhere the singular values are
 // distinct (exact for a repeated one only when it is the zero one alone).
+// For dof >= 6 with J J^T well conditioned the same gradient comes from its
+// Cholesky factor, dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F (five times cheaper).
 double manipulability_gradient(const ArmModel& model, const VectorRef& q, VectorJ& gradient) noexcept;
 
 }  // namespace mobman

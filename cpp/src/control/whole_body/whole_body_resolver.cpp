@@ -10,7 +10,6 @@
 #include "mobman/base/skid_steer_kinematics.hpp"
 #include "mobman/control/whole_body/pose_error.hpp"
 #include "mobman/control/whole_body/qp_resolution.hpp"
-#include "mobman/kinematics/manipulability.hpp"
 #include "mobman/kinematics/whole_body_forward_kinematics.hpp"
 #include "mobman/kinematics/whole_body_jacobian.hpp"
 
@@ -33,9 +32,9 @@ struct RightInverse {
     return llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 1e-12 * std::sqrt(A.trace());
   }
   void solve(const Vector6d& rhs, WholeBodyInputs& eta) const noexcept { eta = WJt * llt.solve(rhs); }
-  // eta += (I - J^# J) s: the part of s that does not move the task.
-  void add_projected(const WholeBodyJacobian& J, const WholeBodyInputs& s, WholeBodyInputs& eta) const noexcept {
-    eta += s - WJt * llt.solve(J * s);
+  // (I - J^# J) s: the part of s that does not move the task.
+  WholeBodyInputs projected(const WholeBodyJacobian& J, const WholeBodyInputs& s) const noexcept {
+    return s - WJt * llt.solve(J * s);
   }
 };
 
@@ -53,6 +52,14 @@ double damping_squared(double s, double eps, double lambda_max) noexcept {
 }
 
 }  // namespace
+
+double WholeBodyResolver::joint_weight(int i, double q) const noexcept {
+  const JointLimits& l = model_.arm().joint(i).limits;
+  if (!std::isfinite(l.lower) || !std::isfinite(l.upper)) return 1.0;
+  const double up = std::max(l.upper - q, 1e-9), down = std::max(q - l.lower, 1e-9), range = l.upper - l.lower;
+  // |dP/dq| of P = range^2 / (4 (q_max - q)(q - q_min)).
+  return 1.0 + range * range * std::abs(up - down) / (4.0 * up * up * down * down);
+}
 
 void QpOptions::check(const std::string& where) const {
   if (!(damper_stop < damper_influence))
@@ -89,6 +96,12 @@ Vector6d WholeBodyResolver::task_command(const VectorRef& q, const Pose& desired
   nu.head<3>() *= options_.position_gain;
   nu.tail<3>() *= options_.orientation_gain;
   return nu + desired_twist;
+}
+
+WholeBodyInputs WholeBodyResolver::bounded_secondary(WholeBodyInputs s) const noexcept {
+  const double ratio = (s.array().abs() / rate_limits_.array()).maxCoeff();
+  if (ratio > options_.null_space_share) s *= options_.null_space_share / ratio;
+  return s;
 }
 
 double WholeBodyResolver::scale_into_limits(WholeBodyInputs& eta) const noexcept {
@@ -140,17 +153,16 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
       if (kind_ == ResolverKind::kDls) report_.damping = std::sqrt(dls2);
       factor(report_.damping * report_.damping);
       inv.solve(nu, eta);
-      inv.add_projected(Jn, alpha * gradient, eta);
+      eta += bounded_secondary(inv.projected(Jn, alpha * gradient));
       return;
     }
     case ResolverKind::kWpinv: {
       report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
-      const double m = manipulability(model_.arm(), q.tail(model_.arm_dof()));
-      const double s = std::min(1.0, m / options_.wpinv.manipulability_reference);
-      w_inv.head<2>().setConstant(1.0 / (1.0 + (options_.wpinv.base_weight - 1.0) * s * s));
+      w_inv(0) = w_inv(1) = 1.0 / options_.wpinv.base_weight;
+      for (int i = 0; i < model_.arm_dof(); ++i) w_inv(2 + i) = 1.0 / joint_weight(i, q(3 + i));
       factor(0.0);
       inv.solve(nu, eta);
-      inv.add_projected(Jn, alpha * w_inv.cwiseProduct(gradient), eta);
+      eta += bounded_secondary(inv.projected(Jn, alpha * w_inv.cwiseProduct(gradient)));
       return;
     }
     case ResolverKind::kPriority:
@@ -205,9 +217,7 @@ void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobia
   // J2 N1 (N1 = I - J^+ J, symmetric and idempotent) and its damped right inverse.
   Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxWholeBodyInputs> J2N(2, n);
   for (int r = 0; r < 2; ++r) {
-    WholeBodyInputs projected = WholeBodyInputs::Zero(n);
-    inv.add_projected(Jn, J2.row(r).transpose(), projected);
-    J2N.row(r) = projected.transpose();
+    J2N.row(r) = inv.projected(Jn, J2.row(r).transpose()).transpose();
   }
   Eigen::Matrix2d A = J2N * J2N.transpose();
   A.diagonal().array() += options_.priority.damping * options_.priority.damping;
@@ -217,7 +227,7 @@ void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobia
   report_.objective = secondary_objective(model_, arm_objective_, q, Jn, gradient);
   const WholeBodyInputs g = options_.null_space_gain * gradient;
   const WholeBodyInputs z = J2N.transpose() * llt.solve(nu2 - J2 * eta) + g - J2N.transpose() * llt.solve(J2N * g);
-  inv.add_projected(Jn, z, eta);
+  eta += bounded_secondary(inv.projected(Jn, z));
 }
 
 void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
@@ -256,7 +266,10 @@ void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJaco
   }
   // J_A^-1 J_B, then eta_B = alpha (g_B - (J_A^-1 J_B)^T g_A), eta_A = J_A^-1 (nu - J_B eta_B).
   const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs> JAinvJB = lu.solve(JB);
-  const WholeBodyInputs etaB = options_.null_space_gain * (gB - JAinvJB.transpose() * gA);
+  WholeBodyInputs etaB = options_.null_space_gain * (gB - JAinvJB.transpose() * gA);
+  double ratio = 0.0;
+  for (int k = 0; k < nb; ++k) ratio = std::max(ratio, std::abs(etaB(k)) / rate_limits_(partition_(6 + k)));
+  if (ratio > options_.null_space_share) etaB *= options_.null_space_share / ratio;
   const Vector6d etaA = lu.solve(nu - JB * etaB);
   eta.resize(n);
   for (int k = 0; k < 6; ++k) eta(partition_(k)) = etaA(k);

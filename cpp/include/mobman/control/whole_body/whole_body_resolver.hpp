@@ -10,11 +10,13 @@
 //   pinv      the seed's law (3.140): J_n^+ nu + (I - J_n^+ J_n) alpha grad m,
 //             grad m the arm's manipulability gradient (the seed's "maximum
 //             manipulability"); J_n is J_n(q_c) in both places (the errata).
-//   wpinv     weighted: min eta^T W eta, W = diag(w_b, w_b, 1 ... 1), with
-//             w_b = 1 + (base_weight - 1) min(1, m / m_ref)^2: while the arm is
-//             dexterous (m near m_ref) the base is expensive and small
-//             corrections use the arm; a large displacement stretches the arm,
-//             m falls, and the base takes over. Null space: alpha W^-1 grad H.
+//   wpinv     weighted least norm: min eta^T W eta, W = diag(w_b, w_b, w_1 .. w_n),
+//             w_b = base_weight (the base's cost against a joint's) and
+//             w_i = 1 + |dP/dq_i| with Chan and Dubey's joint-limit criterion
+//             P = sum (q_max - q_min)^2 / (4 (q_max - q)(q - q_min)) (IEEE TRA
+//             11(2), 1995): small corrections use the arm while its joints are
+//             far from their limits; as a joint nears one its cost grows without
+//             bound and the base takes over. Null space: alpha W^-1 grad H.
 //   dls       damped least squares J^T (J J^T + lambda^2 I)^-1 nu + the same
 //             null-space term, lambda^2 = (1 - (s/eps)^2) lambda_max^2 below the
 //             threshold s < eps of the smallest singular value s, 0 above
@@ -33,6 +35,8 @@
 //             the seed's law with the whole objective H (pinv is pg with H = m).
 //   qp        a quadratic program per period, after Haviland et al. (RA-L 2022):
 //             control/whole_body/qp_resolution.hpp.
+// The secondary (null-space) motion of every mode but qp is bounded to
+// null_space_share of the rate limits, so that it cannot crowd out the task.
 // Every mode but qp then scales eta_d uniformly (the direction kept) into the
 // joint-rate, base-speed, yaw-rate and wheel-speed limits; the qp has them as
 // constraints. Where J J^T is numerically singular (its Cholesky factor
@@ -51,15 +55,10 @@ namespace mobman {
 enum class ResolverKind { kPinv, kWpinv, kDls, kPriority, kReducedGradient, kProjectedGradient, kQp };
 
 struct WeightedPinvOptions {
-  double base_weight = kUnset;              // w_b at m >= m_ref (>= 1)
-  double manipulability_reference = kUnset; // m_ref
+  double base_weight = kUnset;  // w_b
   static auto fields() {
-    using S = WeightedPinvOptions;
-    using namespace options;
-    return std::make_tuple(
-        option("base_weight", &S::base_weight, at_least(1.0), "cost of base motion against arm motion at m >= m_ref"),
-        option("manipulability_reference", &S::manipulability_reference, positive(),
-               "m_ref, the arm's manipulability at which the base is most expensive"));
+    return std::make_tuple(options::option("base_weight", &WeightedPinvOptions::base_weight, options::positive(),
+                                           "w_b: the cost of base motion against a joint's far from its limits"));
   }
 };
 
@@ -125,6 +124,7 @@ struct WholeBodyResolverOptions {
   double position_gain = kUnset;     // k_p [1/s]
   double orientation_gain = kUnset;  // k_o [1/s]
   double null_space_gain = kUnset;   // alpha
+  double null_space_share = kUnset;  // the largest share of a rate limit the secondary motion may take
   double singular_threshold = kUnset;  // eps: smallest singular value of J_n below which the task is near-singular
   double max_damping = kUnset;         // lambda_max
   SecondaryObjectiveOptions objective;
@@ -139,6 +139,8 @@ struct WholeBodyResolverOptions {
         option("position_gain", &S::position_gain, non_negative(), "k_p of nu = xi_d' + K e [1/s]"),
         option("orientation_gain", &S::orientation_gain, non_negative(), "k_o of nu = xi_d' + K e [1/s]"),
         option("null_space_gain", &S::null_space_gain, non_negative(), "alpha of the null-space gradient step"),
+        option("null_space_share", &S::null_space_share, options::Domain{0.0, 1.0, true, false},
+               "largest share of any rate limit the secondary (null-space) motion may take"),
         option("singular_threshold", &S::singular_threshold, positive(),
                "eps: J_n's smallest singular value below which the task is near-singular (damped in dls)"),
         option("max_damping", &S::max_damping, positive(), "lambda_max of the damped least squares"),
@@ -180,6 +182,11 @@ class WholeBodyResolver {
 
   // eta scaled uniformly into the rate limits (returns the factor, <= 1).
   double scale_into_limits(WholeBodyInputs& eta) const noexcept;
+  // A secondary motion s scaled uniformly so that no entry takes more than
+  // null_space_share of its rate limit: the task keeps the rest.
+  WholeBodyInputs bounded_secondary(WholeBodyInputs s) const noexcept;
+  // wpinv's weight of joint i at angle q: 1 + |dP/dq_i| (Chan and Dubey).
+  double joint_weight(int i, double q) const noexcept;
 
   ResolverKind kind() const noexcept { return kind_; }
   const MobileManipulator& model() const noexcept { return model_; }
