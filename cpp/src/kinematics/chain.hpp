@@ -94,6 +94,15 @@ MOBMAN_CHAIN_INLINE Eigen::Vector4d times(const Frame4& T, const Eigen::Vector3d
   return T.c[0] * x(0) + T.c[1] * x(1) + T.c[2] * x(2) + T.c[3];
 }
 
+// Column i of a Jacobian (rows: linear, angular) for joint axis z and
+// d = tip origin - joint origin, both with a 4th entry 0: v = z x d (seed
+// 3.16 for revolute joints), w = z.
+template <class Matrix>
+MOBMAN_CHAIN_INLINE void set_column(Matrix& J, int i, const Eigen::Vector4d& z, const Eigen::Vector4d& d) noexcept {
+  J.col(i).template head<3>() = z.cross3(d).template head<3>();
+  J.col(i).template tail<3>() = z.template head<3>();
+}
+
 // Compile-time joint count N (0: the model's, at run time) and capacity.
 template <int N>
 inline int dof(const ArmModel& model) noexcept {

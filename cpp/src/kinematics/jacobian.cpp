@@ -7,12 +7,7 @@
 namespace mobman {
 namespace {
 
-// Column i for joint axis z (base frame) and d = tip origin - joint origin,
-// both with a 4th entry 0: v = z x d (seed 3.16 for revolute joints), w = z.
-inline void set_column(Jacobian& J, int i, const Eigen::Vector4d& z, const Eigen::Vector4d& d) noexcept {
-  J.col(i).head<3>() = z.cross3(d).head<3>();
-  J.col(i).tail<3>() = z.head<3>();
-}
+using chain::set_column;
 
 // Base-frame columns re-expressed in the tip frame (R: tip orientation).
 inline void rotate_to_tip(Jacobian& J, const Eigen::Matrix3d& R) noexcept {

@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "whole_body_chain.hpp"
+
 namespace mobman {
 
 Pose base_pose(double x, double y, double beta) noexcept {
@@ -18,8 +20,13 @@ Pose arm_base_pose(const MobileManipulator& model, const VectorRef& q) noexcept 
   return base_pose(q(0), q(1), q(2)) * model.mount();
 }
 
+// A (the arm's chain from its base frame) run in the world (whole_body_chain.hpp).
 Pose whole_body_forward_kinematics(const MobileManipulator& model, const VectorRef& q) noexcept {
-  return arm_base_pose(model, q) * forward_kinematics(model.arm(), q.tail(model.arm_dof()));
+  assert(q.size() == model.configuration_size());
+  return chain::dispatch(model.arm(), [&](auto K) {
+    chain::BaseHeading base;
+    return chain::run_in_world<decltype(K)>(model, q.data(), base, [](int, const chain::Frame4&) {}).pose();
+  });
 }
 
 Vector6d task_vector(const Pose& end_effector) noexcept {

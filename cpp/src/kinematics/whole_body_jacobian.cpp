@@ -4,63 +4,52 @@
 #include <cmath>
 
 #include "mobman/base/skid_steer_kinematics.hpp"
-#include "mobman/kinematics/jacobian.hpp"
 #include "mobman/kinematics/jacobian_derivative.hpp"
 #include "mobman/kinematics/whole_body_forward_kinematics.hpp"
+#include "whole_body_chain.hpp"
 
 namespace mobman {
 namespace {
 
-// The arm's part, in world coordinates: its Jacobian rotated by R_WA, and the
-// end-effector's position relative to the base frame's origin, r = p_E - p_B.
-struct ArmInWorld {
-  Jacobian J;
-  Eigen::Vector3d r;
-};
-
-void arm_in_world(const MobileManipulator& model, const VectorRef& q, ArmInWorld& out) noexcept {
-  const int n = model.arm_dof();
-  FrameArray frames;
-  joint_frames(model.arm(), q.tail(n), frames);
-  jacobian_from_frames(n, frames, out.J, JacobianFrame::kBase);
-  const Pose A = arm_base_pose(model, q);
-  out.J.topRows<3>() = A.R * out.J.topRows<3>();
-  out.J.bottomRows<3>() = A.R * out.J.bottomRows<3>();
-  out.r = A * frames[static_cast<size_t>(n)].p;
-  out.r.x() -= q(0);
-  out.r.y() -= q(1);
+// The arm's columns of J and J_n in the world, written from column `first`
+// of J; returns r = p_E - p_B (the base columns' lever) and beta's cosine and
+// sine (whole_body_chain.hpp).
+template <class Matrix>
+Eigen::Vector3d arm_columns(const MobileManipulator& model, const VectorRef& q, Matrix& J, int first,
+                            chain::BaseHeading& base) noexcept {
+  return chain::dispatch(model.arm(), [&](auto K) {
+    return chain::arm_columns_in_world<decltype(K)>(model, q.data(), J, first, base);
+  });
 }
 
 }  // namespace
 
 void holonomic_jacobian(const MobileManipulator& model, const VectorRef& q, HolonomicJacobian& J) noexcept {
   assert(q.size() == model.configuration_size());
-  ArmInWorld arm;
-  arm_in_world(model, q, arm);
   J.resize(6, model.configuration_size());
+  chain::BaseHeading base;
+  const Eigen::Vector3d r = arm_columns(model, q, J, 3, base);
   J.leftCols<3>().setZero();
   J(0, 0) = 1.0;
   J(1, 1) = 1.0;
-  J(0, 2) = -arm.r.y();  // e_z x r
-  J(1, 2) = arm.r.x();
+  J(0, 2) = -r.y();  // e_z x r
+  J(1, 2) = r.x();
   J(5, 2) = 1.0;
-  J.rightCols(model.arm_dof()) = arm.J;
 }
 
 void whole_body_jacobian(const MobileManipulator& model, const VectorRef& q, WholeBodyJacobian& Jn) noexcept {
   assert(q.size() == model.configuration_size());
-  ArmInWorld arm;
-  arm_in_world(model, q, arm);
-  const Matrix32 S = velocity_map(q(2), model.base().x_icr);
-  // [x', y', beta'] = S [v, omega]: the base columns of J times S.
   Jn.resize(6, model.input_size());
+  chain::BaseHeading base;
+  const Eigen::Vector3d r = arm_columns(model, q, Jn, 2, base);
+  const Matrix32 S = velocity_map(base.c, base.s, model.base().x_icr);
+  // [x', y', beta'] = S [v, omega]: the base columns of J times S.
   Jn.leftCols<2>().setZero();
   for (int k = 0; k < 2; ++k) {
-    Jn(0, k) = S(0, k) - arm.r.y() * S(2, k);
-    Jn(1, k) = S(1, k) + arm.r.x() * S(2, k);
+    Jn(0, k) = S(0, k) - r.y() * S(2, k);
+    Jn(1, k) = S(1, k) + r.x() * S(2, k);
     Jn(5, k) = S(2, k);
   }
-  Jn.rightCols(model.arm_dof()) = arm.J;
 }
 
 Vector6d whole_body_jacobian_derivative_times_velocity(const MobileManipulator& model, const VectorRef& q,
@@ -70,19 +59,20 @@ Vector6d whole_body_jacobian_derivative_times_velocity(const MobileManipulator& 
   const auto q_a = q.tail(n);
   const auto qd_a = eta.tail(n);
   const double omega = eta(1);
-  ArmInWorld arm;
-  arm_in_world(model, q, arm);
-  const Matrix32 S = velocity_map(q(2), model.base().x_icr);
+  Jacobian J_arm(6, n);  // in the world
+  chain::BaseHeading base;
+  const Eigen::Vector3d r = arm_columns(model, q, J_arm, 0, base);
+  const Matrix32 S = velocity_map(base.c, base.s, model.base().x_icr);
   const Eigen::Vector3d v_base(S(0, 0) * eta(0) + S(0, 1) * omega, S(1, 0) * eta(0) + S(1, 1) * omega, 0.0);
   const Eigen::Vector3d w_base(0.0, 0.0, omega);
-  const Eigen::Vector3d v_arm = arm.J.topRows<3>() * qd_a, w_arm = arm.J.bottomRows<3>() * qd_a;
+  const Eigen::Vector3d v_arm = J_arm.topRows<3>() * qd_a, w_arm = J_arm.bottomRows<3>() * qd_a;
   const Eigen::Matrix3d R = arm_base_pose(model, q).R;
   const Vector6d arm_bias = jacobian_derivative_times_velocity(model.arm(), q_a, qd_a);
   // Differentiating v_E = v_B + w_B x r + R v_a and w_E = w_B + R w_a with eta
   // constant: the base's body velocity turns with it (v_B' = w_B x v_B),
   // r' = w_B x r + R v_a, R' = [w_B]x R.
   Vector6d a;
-  a.head<3>() = w_base.cross(v_base) + w_base.cross(w_base.cross(arm.r)) + 2.0 * w_base.cross(v_arm) +
+  a.head<3>() = w_base.cross(v_base) + w_base.cross(w_base.cross(r)) + 2.0 * w_base.cross(v_arm) +
                 R * arm_bias.head<3>();
   a.tail<3>() = w_base.cross(w_arm) + R * arm_bias.tail<3>();
   return a;

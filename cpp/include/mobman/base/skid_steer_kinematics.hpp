@@ -45,12 +45,16 @@ inline Eigen::RowVector3d constraint_matrix(double theta, double x_icr) noexcept
   return {-std::sin(theta), std::cos(theta), x_icr};
 }
 
-// (3.91): q_dot = S(q) eta, with S^T A^T = 0 (3.90).
-inline Matrix32 velocity_map(double theta, double x_icr) noexcept {
-  const double c = std::cos(theta), s = std::sin(theta);
+// (3.91) from c = cos(theta), s = sin(theta) (a caller that has them).
+inline Matrix32 velocity_map(double c, double s, double x_icr) noexcept {
   Matrix32 S;
   S << c, x_icr * s, s, -x_icr * c, 0, 1;
   return S;
+}
+
+// (3.91): q_dot = S(q) eta, with S^T A^T = 0 (3.90).
+inline Matrix32 velocity_map(double theta, double x_icr) noexcept {
+  return velocity_map(std::cos(theta), std::sin(theta), x_icr);
 }
 
 // Body-frame velocity [v_x, v_y] of wheel i's contact point (i = 0..3 for
