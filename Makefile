@@ -103,18 +103,23 @@ mutate: install
 
 # Pinocchio's C++ headers come from the pin wheel in .venv (header-only, so
 # they are compiled with mobman's flags); two builds: portable -O3 (as the
-# wheel) and -march=native. compare.py runs both and times the Python peers;
+# wheel) and -march=native. compare.py runs both (bench_kinematics: the arm;
+# bench_whole_body: the arm on the base, whose robot the venv's mobman writes)
+# and times the Python peers;
 # it is pinned to one CPU (BENCH_CPU) for stable figures.
 BENCH_CPU ?= 1
 bench: install
 	@pin=$$($(VENV)/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["platlib"])')/cmeel.prefix; \
-	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_BENCH=ON -DMOBMAN_PIN_PREFIX=$$pin && \
+	py=$(CURDIR)/$(VENV)/bin/python; \
+	cmake -S . -B build/bench -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_BENCH=ON -DMOBMAN_PIN_PREFIX=$$pin \
+	  -DMOBMAN_BENCH_PYTHON=$$py && \
 	cmake -S . -B build/bench-native -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_BENCH=ON -DMOBMAN_NATIVE=ON \
-	  -DMOBMAN_PIN_PREFIX=$$pin
+	  -DMOBMAN_PIN_PREFIX=$$pin -DMOBMAN_BENCH_PYTHON=$$py
 	cmake --build build/bench -j $(JOBS)
 	cmake --build build/bench-native -j $(JOBS)
 	taskset -c $(BENCH_CPU) $(VENV)/bin/python bench/compare.py \
-	  --bench-exe build/bench/bench/bench_kinematics --bench-exe build/bench-native/bench/bench_kinematics
+	  --bench-exe build/bench/bench/bench_kinematics --bench-exe build/bench-native/bench/bench_kinematics \
+	  --whole-body-exe build/bench/bench/bench_whole_body --whole-body-exe build/bench-native/bench/bench_whole_body
 
 clean:
 	rm -rf build $(VENV) mobman-out

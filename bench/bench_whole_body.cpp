@@ -23,7 +23,8 @@
 //
 // Every peer computes the same thing (checked once at start to 1e-12, the
 // program refuses to run otherwise), on the same fixed set of random states
-// cycled through, so that no result can be constant-folded:
+// cycled through, so that no result can be constant-folded (benchmarks
+// whole_body_<quantity>/<peer>; bench/compare.py reports them):
 //   fk           end-effector pose in the world
 //                mobman whole_body_forward_kinematics; Pinocchio
 //                forwardKinematics + updateFramePlacement(tip)
@@ -34,7 +35,8 @@
 //                mobman whole_body_forward_kinematics + whole_body_jacobian;
 //                Pinocchio computeFrameJacobian + to_input_columns alone
 //                (it also leaves the tip pose in data.oMf: its cheapest way
-//                to both, one kinematic pass)
+//                to both, one kinematic pass; forwardKinematics before it
+//                would time a second pass)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -324,9 +326,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_whole_body: %s\n", e.what());
     return 1;
   }
-  register_peers("fk", fk_mobman, fk_pinocchio);
-  register_peers("jacobian", jacobian_mobman, jacobian_pinocchio);
-  register_peers("fk_jacobian", fk_jacobian_mobman, jacobian_pinocchio);  // Pinocchio's Jacobian pass gives the pose
+  register_peers("whole_body_fk", fk_mobman, fk_pinocchio);
+  register_peers("whole_body_jacobian", jacobian_mobman, jacobian_pinocchio);
+  // Pinocchio's Jacobian pass gives the pose too.
+  register_peers("whole_body_fk_jacobian", fk_jacobian_mobman, jacobian_pinocchio);
   benchmark::AddCustomContext("mobman_flags", MOBMAN_BENCH_FLAGS);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -10,7 +10,8 @@ three are first checked to agree to 1e-12, so that equal work is timed.
 C++ side: runs the Google Benchmark program bench/bench_kinematics.cpp
 (mobman, Pinocchio header-only with mobman's flags, KDL's Debian library)
 with --benchmark_format=json, once per build given (portable, native), and
-takes the median of its repetitions.
+takes the median of its repetitions; the same for bench/bench_whole_body.cpp
+(the whole robot's FK and J_n against Pinocchio, rows whole_body_*).
 
 Figures are ns per call (per state for batches): the median of --repeats
 timings. Run pinned to one CPU for stable numbers:
@@ -35,6 +36,8 @@ import mobman
 
 ROOT = Path(__file__).resolve().parents[1]
 OPS = ("fk", "jacobian", "frames", "com")
+# bench/bench_whole_body.cpp (C++ only): the LWA3 on the RMP400, Pinocchio on its URDF with a planar root.
+WHOLE_BODY_OPS = ("whole_body_fk", "whole_body_jacobian", "whole_body_fk_jacobian")
 PEERS = ("mobman", "pinocchio", "kdl")
 
 
@@ -213,6 +216,13 @@ def run_cpp(exe: Path, repeats: int):
     return res, doc["context"].get("mobman_flags", "?")
 
 
+def add_cpp_rows(rows, figures, ops, res, label):
+    for op in ops:
+        vals = {peer: res.get((op, peer)) for peer in PEERS}
+        rows.append((op, label, vals))
+        figures[f"{op} | {label}"] = vals
+
+
 # ------------------------------------------------------------------- table
 def fmt(x):
     return "—" if x is None else (f"{x:.0f}" if x >= 100 else f"{x:.1f}")
@@ -237,6 +247,9 @@ def main(argv=None):
     ap.add_argument("--bench-exe", type=Path, action="append",
                     help="bench_kinematics program(s) to run (default: build/bench/bench/bench_kinematics "
                          "and build/bench-native/bench/bench_kinematics when present)")
+    ap.add_argument("--whole-body-exe", type=Path, action="append",
+                    help="bench_whole_body program(s) to run (default: build/bench/bench/bench_whole_body "
+                         "and build/bench-native/bench/bench_whole_body when present)")
     ap.add_argument("--no-cpp", action="store_true", help="Python timings only")
     ap.add_argument("--repeats", type=int, default=15, help="timings per figure (median taken)")
     ap.add_argument("--batch", type=int, default=1000, help="states per batched call")
@@ -277,10 +290,15 @@ def main(argv=None):
             res, flags = run_cpp(exe, args.repeats)
             label = "C++ native" if "-march=native" in flags else "C++ portable"
             print(f"{label}: {exe}, {flags}")
-            for op in OPS:
-                vals = {peer: res.get((op, peer)) for peer in PEERS}
-                rows.append((op, label, vals))
-                figures[f"{op} | {label}"] = vals
+            add_cpp_rows(rows, figures, OPS, res, label)
+        wb_exes = args.whole_body_exe or [p for p in (ROOT / "build/bench/bench/bench_whole_body",
+                                                      ROOT / "build/bench-native/bench/bench_whole_body")
+                                          if p.exists()]
+        for exe in wb_exes:
+            res, flags = run_cpp(exe, args.repeats)
+            label = "C++ native" if "-march=native" in flags else "C++ portable"
+            print(f"{label}: {exe}, {flags}")
+            add_cpp_rows(rows, figures, WHOLE_BODY_OPS, res, label)
 
     for op in OPS:
         vals = {}
@@ -294,12 +312,13 @@ def main(argv=None):
         rows.append((op, f"Python, batch of {args.batch} (per state)", batched))
         figures[f"{op} | Python batch"] = batched
 
-    rows.sort(key=lambda r: OPS.index(r[0]))
+    rows.sort(key=lambda r: (OPS + WHOLE_BODY_OPS).index(r[0]))
     print()
     print_table(rows)
     print("\nns per call (per state for batches), median of", args.repeats, "timings. Pinocchio fk/frames:",
           "forwardKinematics + updateFramePlacement(flange); jacobian: computeFrameJacobian LOCAL_WORLD_ALIGNED;",
-          "KDL inputs are prebuilt JntArrays; Pinocchio and KDL write into their own data, mobman returns new arrays.")
+          "KDL inputs are prebuilt JntArrays; Pinocchio and KDL write into their own data, mobman returns new arrays.",
+          "whole_body_*: bench/bench_whole_body.cpp (Pinocchio fk_jacobian: computeFrameJacobian alone, which leaves the pose).")
     if args.json:
         args.json.write_text(json.dumps(figures, indent=1))
     return 0
