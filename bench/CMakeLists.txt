@@ -40,7 +40,10 @@ foreach(src ${MOBMAN_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE
     MOBMAN_LWA3_URDF="${PROJECT_SOURCE_DIR}/python/mobman/data/lwa3.urdf"
     MOBMAN_BENCH_FLAGS="${MOBMAN_BENCH_FLAGS}")
-  if(MOBMAN_PIN_PREFIX)
+  # bench_whole_body links the wheel's URDF parser, built with generic flags:
+  # a -march=native program crashes on the Model it returns (freeing it), so
+  # the native build times mobman alone there.
+  if(MOBMAN_PIN_PREFIX AND NOT (name STREQUAL "bench_whole_body" AND MOBMAN_NATIVE))
     target_include_directories(${name} SYSTEM PRIVATE ${MOBMAN_PIN_PREFIX}/include)
     target_compile_definitions(${name} PRIVATE MOBMAN_HAVE_PINOCCHIO
       BOOST_MPL_LIMIT_LIST_SIZE=30 BOOST_MPL_LIMIT_VECTOR_SIZE=30
@@ -65,7 +68,7 @@ if(TARGET bench_whole_body)
   add_custom_target(bench_whole_body_model DEPENDS ${_files})
   add_dependencies(bench_whole_body bench_whole_body_model)
   target_compile_definitions(bench_whole_body PRIVATE MOBMAN_WHOLE_BODY_DIR="${_out}")
-  if(MOBMAN_PIN_PREFIX)
+  if(MOBMAN_PIN_PREFIX AND NOT MOBMAN_NATIVE)
     target_link_libraries(bench_whole_body PRIVATE ${MOBMAN_PIN_PREFIX}/lib/libpinocchio_parsers.so)
     set_target_properties(bench_whole_body PROPERTIES BUILD_RPATH ${MOBMAN_PIN_PREFIX}/lib)
   endif()
