@@ -37,6 +37,8 @@
 //                (it also leaves the tip pose in data.oMf: its cheapest way
 //                to both, one kinematic pass; forwardKinematics before it
 //                would time a second pass)
+//   fk_jacobian_one_pass  the same, mobman's whole_body_jacobian(..., Jn, T)
+//                giving both from one pass
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -233,6 +235,10 @@ bool peers_agree() {
     to_input_columns(f.model.base().x_icr, Jp);
     err = std::max(err, (Jn - Jp.rightCols(m)).cwiseAbs().maxCoeff());
     err = std::max(err, pose_error(T, data.oMf[f.pin_tip]));  // the pose fk_jacobian/pinocchio leaves
+    Pose T_one_pass;
+    mobman::whole_body_jacobian(f.model, f.q[s], Jn, T_one_pass);
+    err = std::max(err, pose_error(T_one_pass, data.oMf[f.pin_tip]));
+    err = std::max(err, (Jn - Jp.rightCols(m)).cwiseAbs().maxCoeff());
   }
   std::fprintf(stderr, "peers agree on fk, J_n: max |difference| = %.3g over %d states (limit 1e-12)\n", err, kSamples);
   return err < 1e-12;
@@ -278,6 +284,17 @@ void fk_jacobian_mobman(benchmark::State& st) {
     T = mobman::whole_body_forward_kinematics(f.model, f.q[s]);
     benchmark::DoNotOptimize(T);
     mobman::whole_body_jacobian(f.model, f.q[s], Jn);
+  });
+}
+
+// whole_body_jacobian with the pose: one pass for both.
+void fk_jacobian_one_pass_mobman(benchmark::State& st) {
+  Fixture& f = fixture();
+  mobman::WholeBodyJacobian Jn(6, f.model.input_size());
+  Pose T;
+  time_writes(st, Jn.data(), [&](unsigned s) {
+    mobman::whole_body_jacobian(f.model, f.q[s], Jn, T);
+    benchmark::DoNotOptimize(T);
   });
 }
 
@@ -330,6 +347,7 @@ int main(int argc, char** argv) {
   register_peers("whole_body_jacobian", jacobian_mobman, jacobian_pinocchio);
   // Pinocchio's Jacobian pass gives the pose too.
   register_peers("whole_body_fk_jacobian", fk_jacobian_mobman, jacobian_pinocchio);
+  register_peers("whole_body_fk_jacobian_one_pass", fk_jacobian_one_pass_mobman, jacobian_pinocchio);
   benchmark::AddCustomContext("mobman_flags", MOBMAN_BENCH_FLAGS);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

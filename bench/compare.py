@@ -37,7 +37,7 @@ import mobman
 ROOT = Path(__file__).resolve().parents[1]
 OPS = ("fk", "jacobian", "frames", "com")
 # bench/bench_whole_body.cpp (C++ only): the LWA3 on the RMP400, Pinocchio on its URDF with a planar root.
-WHOLE_BODY_OPS = ("whole_body_fk", "whole_body_jacobian", "whole_body_fk_jacobian")
+WHOLE_BODY_OPS = ("whole_body_fk", "whole_body_jacobian", "whole_body_fk_jacobian", "whole_body_fk_jacobian_one_pass")
 PEERS = ("mobman", "pinocchio", "kdl")
 
 

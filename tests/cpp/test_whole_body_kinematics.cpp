@@ -128,6 +128,22 @@ TEST_P(WholeBodyJacobianTest, DerivativeTimesVelocityMatchesTheChangeOfTheTwist)
   }
 }
 
+TEST_P(WholeBodyJacobianTest, OnePassGivesTheSameJacobianAndTheForwardKinematics) {
+  std::mt19937 rng(6);
+  const MobileManipulator mm = robot(test::lwa3(), test::random_pose(rng), GetParam());
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q = random_configuration(mm, rng);
+    q(2) += 40.0 * (trial % 3 - 1);  // headings beyond the fast sine's range too
+    WholeBodyJacobian Jn, Jn_one_pass;
+    Pose T;
+    whole_body_jacobian(mm, q, Jn);
+    whole_body_jacobian(mm, q, Jn_one_pass, T);
+    EXPECT_EQ(Jn_one_pass, Jn) << "trial " << trial;
+    EXPECT_LT((T.matrix() - whole_body_forward_kinematics(mm, q).matrix()).cwiseAbs().maxCoeff(), 1e-15)
+        << "trial " << trial;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(XIcr, WholeBodyJacobianTest, ::testing::Values(0.0, 0.12, -0.2));
 
 TEST(WholeBodyKinematics, ConfigurationRateIsTheSkidSteerMap) {
@@ -183,6 +199,9 @@ TEST(WholeBodyKinematics, KernelsDoNotAllocate) {
   const std::size_t n = test::allocations_during([&] {
     sink += whole_body_forward_kinematics(mm, q).p.x() + task_vector(whole_body_forward_kinematics(mm, q))(3);
     whole_body_jacobian(mm, q, Jn);
+    Pose T;
+    whole_body_jacobian(mm, q, Jn, T);
+    sink += T.p.x();
     holonomic_jacobian(mm, q, J);
     sink += whole_body_jacobian_derivative_times_velocity(mm, q, eta)(0);
     configuration_rate(mm, q, eta, r);

@@ -45,10 +45,10 @@ MOBMAN_CHAIN_INLINE Frame4 run_in_world(const MobileManipulator& model, const do
 
 // The arm's Jacobian columns in the world, written into columns first ..
 // first + n - 1 of J (6 rows: linear, angular): joint i's axis z_i and
-// v_i = z_i x (p_E - o_i). Returns the end-effector's position relative to
-// the base frame's origin, r = p_E - (x, y, 0), and the heading in `base`.
+// v_i = z_i x (p_E - o_i). Returns the end-effector's frame in the world,
+// and the heading in `base`.
 template <class K, class Matrix>
-MOBMAN_CHAIN_INLINE Eigen::Vector3d arm_columns_in_world(const MobileManipulator& model, const double* q, Matrix& J,
+MOBMAN_CHAIN_INLINE Frame4 arm_columns_in_world(const MobileManipulator& model, const double* q, Matrix& J,
                                                          int first, BaseHeading& base) noexcept {
   const int n = dof<K::N>(model.arm());
   Eigen::Vector4d z[kCapacity<K::N>], o[kCapacity<K::N>];
@@ -59,7 +59,7 @@ MOBMAN_CHAIN_INLINE Eigen::Vector3d arm_columns_in_world(const MobileManipulator
     }
   });
   for (int i = 0; i < n; ++i) set_column(J, first + i, z[i], tip.c[3] - o[i]);
-  return {tip.c[3](0) - base.x, tip.c[3](1) - base.y, tip.c[3](2)};
+  return tip;
 }
 
 }  // namespace mobman::chain

@@ -12,14 +12,37 @@ namespace mobman {
 namespace {
 
 // The arm's columns of J and J_n in the world, written from column `first`
-// of J; returns r = p_E - p_B (the base columns' lever) and beta's cosine and
-// sine (whole_body_chain.hpp).
+// of J; returns the end-effector's frame and beta's cosine and sine
+// (whole_body_chain.hpp).
 template <class Matrix>
-Eigen::Vector3d arm_columns(const MobileManipulator& model, const VectorRef& q, Matrix& J, int first,
-                            chain::BaseHeading& base) noexcept {
+chain::Frame4 arm_columns(const MobileManipulator& model, const VectorRef& q, Matrix& J, int first,
+                          chain::BaseHeading& base) noexcept {
   return chain::dispatch(model.arm(), [&](auto K) {
     return chain::arm_columns_in_world<decltype(K)>(model, q.data(), J, first, base);
   });
+}
+
+// r = p_E - p_B: the lever of the base's rotation.
+Eigen::Vector3d lever(const chain::Frame4& tip, const chain::BaseHeading& base) noexcept {
+  return {tip.c[3](0) - base.x, tip.c[3](1) - base.y, tip.c[3](2)};
+}
+
+// J_n into Jn; returns the end-effector's frame.
+chain::Frame4 input_jacobian(const MobileManipulator& model, const VectorRef& q, WholeBodyJacobian& Jn) noexcept {
+  assert(q.size() == model.configuration_size());
+  Jn.resize(6, model.input_size());
+  chain::BaseHeading base;
+  const chain::Frame4 tip = arm_columns(model, q, Jn, 2, base);
+  const Eigen::Vector3d r = lever(tip, base);
+  const Matrix32 S = velocity_map(base.c, base.s, model.base().x_icr);
+  // [x', y', beta'] = S [v, omega]: the base columns of J times S.
+  Jn.leftCols<2>().setZero();
+  for (int k = 0; k < 2; ++k) {
+    Jn(0, k) = S(0, k) - r.y() * S(2, k);
+    Jn(1, k) = S(1, k) + r.x() * S(2, k);
+    Jn(5, k) = S(2, k);
+  }
+  return tip;
 }
 
 }  // namespace
@@ -28,7 +51,7 @@ void holonomic_jacobian(const MobileManipulator& model, const VectorRef& q, Holo
   assert(q.size() == model.configuration_size());
   J.resize(6, model.configuration_size());
   chain::BaseHeading base;
-  const Eigen::Vector3d r = arm_columns(model, q, J, 3, base);
+  const Eigen::Vector3d r = lever(arm_columns(model, q, J, 3, base), base);
   J.leftCols<3>().setZero();
   J(0, 0) = 1.0;
   J(1, 1) = 1.0;
@@ -38,18 +61,12 @@ void holonomic_jacobian(const MobileManipulator& model, const VectorRef& q, Holo
 }
 
 void whole_body_jacobian(const MobileManipulator& model, const VectorRef& q, WholeBodyJacobian& Jn) noexcept {
-  assert(q.size() == model.configuration_size());
-  Jn.resize(6, model.input_size());
-  chain::BaseHeading base;
-  const Eigen::Vector3d r = arm_columns(model, q, Jn, 2, base);
-  const Matrix32 S = velocity_map(base.c, base.s, model.base().x_icr);
-  // [x', y', beta'] = S [v, omega]: the base columns of J times S.
-  Jn.leftCols<2>().setZero();
-  for (int k = 0; k < 2; ++k) {
-    Jn(0, k) = S(0, k) - r.y() * S(2, k);
-    Jn(1, k) = S(1, k) + r.x() * S(2, k);
-    Jn(5, k) = S(2, k);
-  }
+  input_jacobian(model, q, Jn);
+}
+
+void whole_body_jacobian(const MobileManipulator& model, const VectorRef& q, WholeBodyJacobian& Jn,
+                         Pose& end_effector) noexcept {
+  end_effector = input_jacobian(model, q, Jn).pose();
 }
 
 Vector6d whole_body_jacobian_derivative_times_velocity(const MobileManipulator& model, const VectorRef& q,
@@ -61,7 +78,7 @@ Vector6d whole_body_jacobian_derivative_times_velocity(const MobileManipulator& 
   const double omega = eta(1);
   Jacobian J_arm(6, n);  // in the world
   chain::BaseHeading base;
-  const Eigen::Vector3d r = arm_columns(model, q, J_arm, 0, base);
+  const Eigen::Vector3d r = lever(arm_columns(model, q, J_arm, 0, base), base);
   const Matrix32 S = velocity_map(base.c, base.s, model.base().x_icr);
   const Eigen::Vector3d v_base(S(0, 0) * eta(0) + S(0, 1) * omega, S(1, 0) * eta(0) + S(1, 1) * omega, 0.0);
   const Eigen::Vector3d w_base(0.0, 0.0, omega);

@@ -18,6 +18,12 @@ void holonomic_jacobian(const MobileManipulator& model, const VectorRef& q, Holo
 // J_n (6 x (2 + dof)) of (3.138), columns [v, omega, q_a].
 void whole_body_jacobian(const MobileManipulator& model, const VectorRef& q, WholeBodyJacobian& Jn) noexcept;
 
+// J_n and the end-effector pose (whole_body_forward_kinematics) from one pass
+// of the chain, for a caller that needs both (a controller, each period):
+// about the cost of J_n alone, instead of J_n plus FK.
+void whole_body_jacobian(const MobileManipulator& model, const VectorRef& q, WholeBodyJacobian& Jn,
+                         Pose& end_effector) noexcept;
+
 // J_n'(q, eta) eta: the end-effector's acceleration [a; alpha] (world, its
 // origin) at eta' = 0, so that [a; alpha] = J_n eta' + J_n' eta.
 Vector6d whole_body_jacobian_derivative_times_velocity(const MobileManipulator& model, const VectorRef& q,
