@@ -339,6 +339,36 @@ TEST(WholeBodyResolver, ReducedGradientKeepsAWellConditionedPartition) {
   }
 }
 
+TEST(WholeBodyResolver, WeightedLeastNormMovesTheBaseWhenAJointNearsItsLimit) {
+  const MobileManipulator mm = lwa3_rmp400();
+  WholeBodyResolverOptions o = resolver_options();
+  o.null_space_gain = 0.0;
+  WholeBodyResolver weighted(mm, ResolverKind::kWpinv, o), plain(mm, ResolverKind::kPinv, o);
+  WholeBodyResolverOptions cheap_base = o;
+  cheap_base.wpinv.base_weight = 1.0 / 25.0;
+  WholeBodyResolver cheap(mm, ResolverKind::kWpinv, cheap_base);
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q = random_configuration(mm, rng);
+    const Pose here = whole_body_forward_kinematics(mm, q);
+    const Vector6d twist = test::random_vector(6, rng, 0.01);
+    WholeBodyInputs far, far_cheap, near, reference;
+    // The base's cost decides how much of a small correction it takes.
+    weighted.step(q, here, twist, far);
+    cheap.step(q, here, twist, far_cheap);
+    EXPECT_LT(far.head<2>().norm(), far_cheap.head<2>().norm()) << "trial " << trial;
+    q(3 + 3) = mm.arm().joint(3).limits.upper - 0.02;  // joint 4 near its limit
+    const Pose here_near = whole_body_forward_kinematics(mm, q);
+    weighted.step(q, here_near, twist, near);
+    plain.step(q, here_near, twist, reference);
+    // The joint near its limit hardly moves; the base and the other joints take over.
+    EXPECT_LT(std::abs(near(5)), 0.05 * std::abs(reference(5)) + 1e-12) << "trial " << trial;
+    WholeBodyJacobian Jn;
+    whole_body_jacobian(mm, q, Jn);
+    EXPECT_LT((Jn * near - twist).norm(), 1e-10);
+  }
+}
+
 TEST(WholeBodyResolver, PriorityTurnsTheBaseTowardsTheEndEffector) {
   const MobileManipulator mm = lwa3_rmp400();
   WholeBodyResolverOptions o = resolver_options();

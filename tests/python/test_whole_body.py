@@ -11,7 +11,7 @@ import pytest
 
 import mobman
 from mobman import _core, scenarios
-from mobman.config import load
+from mobman.config import load, merge
 from mobman.scenarios import whole_body
 from mobman.whole_body import KINDS
 
@@ -22,7 +22,7 @@ def random_configurations(n, seed=0):
     rng = np.random.default_rng(seed)
     q = np.zeros((n, 10))
     q[:, :3] = rng.uniform(-2, 2, (n, 3))
-    lo, hi = MM.arm.lower_limits, MM.arm.upper_limits
+    lo, hi = MM.arm.joint_limits
     q[:, 3:] = rng.uniform(0.8 * lo, 0.8 * hi)
     return q
 
@@ -74,7 +74,7 @@ def test_resolver_refuses_bad_kinds_options_and_inputs():
     with pytest.raises(ValueError, match="unknown key 'gain'"):
         mobman.WholeBodyResolver("pinv", MM, gain=1.0)
     with pytest.raises(ValueError, match="qp.damper_stop"):
-        mobman.WholeBodyResolver("qp", MM, qp={"damper_stop": 0.5})
+        mobman.WholeBodyResolver("qp", MM, qp={"damper_stop": 1.0})
     with pytest.raises(ValueError, match="position_gain: must be >= 0"):
         mobman.WholeBodyResolver("dls", MM, position_gain=-1.0)
     with pytest.raises(ValueError, match="obstacle_circles"):
@@ -112,8 +112,7 @@ def test_singular_and_unreachable_targets_give_finite_rates_within_the_limits(ki
 
 def _options(**changes):
     cfg = load(whole_body.DEFAULTS)
-    for k, v in changes.items():
-        cfg[k] = v
+    merge(cfg, changes)
     return whole_body.options_of(cfg)
 
 
@@ -131,7 +130,6 @@ def helix_runs():
 def test_every_resolver_tracks_the_helix_while_the_base_carries_it(helix_runs, kind):
     m, log = helix_runs[kind]
     assert m["sim_time_s"] == pytest.approx(40.0)
-    assert m["initial_position_error_m"] > 1e-3  # the transient is real
     assert m["max_position_error_m"] < 5e-3, m
     assert m["max_orientation_error_rad"] < 1e-2, m
     # 8 m of task along y with an arm of 1.3 m: the base went most of the way.

@@ -165,7 +165,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     figures = plots.whole_body_figures(mm, log, out, title)
     result = Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], f"{kind}: {_headline(metrics)}")
     if kind == DEFAULT_MODE and mode == DEFAULT_MODE:
-        logs, rows = {kind: log}, {kind: metrics}
+        logs, rows = {kind: log}, {kind: dict(metrics_of(log, mm, settle), simulation_wall_time_s=wall)}
         for other in RESOLVERS:
             if other == kind:
                 continue
