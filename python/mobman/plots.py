@@ -572,9 +572,11 @@ def whole_body_comparison(mm, logs: dict, path: Path, title: str = "") -> Path:
     return _save(fig, path)
 
 
-def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float = 4.0, dpi: int = 60) -> Path:
+def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float = 1.0, dpi: int = 50) -> Path:
     """A GIF of the whole robot (base box, wheels, arm links) and the end-effector's trail,
-    sampled at `fps` frames per simulated second (matplotlib's animation, Pillow writer)."""
+    sampled at `fps` frames per simulated second and played at 10 frames per second
+    (matplotlib's animation, Pillow writer). mplot3d draws a frame in ~0.1 s: one per simulated
+    second keeps a 40 s run at ~4 s."""
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     t, q = log["t"], log["q"]
@@ -585,8 +587,9 @@ def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float 
     deck = mm.mount[2, 3]
     wheels_B = np.array([[p["front_axle"], p["half_track"]], [p["front_axle"], -p["half_track"]],
                          [-p["rear_axle"], p["half_track"]], [-p["rear_axle"], -p["half_track"]]])
-    fig = plt.figure(figsize=(6, 5))
+    fig = plt.figure(figsize=(5, 4.5))
     ax = fig.add_subplot(projection="3d")
+    ax.grid(False)
     pts = np.vstack([arm.reshape(-1, 3), log["desired_position"]])
     mid, span = (pts.max(axis=0) + pts.min(axis=0)) / 2, max(np.ptp(pts[:, :2], axis=0).max() / 2, 1.0)
     ax.set_xlim(mid[0] - span, mid[0] + span)
