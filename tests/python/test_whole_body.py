@@ -186,7 +186,7 @@ def test_scenario_writes_metrics_figures_and_the_comparison(tmp_path):
                      "whole_body_joints.png", "whole_body_path.png", "whole_body_top_view.png"]
     from PIL import Image
     with Image.open(tmp_path / "whole-body-pinv" / "whole_body.gif") as gif:
-        assert gif.n_frames > 10
+        assert gif.n_frames == 6  # one per simulated second of the 6 s run
 
 
 def test_bad_configuration_is_refused_with_the_key(tmp_path):
