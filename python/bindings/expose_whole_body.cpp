@@ -78,6 +78,10 @@ void expose_resolver(py::module_& control) {
             const Eigen::VectorXd qv = configuration_arg(r.model(), q, "q");
             const Pose desired = desired_arg(xi_d);
             const Vector6d twist = vecN<6>(xi_d_dot, "xi_d_dot");
+            // Inputs whose task command leaves double range are refused here (the kernel
+            // would answer them with eta = 0 and solved = false).
+            const Vector6d nu = r.task_command(qv, desired, twist);
+            check_finite_output(nu.data(), 6, "q, xi_d, xi_d_dot", kKinematicsDomain);
             WholeBodyInputs eta;
             r.step(qv, desired, twist, eta);
             return Eigen::VectorXd(eta);
@@ -90,8 +94,10 @@ void expose_resolver(py::module_& control) {
       .def(
           "task_command",
           [](const WholeBodyResolver& r, py::handle q, py::handle xi_d, py::handle xi_d_dot) {
-            return Vector6d(r.task_command(configuration_arg(r.model(), q, "q"), desired_arg(xi_d),
-                                           vecN<6>(xi_d_dot, "xi_d_dot")));
+            const Vector6d nu = r.task_command(configuration_arg(r.model(), q, "q"), desired_arg(xi_d),
+                                               vecN<6>(xi_d_dot, "xi_d_dot"));
+            check_finite_output(nu.data(), 6, "q, xi_d, xi_d_dot", kKinematicsDomain);
+            return nu;
           },
           py::arg("q"), py::arg("xi_d"), py::arg("xi_d_dot"),
           "nu = xi_d' + K e (6,): the twist the resolvers realise, e = [p_d - p; rotation vector of R_d R^T].")
@@ -120,6 +126,7 @@ void expose_null_space(py::module_& m) {
           Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
               out.mutable_data() + i * n * k, n, k) = N.rightCols(k);
         }
+        check_finite_output(out, "q", kKinematicsDomain);
         return out;
       },
       py::arg("q"),
@@ -147,7 +154,10 @@ void expose_loop_parts(py::module_& plants, py::module_& references) {
           "sample",
           [](const WholeBodyTask& task, const RealArg& t) {
             const WholeBodyTaskSample s = task.sample(real(t, "t"));
-            return py::make_tuple(s.pose.matrix(), Vector6d(s.twist));
+            const Eigen::Matrix4d T = s.pose.matrix();
+            check_finite_output(T.data(), 16, "t", kSignalDomain);
+            check_finite_output(s.twist.data(), 6, "t", kSignalDomain);
+            return py::make_tuple(T, Vector6d(s.twist));
           },
           py::arg("t"), "(pose (4, 4), twist (6,)) at time t [s], world frame.");
 }

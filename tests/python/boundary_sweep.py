@@ -19,7 +19,7 @@ import numpy as np
 
 import mobman
 from mobman import _core, config
-from mobman.scenarios import mrac
+from mobman.scenarios import mrac, whole_body
 
 SUBMODULES = ["control", "plants", "references", "sim", "experiments"]
 OK_ERRORS = (TypeError, ValueError, MemoryError)
@@ -82,6 +82,12 @@ def context() -> SimpleNamespace:
     c.q_mm = np.concatenate([[0.5, -0.2, 0.3], np.linspace(-0.5, 0.5, 7)])
     c.eta = np.linspace(-0.4, 0.4, 9)
     c.base_body, c.whole_body_limits = c.mm.base_body, c.mm.limits
+    wb = config.load(whole_body.DEFAULTS)
+    c.wb_options = whole_body.options_of(dict(wb, duration=0.01))
+    c.resolver_options = c.wb_options.resolver
+    c.resolver = _core.control.WholeBodyResolver(c.mm, "qp", c.resolver_options)
+    c.wb_plant = _core.plants.WholeBodyKinematicPlant(c.mm)
+    c.wb_task = _core.references.WholeBodyTask(c.wb_options.task)
     c.q = np.array([0.1, 0.5, -0.2, 1.2, 0.3, 0.8, -0.4])
     c.qd = np.array([0.2, -0.1, 0.3, 0.1, -0.2, 0.4, 0.1])
     c.T = c.arm.fk(c.q)
@@ -284,6 +290,20 @@ E.update({
     "MobileManipulator.mount_from_xyz_rpy": lambda c: (_core.MobileManipulator.mount_from_xyz_rpy,
                                                        [np.array([0.3, 0.0, 0.53]), np.array([0.1, 0.2, 0.3])], {}),
     "MobileManipulator.to_urdf": lambda c: (c.mm.to_urdf, [], {}),
+    "MobileManipulator.null_space": lambda c: (c.mm.null_space, [c.q_mm], {}),
+    # whole-body control
+    "control.WholeBodyController.__init__": lambda c: (_core.control.WholeBodyController,
+                                                       [c.mm, "pinv", c.resolver_options], {}),
+    "control.WholeBodyResolver.__init__": lambda c: (_core.control.WholeBodyResolver, [c.mm, "dls", c.resolver_options],
+                                                     {}),
+    "control.WholeBodyResolver.step": lambda c: (c.resolver.step, [c.q_mm, c.mm.fk(c.q_mm), np.full(6, 0.01)], {}),
+    "control.WholeBodyResolver.task_command": lambda c: (c.resolver.task_command,
+                                                         [c.q_mm, c.mm.task_vector(c.q_mm), np.full(6, 0.01)], {}),
+    "experiments.run_whole_body": lambda c: (_core.experiments.run_whole_body, [c.mm, c.wb_options], {}),
+    "plants.WholeBodyKinematicPlant.__init__": lambda c: (_core.plants.WholeBodyKinematicPlant, [c.mm], {}),
+    "plants.WholeBodyKinematicPlant.applied": lambda c: (c.wb_plant.applied, [c.q_mm, c.eta], {}),
+    "references.WholeBodyTask.__init__": lambda c: (_core.references.WholeBodyTask, [c.wb_options.task], {}),
+    "references.WholeBodyTask.sample": lambda c: (c.wb_task.sample, [1.5], {}),
     "mobman.MobileManipulator.lwa3_rmp400": lambda c: (mobman.MobileManipulator.lwa3_rmp400, [], {}),
     "mobman.MobileManipulator.from_toml": lambda c: (mobman.MobileManipulator.from_toml,
                                                      [mobman.arm.DATA / "lwa3_rmp400.toml"], {}),
