@@ -572,7 +572,7 @@ def whole_body_comparison(mm, logs: dict, path: Path, title: str = "") -> Path:
     return _save(fig, path)
 
 
-def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float = 1.0, dpi: int = 50) -> Path:
+def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float = 1.0, dpi: int = 80) -> Path:
     """A GIF of the whole robot (base box, wheels, arm links) and the end-effector's trail,
     sampled at `fps` frames per simulated second and played at 10 frames per second
     (matplotlib's animation, Pillow writer). mplot3d draws a frame in ~0.1 s: one per simulated
@@ -590,16 +590,14 @@ def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float 
     fig = plt.figure(figsize=(5, 4.5))
     ax = fig.add_subplot(projection="3d")
     ax.grid(False)
-    pts = np.vstack([arm.reshape(-1, 3), log["desired_position"]])
-    mid, span = (pts.max(axis=0) + pts.min(axis=0)) / 2, max(np.ptp(pts[:, :2], axis=0).max() / 2, 1.0)
-    ax.set_xlim(mid[0] - span, mid[0] + span)
-    ax.set_ylim(mid[1] - span, mid[1] + span)
-    ax.set_zlim(0.0, max(2.0, pts[:, 2].max()))
+    # The view follows the base (a window of +-1.5 m around it): the robot stays large on a long path.
+    half = 1.5
+    ax.set_zlim(0.0, max(2.0, float(np.max(arm[..., 2]))))
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
-    d = log["desired_position"]
-    ax.plot(d[:, 0], d[:, 1], d[:, 2], "k--", lw=0.8)
+    d = log["desired_position"][:: max(1, len(t) // 2000)]
+    desired, = ax.plot([], [], [], "k--", lw=0.8)
     bottom, = ax.plot([], [], [], color="tab:gray", lw=1.2)
     top, = ax.plot([], [], [], color="tab:gray", lw=1.2)
     wheels, = ax.plot([], [], [], "o", color="black", ms=5)
@@ -609,6 +607,11 @@ def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float 
 
     def draw(k):
         qb = q[index[k], :3]
+        ax.set_xlim(qb[0] - half, qb[0] + half)
+        ax.set_ylim(qb[1] - half, qb[1] + half)
+        # mplot3d does not clip to the axes: only what is inside the window is drawn.
+        seen = np.all(np.abs(d[:, :2] - qb[:2]) <= half, axis=1)
+        desired.set_data_3d(*np.where(seen[:, None], d, np.nan).T)
         box = _in_world(qb, outline)
         bottom.set_data_3d(box[:, 0], box[:, 1], np.full(5, p["wheel_radius"]))
         top.set_data_3d(box[:, 0], box[:, 1], np.full(5, deck))
@@ -616,9 +619,10 @@ def whole_body_animation(mm, log: dict, path: Path, title: str = "", fps: float 
         wheels.set_data_3d(w[:, 0], w[:, 1], np.full(4, p["wheel_radius"]))
         links.set_data_3d(arm[k, :, 0], arm[k, :, 1], arm[k, :, 2])
         tip = arm[: k + 1, -1]
+        tip = np.where(np.all(np.abs(tip[:, :2] - qb[:2]) <= half, axis=1)[:, None], tip, np.nan)
         trail.set_data_3d(tip[:, 0], tip[:, 1], tip[:, 2])
         label.set_text(f"{title}  t = {t[index[k]]:.1f} s" if title else f"t = {t[index[k]]:.1f} s")
-        return bottom, top, wheels, links, trail
+        return desired, bottom, top, wheels, links, trail
 
     FuncAnimation(fig, draw, frames=len(index), blit=False).save(path, writer=PillowWriter(fps=10), dpi=dpi)
     plt.close(fig)
