@@ -504,11 +504,17 @@ def whole_body_path(log: dict, path: Path, title: str = "") -> Path:
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
+    # Each axis spans its data (z from the ground), at true scale: a path 8 m long and 0.6 m wide
+    # in a cube would flatten the helix.
     pts = np.vstack([d, p, np.column_stack([q[:, :2], np.zeros(len(q))])])
-    mid, span = (pts.max(axis=0) + pts.min(axis=0)) / 2, np.ptp(pts, axis=0).max() / 2
-    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
-        setter(c - span, c + span)
-    ax.set_zlim(0.0, 2 * span)
+    lo, hi = pts.min(axis=0) - 0.2, pts.max(axis=0) + 0.2
+    lo[2] = 0.0
+    ax.set_xlim(lo[0], hi[0])
+    ax.set_ylim(lo[1], hi[1])
+    ax.set_zlim(lo[2], hi[2])
+    ax.set_box_aspect(hi - lo)
+    for axis in (ax.xaxis, ax.zaxis):
+        axis.set_major_locator(matplotlib.ticker.MaxNLocator(3))
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title(title or "End-effector and base paths (world)")
     return _save(fig, path)
