@@ -18,10 +18,8 @@ std::string WholeBodyReach::summary() const {
 WholeBodyReach whole_body_reach(const MobileManipulator& model, const WholeBodyTask& task,
                                 const sim::LoopSettings& loop) {
   FrameArray frames;
-  const int n = model.arm_dof();
-  joint_frames(model.arm(), Eigen::VectorXd::Zero(n), frames);
-  double reach = 0.0;
-  for (int i = 0; i < n; ++i) reach += (frames[static_cast<size_t>(i + 1)].p - frames[static_cast<size_t>(i)].p).norm();
+  joint_frames(model.arm(), Eigen::VectorXd::Zero(model.arm_dof()), frames);
+  const double reach = model.arm().stretched_reach();
   // The first joint's origin is fixed on the base: its height in the world does not depend on q.
   const double centre = (model.mount() * frames[0]).p.z();
   WholeBodyReach r;
