@@ -25,6 +25,7 @@ void expose_model(py::module_& m, PyArm& arm, PyMobileManipulator& mm);
 void expose_kinematics(PyArm& arm, PyMobileManipulator& mm);
 void expose_ik(PyArm& arm);
 void expose_dynamics(PyArm& arm);
+void expose_whole_body_dynamics(PyMobileManipulator& mm);
 void expose_base(py::module_& m);
 void expose_control(py::module_& m);
 void expose_plants(py::module_& m);

@@ -162,6 +162,19 @@ void expose_mobile_manipulator(py::module_& m, PyMobileManipulator& mm) {
       .def_property_readonly("configuration_size", &MobileManipulator::configuration_size,
                              "Entries of q = [x, y, beta, q_a].")
       .def_property_readonly("input_size", &MobileManipulator::input_size, "Entries of eta = [v, omega, qd_a].")
+      .def(
+          "_with_flange_payload",
+          [](const MobileManipulator& x, const RealArg& mass, py::handle com, py::handle inertia) {
+            Inertial in;
+            in.mass = real(mass, "payload.mass");
+            in.com = vector3(com, "payload.com");
+            in.inertia = matrix3(inertia, "payload.inertia");
+            return with_flange_payload(x, in, "payload");
+          },
+          py::arg("mass"), py::arg("com"), py::arg("inertia"),
+          "The model holding a rigid payload at the flange: mass [kg], com (3,) [m] in the flange frame, inertia "
+          "(3,3) about the CoM [kg m^2] (zero: a point mass); ValueError naming payload.<field> for a body that "
+          "is not physical.")
       .def("to_urdf", py::overload_cast<const MobileManipulator&>(&to_urdf),
            "URDF text of the whole robot: the base link B, a fixed mount_joint, the arm; the planar motion of B is "
            "not in it (load with a planar root joint: Pinocchio's JointModelPlanar).");

@@ -27,6 +27,7 @@ PYBIND11_MODULE(_core, m) {
   expose_kinematics(arm, mm);
   expose_ik(arm);
   expose_dynamics(arm);
+  expose_whole_body_dynamics(mm);
   py::module_ control = m.def_submodule("control", "Controllers and their options (cpp/include/mobman/control).");
   expose_control(control);
   py::module_ plants = m.def_submodule("plants", "Plants and their options (cpp/include/mobman/plants).");

@@ -76,6 +76,63 @@ class MobileManipulator(_core.MobileManipulator):
         """The base (a copy)."""
         return SkidSteer(super().base)
 
+    # ---- coupled dynamics (docs/mobile-manipulator.md, "Coupled dynamics"):
+    # nu = [v_x, v_y, omega, qd_a], the base's body-frame velocity of B's origin first.
+
+    def with_payload(self, mass: float, com=(0.0, 0.0, 0.0), inertia=None) -> "MobileManipulator":
+        """The robot holding a rigid payload at the flange: mass [kg], com (3,) [m] in the
+        flange frame, inertia (3, 3) about its CoM [kg m^2] (None: a point mass).
+        ValueError naming payload.<field> for a body that is not physical."""
+        inertia = np.zeros((3, 3)) if inertia is None else inertia
+        return type(self)(self._with_flange_payload(mass, com, inertia))
+
+    def support(self, q, nu, nud) -> dict:
+        """How the ground carries the robot at (q, nu, nud), each (..., 3 + dof):
+        ``normal`` (..., 4) wheel loads N_1..N_4 [N] (rear-left, front-left, front-right,
+        rear-right), ``lifted`` (..., 4) bool (a wheel that leaves the ground carries 0),
+        ``zmp`` (..., 2) the zero-moment point in B [m], ``margin`` (...) its signed
+        distance to the support rectangle [m] (negative: the robot tips; -inf: nothing
+        presses the wheels on the ground), ``tipping`` (...) bool."""
+        s = self._support(q, nu, nud)
+        margin = np.where(s[..., 11] > 0.5, -np.inf, s[..., 10])
+        return {"normal": s[..., 0:4], "lifted": s[..., 4:8] > 0.5, "zmp": s[..., 8:10],
+                "margin": margin, "tipping": ~(margin >= 0.0)}
+
+    def wheel_loads(self, q, nu, nud) -> np.ndarray:
+        """Normal loads of the four wheels (..., 4) [N]: a rigid chassis on four equal
+        springs, a wheel that would pull leaves the ground (``support`` says which)."""
+        return self.support(q, nu, nud)["normal"]
+
+    def tip_over_margin(self, q, nu, nud) -> np.ndarray:
+        """Signed distance of the zero-moment point to the wheels' support rectangle (...)
+        [m]: negative when the robot tips."""
+        return self.support(q, nu, nud)["margin"]
+
+    def effective_base_parameters(self, q_a, qd_a=None, payload: dict | None = None) -> dict:
+        """The whole robot as the base carries it (seed 3.15-3.22, §4.1): ``mass`` [kg],
+        ``com`` (..., 3) in B [m], ``yaw_inertia`` about B's vertical axis and
+        ``yaw_inertia_about_com`` [kg m^2], ``yaw_inertia_rate`` along qd_a [kg m^2/s]
+        (0 when qd_a is None). q_a (..., dof); payload: with_payload's keywords."""
+        model = self.with_payload(**payload) if payload is not None else self
+        q_a = _core._real_array(q_a, "q_a")
+        qd_a = np.zeros_like(q_a) if qd_a is None else qd_a
+        p = model._effective_base_parameters(q_a, qd_a)
+        return {"mass": p[..., 0], "com": p[..., 1:4], "yaw_inertia": p[..., 4],
+                "yaw_inertia_about_com": p[..., 5], "yaw_inertia_rate": p[..., 6]}
+
+    def reduced_dynamics(self, q, eta, eta_dot=None):
+        """The model under the skid-steer constraint (3.87), Mbar eta' + Cbar eta + Rbar =
+        Bbar tau with tau = [tau_L, tau_R, tau_a]: returns (Mbar (..., n, n), Cbar eta
+        (..., n), Rbar (..., n), Bbar (..., n, n)), n = 2 + dof. Rbar holds the ground
+        resistance with the wheel loads at eta_dot (None: zero), gravity and joint friction."""
+        eta = _core._real_array(eta, "eta")
+        eta_dot = np.zeros_like(eta) if eta_dot is None else eta_dot
+        n = self.input_size
+        p = self._reduced_dynamics(q, eta, eta_dot)
+        lead = p.shape[:-1]
+        return (p[..., :n * n].reshape(lead + (n, n)), p[..., n * n:n * n + n],
+                p[..., n * n + n:n * n + 2 * n], p[..., n * n + 2 * n:].reshape(lead + (n, n)))
+
     def __repr__(self) -> str:
         return (f"MobileManipulator({self.name!r}, arm={self.arm.name!r} ({self.arm.dof} joints), "
                 f"base mass={self.base.params['mass']:.1f} kg)")

@@ -31,6 +31,12 @@ using HolonomicJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWho
 // A square matrix over eta (projectors, weights) and a basis of J_n's null
 // space (columns; 2 + dof - rank of them).
 using WholeBodyMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxWholeBodyInputs, kMaxWholeBodyInputs>;
+// The coupled dynamics (dynamics/whole_body_rnea.hpp): the velocity
+// nu = [v_x, v_y, omega, qd_a] (3 + dof, the base's body-frame velocity
+// first), its generalized forces, and the mass matrix over it.
+using WholeBodyVelocity = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxWholeBodyConfiguration, 1>;
+using WholeBodyMassMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxWholeBodyConfiguration, kMaxWholeBodyConfiguration>;
 // Read-only argument of the kernels: any double vector (numpy rows, Eigen vectors).
 using VectorRef = Eigen::Ref<const Eigen::VectorXd>;
 

@@ -16,7 +16,7 @@ namespace {
 // count), all sines and cosines first.
 template <class K>
 void rnea_kernel(const ArmModel& model, const double* q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
-                 const Environment& env) noexcept {
+                 const Environment& env, Force* base_wrench) noexcept {
   constexpr int kCap = chain::kCapacity<K::N>;
   const int n = chain::dof<K::N>(model);
   const chain::Trig<K::N> t(model, q);
@@ -52,6 +52,7 @@ void rnea_kernel(const ArmModel& model, const double* q, const VectorRef& qd, co
     tau(i) = f[k].n.z();
     if (i > 0) f[k - 1] += to_parent(X[k], f[k]);
   }
+  if (base_wrench) *base_wrench = to_parent(X[0], f[0]);
 }
 
 }  // namespace
@@ -59,7 +60,14 @@ void rnea_kernel(const ArmModel& model, const double* q, const VectorRef& qd, co
 void rnea(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
           const Environment& env) noexcept {
   assert(q.size() == model.dof() && qd.size() == model.dof() && qdd.size() == model.dof());
-  chain::dispatch_dof(model, [&](auto K) { rnea_kernel<decltype(K)>(model, q.data(), qd, qdd, tau, env); });
+  chain::dispatch_dof(model, [&](auto K) { rnea_kernel<decltype(K)>(model, q.data(), qd, qdd, tau, env, nullptr); });
+}
+
+void rnea(const ArmModel& model, const VectorRef& q, const VectorRef& qd, const VectorRef& qdd, VectorJ& tau,
+          const Environment& env, Force& base_wrench) noexcept {
+  assert(q.size() == model.dof() && qd.size() == model.dof() && qdd.size() == model.dof());
+  chain::dispatch_dof(model,
+                      [&](auto K) { rnea_kernel<decltype(K)>(model, q.data(), qd, qdd, tau, env, &base_wrench); });
 }
 
 }  // namespace mobman

@@ -621,14 +621,9 @@ std::string to_urdf(const ArmModel& model) {
 }
 
 std::string to_urdf(const MobileManipulator& model) {
-  const BaseParams& b = model.base();
-  Inertial base;
-  base.mass = b.mass;
-  base.com = Eigen::Vector3d(0.0, 0.0, model.body().com_height);
-  base.inertia = Eigen::Vector3d(model.body().roll_inertia, model.body().pitch_inertia, b.yaw_inertia).asDiagonal();
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<robot name=\"" << esc(model.name()) << "\">\n";
-  write_link(out, model.base_link(), base);
+  write_link(out, model.base_link(), model.base_body_inertial());
   out << "  <joint name=\"" << esc(mount_joint_name(model.arm())) << "\" type=\"fixed\">\n    <parent link=\""
       << esc(model.base_link()) << "\"/>\n    <child link=\"" << esc(model.arm().base_link()) << "\"/>\n    "
       << origin(model.mount()) << "\n  </joint>\n";

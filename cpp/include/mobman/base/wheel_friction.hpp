@@ -31,9 +31,11 @@ struct GroundResistance {
   double moment = 0;        // M_r [N m]
 };
 
-inline GroundResistance ground_resistance(const BaseParams& p, double v_x, double v_y, double omega) noexcept {
+// With the normal loads N of wheels 1..4 [N] (of a base that carries a
+// moving arm: dynamics/wheel_loads.hpp).
+inline GroundResistance ground_resistance(const BaseParams& p, double v_x, double v_y, double omega,
+                                          const Eigen::Vector4d& N) noexcept {
   const Eigen::Matrix<double, 2, 4> v = wheel_contact_velocities(p, v_x, v_y, omega);
-  const Eigen::Vector4d N = wheel_normal_loads(p);
   const double a = p.rear_axle, b = p.front_axle, c = p.half_track;
   const double px[4] = {-a, b, b, -a}, py[4] = {c, c, -c, -c};
   GroundResistance r;
@@ -45,6 +47,11 @@ inline GroundResistance ground_resistance(const BaseParams& p, double v_x, doubl
     r.moment += px[i] * fl - py[i] * fs;  // (3.107)
   }
   return r;
+}
+
+// With the static loads of the bare base (3.94).
+inline GroundResistance ground_resistance(const BaseParams& p, double v_x, double v_y, double omega) noexcept {
+  return ground_resistance(p, v_x, v_y, omega, wheel_normal_loads(p));
 }
 
 }  // namespace mobman

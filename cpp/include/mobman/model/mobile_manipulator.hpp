@@ -20,6 +20,7 @@
 #include "mobman/model/arm_model.hpp"
 #include "mobman/model/base_params.hpp"
 #include "mobman/options.hpp"
+#include "mobman/spatial/inertia.hpp"
 
 namespace mobman {
 
@@ -72,6 +73,15 @@ class MobileManipulator {
   const Pose& mount() const noexcept { return mount_; }
   const WholeBodyLimits& limits() const noexcept { return limits_; }
 
+  // The base body (mass, CoM at com_height above B's origin, principal
+  // inertias roll, pitch, yaw) about B's origin in B's axes, as the dynamics
+  // recursions use it (dynamics/whole_body_rnea.hpp).
+  const BodyInertia& base_inertia() const noexcept { return base_inertia_; }
+  // The same body as an Inertial in B (the whole-robot URDF's base link).
+  Inertial base_body_inertial() const;
+  // Gravitational acceleration (0, 0, -g) in B (and in the world) [m/s^2].
+  Eigen::Vector3d gravity() const noexcept { return {0.0, 0.0, -base_.gravity}; }
+
   int arm_dof() const noexcept { return arm_.dof(); }
   int configuration_size() const noexcept { return arm_.dof() + 3; }  // q
   int input_size() const noexcept { return arm_.dof() + 2; }          // eta
@@ -83,6 +93,15 @@ class MobileManipulator {
   Pose mount_;
   WholeBodyLimits limits_;
   std::string name_, base_link_;
+  BodyInertia base_inertia_;
 };
+
+// The model with a rigid payload held at the flange: `payload` (mass, CoM and
+// inertia about it in the flange frame) merged into the last link. Validates
+// the payload (ModelError naming `where`: positive mass, an inertia that is
+// positive definite and satisfies the triangle inequality, or zero for a
+// point mass). Configuration time: it allocates.
+MobileManipulator with_flange_payload(const MobileManipulator& model, const Inertial& payload,
+                                      const std::string& where = "payload");
 
 }  // namespace mobman
