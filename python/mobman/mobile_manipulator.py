@@ -133,6 +133,61 @@ class MobileManipulator(_core.MobileManipulator):
         return (p[..., :n * n].reshape(lead + (n, n)), p[..., n * n:n * n + n],
                 p[..., n * n + n:n * n + 2 * n], p[..., n * n + 2 * n:].reshape(lead + (n, n)))
 
+    def plant(self, payload: dict | None = None) -> "_core.plants.WholeBodyPlant":
+        """The coupled free-body plant of this robot (plants/whole_body_plant.hpp); payload: a
+        FlangePayload's keys (mass, com, principal_inertia, pick_time, release_time)."""
+        held = None if payload is None else _core.plants.FlangePayload.from_dict(payload, where="payload")
+        return _core.plants.WholeBodyPlant(self, held)
+
+    def simulate(self, duration: float, dt: float = 1e-3, *, controller=None, q0=None, nu0=None,
+                 payload: dict | None = None, substeps: int = 1) -> dict:
+        """Simulate the coupled plant for `duration` s: RK4 with `substeps` steps per period `dt`,
+        the input held over each period (zero-order hold).
+
+        ``controller(t, y) -> u`` is called once per period with the measurement y = {"q", "nu",
+        "current"} and returns u (9,) = [u_L, u_R (side voltages [V]), tau_a (7, [N m])]; None
+        leaves the robot to itself (zero inputs: the arm falls, the drive brakes through its
+        back-EMF). q0 (10,) = [x, y, beta, q_a] and nu0 (10,) (body-frame base velocity, joint
+        rates) default to zero. Returns arrays, one row per period: t, q, nu, current, input,
+        wheel_load (4) [N], lifted (4, bool), tip_margin [m], energy [J], mass [kg] (with the
+        payload while it is held), plus status ("ok", or "non_finite" when the state left
+        double range and the run stopped) and t_end [s]."""
+        duration, dt = _core._real_array(duration, "duration"), _core._real_array(dt, "dt")
+        if not (duration.ndim == 0 and np.isfinite(duration) and duration > 0):
+            raise ValueError(f"duration: must be a finite number > 0 s, got {duration}")
+        if not (dt.ndim == 0 and np.isfinite(dt) and 0 < dt <= duration):
+            raise ValueError(f"dt: must be a finite number in (0, duration], got {dt}")
+        if not (isinstance(substeps, int) and 1 <= substeps <= 1000):
+            raise ValueError(f"substeps: must be an integer in [1, 1000], got {substeps!r}")
+        plant = self.plant(payload)
+        n = self.configuration_size
+        x = plant.state(np.zeros(n) if q0 is None else q0, np.zeros(n) if nu0 is None else nu0)
+        steps = int(round(float(duration) / float(dt)))
+        names = ("t", "q", "nu", "current", "input", "wheel_load", "lifted", "tip_margin", "energy", "mass")
+        log = {k: [] for k in names}
+        status, t = "ok", 0.0
+        for k in range(steps):
+            t = k * float(dt)
+            y = {"q": x[:n], "nu": np.concatenate([_body_velocity(x), x[n + 3:2 * n]]), "current": x[2 * n:]}
+            u = np.zeros(self.input_size) if controller is None else _core._real_array(controller(t, y), "controller output")
+            if u.shape != (self.input_size,):
+                raise ValueError(f"controller output: expected shape ({self.input_size},), got {u.shape}")
+            try:
+                f = plant.forces(x, u, t)
+                for name, value in (("t", t), ("q", y["q"]), ("nu", y["nu"]), ("current", y["current"]),
+                                    ("input", u), ("wheel_load", f["wheel_load"]), ("lifted", f["lifted"]),
+                                    ("tip_margin", f["tip_margin"]), ("energy", plant.energy(x, t))):
+                    log[name].append(value)
+                log["mass"].append(plant.mass_at(t))
+                x = plant.advance(x, u, t, float(dt), substeps)
+            except ValueError:
+                status = "non_finite"
+                break
+        out = {name: np.array(values) for name, values in log.items()}
+        out["lifted"] = out["lifted"].astype(bool).reshape(-1, 4)
+        out["status"], out["t_end"] = status, len(log["t"]) * float(dt)
+        return out
+
     def __repr__(self) -> str:
         return (f"MobileManipulator({self.name!r}, arm={self.arm.name!r} ({self.arm.dof} joints), "
                 f"base mass={self.base.params['mass']:.1f} kg)")
@@ -184,3 +239,10 @@ def _mount(table: dict, where: str) -> np.ndarray:
         return _core.MobileManipulator.mount_from_xyz_rpy(table["xyz"], table["rpy"])
     except (TypeError, ValueError) as e:
         raise type(e)(f"{where}.{e}") from None
+
+
+def _body_velocity(x: np.ndarray) -> np.ndarray:
+    """[v_x, v_y, omega] of a WholeBodyPlant state (its base rates are world-frame)."""
+    c, s = np.cos(x[2]), np.sin(x[2])
+    return np.array([c * x[10] + s * x[11], -s * x[10] + c * x[11], x[12]])
+

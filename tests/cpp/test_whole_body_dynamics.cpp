@@ -15,7 +15,9 @@
 #include "mobman/dynamics/whole_body_mass_matrix.hpp"
 #include "mobman/dynamics/whole_body_reduced_dynamics.hpp"
 #include "mobman/dynamics/whole_body_rnea.hpp"
+#include "mobman/base/wheel_friction.hpp"
 #include "mobman/io/number_table.hpp"
+#include "mobman/plants/whole_body_plant.hpp"
 #include "test_support.hpp"
 
 namespace mobman {
@@ -190,6 +192,110 @@ TEST(MobileManipulator, RefusesAPayloadThatIsNotARigidBody) {
   bad.inertia.setZero();
   bad.mass = -1.0;
   EXPECT_NE(test::refusal([&] { with_flange_payload(mm, bad); }).find("payload.mass"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mobman
+
+namespace mobman {
+namespace {
+
+WholeBodyPlant::State plant_state(std::mt19937& rng, const MobileManipulator& mm) {
+  Eigen::Matrix<double, 10, 1> q, nu;
+  q << test::random_vector(3, rng, 2.0), test::random_q(mm.arm(), rng);
+  nu = test::random_vector(10, rng, 0.8);
+  return WholeBodyPlant::state(q, nu, test::random_vector(2, rng, 5.0));
+}
+
+TEST(WholeBodyPlant, AccelerationSolvesTheModelWithTheLoadsItCauses) {
+  // M nud + h = Q - [G(nu) N(nud); 0] with N from the support at the solved
+  // nud (an independent RNEA pass), wheel by wheel.
+  std::mt19937 rng(12);
+  const MobileManipulator mm = robot(test::random_pose(rng), 0.05);
+  const WholeBodyPlant plant(mm);
+  const BaseParams& p = mm.base();
+  int lifted = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const WholeBodyPlant::State x = plant_state(rng, mm);
+    WholeBodyPlant::Input u;
+    u << test::random_vector(2, rng, 40.0), test::random_vector(7, rng, 400.0);  // joint torques saturate
+    const WholeBodyPlant::Forces f = plant.forces(x, u, 0.0);
+    const WholeBodyPlant::Measurement y = plant.measure(x);
+    WholeBodyVelocity tau;
+    WholeBodyWrenches w;
+    whole_body_rnea(mm, y.q, y.nu, f.nud, tau, w);
+    const WheelLoads N = wheel_loads(p, w.support);
+    if (N.tipping()) continue;
+    EXPECT_LT((N.normal - f.loads.normal).cwiseAbs().maxCoeff(), 1e-8);
+    lifted += N.lifted != 0;
+    const GroundResistance r = ground_resistance(p, y.nu(0), y.nu(1), y.nu(2), N.normal);
+    VectorJ F;
+    friction(mm.arm(), y.nu.tail(7), F, FrictionModel::kSmooth);
+    WholeBodyVelocity Q(10);
+    Q << f.side_torque.sum() / p.wheel_radius - r.longitudinal, -r.lateral,
+        p.half_track * (f.side_torque(1) - f.side_torque(0)) / p.wheel_radius - r.moment, f.joint_torque - F;
+    EXPECT_LT((tau - Q).cwiseAbs().maxCoeff(), 1e-8 * (1.0 + Q.cwiseAbs().maxCoeff())) << "trial " << trial;
+  }
+  EXPECT_GT(lifted, 0);  // random arm accelerations do lift wheels: the three-wheel set is exercised
+}
+
+TEST(WholeBodyPlant, PassiveMotionOnlyLosesEnergy) {
+  // Zero voltages and joint torques: the arm falls and swings, the base
+  // rolls and skids; joint friction, the ground's Coulomb forces and the
+  // armatures' resistance dissipate (k_e = k_t: the drive converts power
+  // without loss or gain). RK4 at 1 kHz for 3 s.
+  const MobileManipulator mm = robot(Pose{}, 0.0);
+  const WholeBodyPlant plant(mm);
+  Eigen::Matrix<double, 10, 1> q, nu;
+  q << 0.0, 0.0, 0.3, 0.2, 0.9, -0.3, 1.0, 0.4, -0.5, 0.3;
+  nu << 0.5, 0.05, 0.4, 0.3, -0.2, 0.5, -0.2, 0.6, 0.3, -0.5;
+  WholeBodyPlant::State x = WholeBodyPlant::state(q, nu);
+  const WholeBodyPlant::Input u = WholeBodyPlant::Input::Zero();
+  const double dt = 1e-3, e0 = plant.energy(x, 0.0);
+  double previous = e0;
+  for (int k = 0; k < 3000; ++k) {
+    const auto f = [&](const WholeBodyPlant::State& s) { return plant.derivative(s, u, 0.0); };
+    const WholeBodyPlant::State k1 = f(x), k2 = f(x + dt / 2 * k1), k3 = f(x + dt / 2 * k2), k4 = f(x + dt * k3);
+    x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    const double e = plant.energy(x, 0.0);
+    ASSERT_LE(e, previous + 1e-9 * e0) << "step " << k;
+    previous = e;
+  }
+  EXPECT_LT(previous, e0 - 1.0);  // it did dissipate [J]
+}
+
+TEST(WholeBodyPlant, CarriesThePayloadBetweenItsTimes) {
+  const MobileManipulator mm = robot(Pose{});
+  FlangePayload load;
+  load.mass = 4.0;
+  load.com = Eigen::Vector3d(0.0, 0.0, 0.05);
+  load.principal_inertia = Eigen::Vector3d(0.01, 0.01, 0.01);
+  load.pick_time = 1.0;
+  load.release_time = 3.0;
+  const WholeBodyPlant plant(mm, load);
+  const double bare = effective_base_parameters(plant.model_at(0.5), Vector7d::Zero(), Vector7d::Zero()).mass;
+  EXPECT_NEAR(effective_base_parameters(plant.model_at(1.0), Vector7d::Zero(), Vector7d::Zero()).mass, bare + 4.0,
+              1e-12);
+  EXPECT_NEAR(effective_base_parameters(plant.model_at(3.0), Vector7d::Zero(), Vector7d::Zero()).mass, bare, 1e-12);
+  load.release_time = 0.5;
+  EXPECT_NE(test::refusal([&] { WholeBodyPlant(mm, load); }).find("payload.release_time"), std::string::npos);
+  load.release_time = 3.0;
+  load.principal_inertia = Eigen::Vector3d(0.01, 0.01, 0.05);
+  EXPECT_NE(test::refusal([&] { WholeBodyPlant(mm, load); }).find("payload.inertia"), std::string::npos);
+}
+
+TEST(WholeBodyPlant, DoesNotAllocate) {
+  std::mt19937 rng(3);
+  const MobileManipulator mm = robot(test::random_pose(rng), 0.05);
+  const WholeBodyPlant plant(mm);
+  const WholeBodyPlant::State x = plant_state(rng, mm);
+  const WholeBodyPlant::Input u = WholeBodyPlant::Input::Constant(3.0);
+  double sink = 0;
+  const std::size_t n = test::allocations_during([&] {
+    sink += plant.derivative(x, u, 0.0).sum() + plant.measure(x).nu.sum() + plant.energy(x, 0.0);
+  });
+  EXPECT_EQ(n, 0u);
+  EXPECT_TRUE(std::isfinite(sink));
 }
 
 }  // namespace

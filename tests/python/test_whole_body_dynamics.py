@@ -312,3 +312,50 @@ def test_a_robot_pulled_off_the_ground_is_reported_not_nan(mm):
     assert down["tipping"] and -1.0 < down["margin"] < 0.0
     assert down["lifted"].tolist() == [False, False, True, True]
     assert not np.isnan(down["normal"]).any()
+
+
+def test_passive_simulation_only_loses_energy_and_keeps_the_wheels_loaded(mm):
+    """Left to itself (zero voltages and torques) the arm falls and swings; joint friction, the
+    ground and the armatures dissipate: the plant's energy never grows (RK4, 4 substeps at
+    1 kHz), the base is pushed around by the arm's reaction, the wheels carry the robot."""
+    q0 = np.zeros(mm.configuration_size)
+    q0[4], q0[6] = 0.8, 1.0
+    run = mm.simulate(3.0, 1e-3, q0=q0, substeps=4)
+    assert run["status"] == "ok" and run["t_end"] == pytest.approx(3.0)
+    assert np.diff(run["energy"]).max() <= 1e-9 * run["energy"][0]
+    assert run["energy"][-1] < run["energy"][0] - 10.0
+    assert np.abs(run["q"][:, :2]).max() > 1e-3  # the base moved under the arm's reaction
+    assert run["tip_margin"].min() > 0 and not run["lifted"].any()
+    weight = (mm.base.params["mass"] + mm.arm.mass) * 9.81
+    assert run["wheel_load"].sum(axis=1).max() > weight + 1.0  # the arm's swing presses the wheels, then relieves them
+    assert run["wheel_load"].sum(axis=1).min() < weight - 1.0
+
+
+def test_simulation_carries_a_payload_between_its_times_and_refuses_bad_input(mm):
+    arm = mm.arm
+    q0 = np.zeros(mm.configuration_size)
+    q0[4] = 0.5
+
+    def hold(t, y):  # computed torque about q0 (the arm's fixed-base model) and a steady push on the base
+        qa, qda = y["q"][3:], y["nu"][3:]
+        tau = arm.gravity(qa) + arm.mass_matrix(qa) @ (100 * (q0[3:] - qa) - 20 * qda)
+        return np.concatenate([[10.0, 10.0], tau])
+
+    payload = dict(mass=3.0, com=[0, 0, 0.05], principal_inertia=[0.01, 0.01, 0.01], pick_time=0.5, release_time=1.0)
+    run = mm.simulate(1.5, 1e-3, controller=hold, q0=q0, payload=payload)
+    bare = mm.base.params["mass"] + mm.arm.mass
+    held = (run["t"] >= 0.5) & (run["t"] < 1.0)
+    np.testing.assert_allclose(run["mass"], np.where(held, bare + 3.0, bare), rtol=1e-14)
+    assert run["nu"][-1, 0] > 0.1  # the base drives forward
+    bare_run = mm.simulate(1.5, 1e-3, controller=hold, q0=q0)
+    before = run["t"] <= 0.5
+    np.testing.assert_array_equal(run["q"][before], bare_run["q"][before])  # the same robot until the pick
+    assert np.abs(bare_run["q"][:, 3:] - q0[3:]).max() < 0.05  # the arm holds its pose on the accelerating base
+    sag = np.abs(run["q"][:, 3:] - bare_run["q"][:, 3:]).max(axis=1)
+    assert sag[held].max() > 0.1  # the payload its controller does not know pulls the arm down
+    with pytest.raises(ValueError, match="controller output"):
+        mm.simulate(0.01, 1e-3, controller=lambda t, y: np.zeros(3))
+    with pytest.raises(ValueError, match="duration"):
+        mm.simulate(-1.0)
+    with pytest.raises(ValueError, match="payload.release_time"):
+        mm.simulate(0.01, payload=dict(payload, release_time=0.1))

@@ -57,14 +57,22 @@ inline Matrix32 velocity_map(double theta, double x_icr) noexcept {
   return velocity_map(std::cos(theta), std::sin(theta), x_icr);
 }
 
+// Contact points (x_i, y_i) of wheels 1..4 in the body frame (columns;
+// base_params.hpp's numbering): (-a, c), (b, c), (b, -c), (-a, -c).
+inline Eigen::Matrix<double, 2, 4> wheel_contact_points(const BaseParams& p) noexcept {
+  const double a = p.rear_axle, b = p.front_axle, c = p.half_track;
+  Eigen::Matrix<double, 2, 4> r;
+  r << -a, b, b, -a, c, c, -c, -c;
+  return r;
+}
+
 // Body-frame velocity [v_x, v_y] of wheel i's contact point (i = 0..3 for
 // wheels 1..4) for the rigid-body velocity (v_x, v_y, omega): v + omega x p_i.
 inline Eigen::Matrix<double, 2, 4> wheel_contact_velocities(const BaseParams& p, double v_x, double v_y,
                                                             double omega) noexcept {
-  const double a = p.rear_axle, b = p.front_axle, c = p.half_track;
-  const double px[4] = {-a, b, b, -a}, py[4] = {c, c, -c, -c};
+  const Eigen::Matrix<double, 2, 4> r = wheel_contact_points(p);
   Eigen::Matrix<double, 2, 4> v;
-  for (int i = 0; i < 4; ++i) v.col(i) << v_x - omega * py[i], v_y + omega * px[i];
+  for (int i = 0; i < 4; ++i) v.col(i) << v_x - omega * r(1, i), v_y + omega * r(0, i);
   return v;
 }
 

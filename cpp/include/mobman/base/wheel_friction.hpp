@@ -31,22 +31,29 @@ struct GroundResistance {
   double moment = 0;        // M_r [N m]
 };
 
+// The resistance per newton of each wheel's normal load: column i is wheel
+// i's contribution [F_s, F_l, M_r] divided by N_i, at its contact point's
+// velocity ((3.98)-(3.99) are linear in the load; the coupled plant solves
+// for loads that depend on the acceleration through this).
+inline Eigen::Matrix<double, 3, 4> ground_resistance_per_load(const BaseParams& p, double v_x, double v_y,
+                                                              double omega) noexcept {
+  const Eigen::Matrix<double, 2, 4> v = wheel_contact_velocities(p, v_x, v_y, omega);
+  const Eigen::Matrix<double, 2, 4> r = wheel_contact_points(p);
+  Eigen::Matrix<double, 3, 4> G;
+  for (int i = 0; i < 4; ++i) {
+    const double fs = p.mu_longitudinal * smooth_sign(v(0, i), p.smooth_sign_gain);  // (3.99)
+    const double fl = p.mu_lateral * smooth_sign(v(1, i), p.smooth_sign_gain);       // (3.98)
+    G.col(i) << fs, fl, r(0, i) * fl - r(1, i) * fs;                                 // (3.107)
+  }
+  return G;
+}
+
 // With the normal loads N of wheels 1..4 [N] (of a base that carries a
 // moving arm: dynamics/wheel_loads.hpp).
 inline GroundResistance ground_resistance(const BaseParams& p, double v_x, double v_y, double omega,
                                           const Eigen::Vector4d& N) noexcept {
-  const Eigen::Matrix<double, 2, 4> v = wheel_contact_velocities(p, v_x, v_y, omega);
-  const double a = p.rear_axle, b = p.front_axle, c = p.half_track;
-  const double px[4] = {-a, b, b, -a}, py[4] = {c, c, -c, -c};
-  GroundResistance r;
-  for (int i = 0; i < 4; ++i) {
-    const double fs = p.mu_longitudinal * N(i) * smooth_sign(v(0, i), p.smooth_sign_gain);  // (3.99)
-    const double fl = p.mu_lateral * N(i) * smooth_sign(v(1, i), p.smooth_sign_gain);       // (3.98)
-    r.longitudinal += fs;
-    r.lateral += fl;
-    r.moment += px[i] * fl - py[i] * fs;  // (3.107)
-  }
-  return r;
+  const Eigen::Vector3d r = ground_resistance_per_load(p, v_x, v_y, omega) * N;
+  return GroundResistance{r(0), r(1), r(2)};
 }
 
 // With the static loads of the bare base (3.94).

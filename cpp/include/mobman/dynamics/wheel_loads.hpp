@@ -38,6 +38,13 @@ struct WheelLoads {
 
 WheelLoads wheel_loads(const BaseParams& base, const spatial::Force& support) noexcept;
 
+// The loads as a linear map of (f_z, n_x, n_y) for a given set of wheels in
+// the air (`lifted`: 0, the four-wheel closure, or one wheel's bit, the other
+// three's statics): N = L (f_z, n_x, n_y) while that set holds. The coupled
+// plant solves its acceleration with it (plants/whole_body_plant.hpp).
+using LoadMap = Eigen::Matrix<double, 4, 3>;
+LoadMap load_map(const BaseParams& base, int lifted) noexcept;
+
 // The signed distance of (x, y) [m] to the boundary of the support rectangle
 // [-a, b] x [-c, c] of the wheels' contact points: positive inside.
 double support_margin(const BaseParams& base, const Eigen::Vector2d& point) noexcept;

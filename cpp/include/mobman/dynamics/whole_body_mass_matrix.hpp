@@ -13,4 +13,13 @@ namespace mobman {
 
 void whole_body_mass_matrix(const MobileManipulator& model, const VectorRef& q, WholeBodyMassMatrix& M) noexcept;
 
+// The same, and the momentum matrix A (6 x (3 + dof)): the whole robot's
+// spatial momentum (linear; angular about B's origin) in B's axes is A nu.
+// Its rows (f_x, f_y, n_z) are M's base rows; its rows (f_z, n_x, n_y) are
+// how the support wrench (WholeBodyWrenches::support) grows with nud, which
+// the coupled plant needs for the wheels' loads (plants/whole_body_plant.hpp).
+using MomentumMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyConfiguration>;
+void whole_body_mass_matrix(const MobileManipulator& model, const VectorRef& q, WholeBodyMassMatrix& M,
+                            MomentumMatrix& A) noexcept;
+
 }  // namespace mobman

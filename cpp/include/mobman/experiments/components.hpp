@@ -18,6 +18,7 @@
 #include "mobman/plants/decoupled_planar_plant.hpp"
 #include "mobman/plants/free_body_plant.hpp"
 #include "mobman/plants/whole_body_kinematic_plant.hpp"
+#include "mobman/plants/whole_body_plant.hpp"
 #include "mobman/references/base_steps.hpp"
 #include "mobman/references/base_trajectory.hpp"
 #include "mobman/references/joint_reference.hpp"
@@ -25,7 +26,8 @@
 
 namespace mobman::components {
 
-using Plants = std::tuple<ArmPlant, FreeBodyPlant, ConstrainedPlant, DecoupledPlanarPlant, WholeBodyKinematicPlant>;
+using Plants =
+    std::tuple<ArmPlant, FreeBodyPlant, ConstrainedPlant, DecoupledPlanarPlant, WholeBodyKinematicPlant, WholeBodyPlant>;
 using Controllers =
     std::tuple<ComputedTorque, PdGravity, PiBaseTracking, MracBaseTracking, MracVelocityStep, WholeBodyController>;
 using ContinuousControllers = std::tuple<PlanarMrac, PlanarDirectMrac>;
