@@ -122,7 +122,9 @@ void expose_plants(py::module_& m) {
       .def(
           "energy",
           [](const WholeBodyPlant& p, py::handle x, const RealArg& t) {
-            return p.energy(vecN<22>(x, "state"), real(t, "t"));
+            const double e = p.energy(vecN<22>(x, "state"), real(t, "t"));
+            check_finite_output(&e, 1, "state, t", kPlantDomain);
+            return e;
           },
           py::arg("state"), py::arg("t") = 0.0,
           "Kinetic + potential (m g z_com) + the armatures' magnetic energy at t [J].")

@@ -162,7 +162,10 @@ class MobileManipulator(_core.MobileManipulator):
         plant = self.plant(payload)
         n = self.configuration_size
         x = plant.state(np.zeros(n) if q0 is None else q0, np.zeros(n) if nu0 is None else nu0)
-        steps = int(round(float(duration) / float(dt)))
+        periods = float(duration) / float(dt)
+        if not periods <= _core.sim.MAX_STEPS:
+            raise ValueError(f"duration, dt: {periods:.3g} periods, more than the loop's cap {_core.sim.MAX_STEPS}")
+        steps = int(round(periods))
         names = ("t", "q", "nu", "current", "input", "wheel_load", "lifted", "tip_margin", "energy", "mass")
         log = {k: [] for k in names}
         status, t = "ok", 0.0

@@ -25,7 +25,10 @@ SUBMODULES = ["control", "plants", "references", "sim", "experiments"]
 OK_ERRORS = (TypeError, ValueError, MemoryError)
 HUGE_BYTES = 2**34  # a broadcast view whose float64 copy (16 GiB) is beyond the address-space limit set below
 # Outputs that are documented to be non-finite for some finite inputs.
-NON_FINITE_OK = {"SkidSteer._icr", "mobman.SkidSteer.icr", "turning_radius", "mobman.SkidSteer.simulate"}
+NON_FINITE_OK = {"SkidSteer._icr", "mobman.SkidSteer.icr", "turning_radius", "mobman.SkidSteer.simulate",
+                 # the tip-over margin is -inf when nothing presses the wheels on the ground
+                 "mobman.MobileManipulator.support", "mobman.MobileManipulator.tip_over_margin",
+                 "plants.WholeBodyPlant.forces"}
 
 
 # Wrappers whose numbers go into an options table: the options' conversion (python/bindings/options.hpp) refuses
@@ -87,6 +90,14 @@ def context() -> SimpleNamespace:
     c.resolver_options = c.wb_options.resolver
     c.resolver = _core.control.WholeBodyResolver(c.mm, "qp", c.resolver_options)
     c.wb_plant = _core.plants.WholeBodyKinematicPlant(c.mm)
+    c.nu = np.linspace(-0.3, 0.3, 10)
+    c.nud = np.linspace(0.5, -0.5, 10)
+    c.held = dict(mass=2.0, com=[0.0, 0.0, 0.05], principal_inertia=[0.01, 0.01, 0.01], pick_time=0.002,
+                     release_time=0.005)
+    c.flange_payload = _core.plants.FlangePayload.from_dict(c.held, where="payload")
+    c.coupled_plant = _core.plants.WholeBodyPlant(c.mm, c.flange_payload)
+    c.coupled_state = c.coupled_plant.state(c.q_mm, c.nu)
+    c.coupled_input = np.concatenate([[5.0, -3.0], np.linspace(-2, 2, 7)])
     c.wb_task = _core.references.WholeBodyTask(c.wb_options.task)
     c.q = np.array([0.1, 0.5, -0.2, 1.2, 0.3, 0.8, -0.4])
     c.qd = np.array([0.2, -0.1, 0.3, 0.1, -0.2, 0.4, 0.1])
@@ -291,6 +302,36 @@ E.update({
                                                        [np.array([0.3, 0.0, 0.53]), np.array([0.1, 0.2, 0.3])], {}),
     "MobileManipulator.to_urdf": lambda c: (c.mm.to_urdf, [], {}),
     "MobileManipulator.null_space": lambda c: (c.mm.null_space, [c.q_mm], {}),
+    # the coupled dynamics
+    "MobileManipulator.mass_matrix": lambda c: (c.mm.mass_matrix, [c.q_mm], {}),
+    "MobileManipulator.nonlinear_effects": lambda c: (c.mm.nonlinear_effects, [c.q_mm, c.nu], {}),
+    **{f"MobileManipulator.{m}": (lambda m: lambda c: (getattr(c.mm, m), [c.q_mm, c.nu, c.nud], {}))(m)
+       for m in ("inverse_dynamics", "forward_dynamics", "reaction_wrench", "_support")},
+    "MobileManipulator._effective_base_parameters": lambda c: (c.mm._effective_base_parameters,
+                                                               [c.q_mm[3:], c.nu[3:]], {}),
+    "MobileManipulator._reduced_dynamics": lambda c: (c.mm._reduced_dynamics, [c.q_mm, c.eta, c.eta / 2], {}),
+    "MobileManipulator.constrained_velocity": lambda c: (c.mm.constrained_velocity, [c.eta], {}),
+    "MobileManipulator._with_flange_payload": lambda c: (c.mm._with_flange_payload,
+                                                         [2.0, np.array([0.0, 0.0, 0.05]), np.diag([0.01, 0.01, 0.01])],
+                                                         {}),
+    "plants.WholeBodyPlant.__init__": lambda c: (_core.plants.WholeBodyPlant, [c.mm, c.flange_payload], {}),
+    "plants.WholeBodyPlant.state": lambda c: (_core.plants.WholeBodyPlant.state, [c.q_mm, c.nu, np.array([1.0, 2.0])],
+                                              {}),
+    **{f"plants.WholeBodyPlant.{m}": (lambda m: lambda c: (getattr(c.coupled_plant, m),
+                                                           [c.coupled_state, c.coupled_input, 0.003], {}))(m)
+       for m in ("derivative", "forces")},
+    "plants.WholeBodyPlant.energy": lambda c: (c.coupled_plant.energy, [c.coupled_state, 0.003], {}),
+    "plants.WholeBodyPlant.mass_at": lambda c: (c.coupled_plant.mass_at, [0.003], {}),
+    "plants.WholeBodyPlant.advance": lambda c: (c.coupled_plant.advance,
+                                                [c.coupled_state, c.coupled_input, 0.0, 1e-3, 2], {}),
+    **{f"mobman.MobileManipulator.{m}": (lambda m: lambda c: (getattr(c.mm, m), [c.q_mm, c.nu, c.nud], {}))(m)
+       for m in ("support", "wheel_loads", "tip_over_margin")},
+    "mobman.MobileManipulator.with_payload": lambda c: (c.mm.with_payload, [2.0, np.array([0.0, 0.0, 0.05])], {}),
+    "mobman.MobileManipulator.effective_base_parameters": lambda c: (c.mm.effective_base_parameters,
+                                                                     [c.q_mm[3:], c.nu[3:]], {}),
+    "mobman.MobileManipulator.reduced_dynamics": lambda c: (c.mm.reduced_dynamics, [c.q_mm, c.eta, c.eta / 2], {}),
+    "mobman.MobileManipulator.plant": lambda c: (c.mm.plant, [], {"payload": c.held}),
+    "mobman.MobileManipulator.simulate": lambda c: (c.mm.simulate, [0.01, 1e-3], {"q0": c.q_mm, "nu0": c.nu}),
     # whole-body control
     "control.WholeBodyController.__init__": lambda c: (_core.control.WholeBodyController,
                                                        [c.mm, "pinv", c.resolver_options], {}),
