@@ -6,6 +6,7 @@
 #include "mobman/model/model_scaling.hpp"
 #include "options.hpp"
 #include "mobman/dynamics/environment.hpp"
+#include "mobman/io/mjcf.hpp"
 #include "mobman/io/urdf.hpp"
 
 namespace mobman::py_bind {
@@ -177,7 +178,12 @@ void expose_mobile_manipulator(py::module_& m, PyMobileManipulator& mm) {
           "is not physical.")
       .def("to_urdf", py::overload_cast<const MobileManipulator&>(&to_urdf),
            "URDF text of the whole robot: the base link B, a fixed mount_joint, the arm; the planar motion of B is "
-           "not in it (load with a planar root joint: Pinocchio's JointModelPlanar).");
+           "not in it (load with a planar root joint: Pinocchio's JointModelPlanar).")
+      .def("to_mjcf", py::overload_cast<const MobileManipulator&>(&to_mjcf),
+           "MJCF text (MuJoCo) of the whole robot's rigid bodies (io/mjcf.hpp): the base body on joints base_x, "
+           "base_y (slides along the world's axes) and base_yaw, the arm fixed at the mount; no geoms, wheels or "
+           "ground. MuJoCo's qpos is q, its qvel [x', y', beta', qd_a] (world-frame base rates: nu's [v_x, v_y] "
+           "is R(beta)^T [x', y']).");
 }
 
 }  // namespace
@@ -228,6 +234,9 @@ void expose_model(py::module_& m, PyArm& arm, PyMobileManipulator& mm) {
           py::arg("xml"), py::arg("base_link"), py::arg("tip_link"), py::kw_only(), py::arg("locked") = py::none(),
           py::arg("include_below_tip").noconvert() = true, kUrdfDoc)
       .def("to_urdf", py::overload_cast<const ArmModel&>(&to_urdf), "URDF text of this model (17 significant digits: loading it gives the model back).")
+      .def("to_mjcf", py::overload_cast<const ArmModel&>(&to_mjcf),
+           "MJCF text (MuJoCo) of this model's rigid bodies on a fixed base (io/mjcf.hpp): one body per link with "
+           "a hinge about its z, the tip as a site, standard gravity; no geoms, limits, damping or actuators.")
       .def("_scaled", [](const ArmModel& a, const ModelScaling& s) { return scaled_model(a, s, "scaling"); },
            py::arg("scaling"))
       .def("_with_friction_smoothing", [](const ArmModel& a, const RealArg& delta) {

@@ -15,6 +15,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "mobman/model/model_domain.hpp"
+#include "xml_text.hpp"
 
 namespace mobman {
 namespace {
@@ -498,35 +499,12 @@ ArmModel load_urdf_file(const std::string& path, const std::string& base_link, c
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-// (+ 0.0 turns -0 into 0.)
-std::string vec(const Eigen::Vector3d& v) { return num(v.x() + 0.0) + " " + num(v.y() + 0.0) + " " + num(v.z() + 0.0); }
+using xml::esc;
+using xml::num;
+using xml::vec;
 
 std::string origin(const Pose& P) {
   return "<origin xyz=\"" + vec(P.p) + "\" rpy=\"" + vec(roll_pitch_yaw(P.R)) + "\"/>";
-}
-
-// An attribute value: the characters XML reserves, escaped (names are
-// validate_name's: UTF-8 without control characters, so nothing else needs it).
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 // "<tip>_joint", lengthened until no joint of the model has that name.
