@@ -107,7 +107,8 @@ mutate: install
 # Pinocchio's C++ headers come from the pin wheel in .venv (header-only, so
 # they are compiled with mobman's flags); two builds: portable -O3 (as the
 # wheel) and -march=native. compare.py runs both (bench_kinematics: the arm;
-# bench_whole_body: the arm on the base, whose robot the venv's mobman writes)
+# bench_whole_body and bench_whole_body_dynamics: the arm on the base, whose
+# robot the venv's mobman writes)
 # and times the Python peers;
 # it is pinned to one CPU (BENCH_CPU) for stable figures.
 BENCH_CPU ?= 1
@@ -122,7 +123,9 @@ bench: install
 	cmake --build build/bench-native -j $(JOBS)
 	taskset -c $(BENCH_CPU) $(VENV)/bin/python bench/compare.py \
 	  --bench-exe build/bench/bench/bench_kinematics --bench-exe build/bench-native/bench/bench_kinematics \
-	  --whole-body-exe build/bench/bench/bench_whole_body --whole-body-exe build/bench-native/bench/bench_whole_body
+	  --whole-body-exe build/bench/bench/bench_whole_body --whole-body-exe build/bench-native/bench/bench_whole_body \
+	  --whole-body-exe build/bench/bench/bench_whole_body_dynamics \
+	  --whole-body-exe build/bench-native/bench/bench_whole_body_dynamics
 
 clean:
 	rm -rf build $(VENV) mobman-out

@@ -6,10 +6,11 @@
 # libpinocchio_*.so), so it is compiled with exactly mobman's flags.
 find_package(benchmark REQUIRED)
 set(MOBMAN_PIN_PREFIX "" CACHE PATH "cmeel.prefix of the pin wheel (Pinocchio headers), empty: no Pinocchio")
-# bench_whole_body's robot is mobman.MobileManipulator.lwa3_rmp400(), whose
-# data file only Python reads: a Python with mobman installed writes its parts
-# (bench/whole_body_model.py) at build time. Empty: bench_whole_body is not built.
-set(MOBMAN_BENCH_PYTHON "" CACHE FILEPATH "Python with mobman installed (bench_whole_body's robot), empty: no bench_whole_body")
+# The whole-body benchmarks' robot is mobman.MobileManipulator.lwa3_rmp400(),
+# whose data file only Python reads: a Python with mobman installed writes its
+# parts (bench/whole_body_model.py) at build time. Empty: they are not built.
+set(MOBMAN_BENCH_PYTHON "" CACHE FILEPATH "Python with mobman installed (the whole-body benchmarks' robot), empty: no bench_whole_body*")
+set(MOBMAN_WHOLE_BODY_BENCHES bench_whole_body bench_whole_body_dynamics)
 
 if(MOBMAN_PIN_PREFIX AND NOT EXISTS ${MOBMAN_PIN_PREFIX}/include/pinocchio/algorithm/kinematics.hpp)
   message(FATAL_ERROR "MOBMAN_PIN_PREFIX=${MOBMAN_PIN_PREFIX}: no Pinocchio headers there (pip install pin, "
@@ -28,8 +29,8 @@ string(STRIP "${MOBMAN_BENCH_FLAGS}" MOBMAN_BENCH_FLAGS)
 file(GLOB MOBMAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src ${MOBMAN_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  if(name STREQUAL "bench_whole_body" AND NOT MOBMAN_BENCH_PYTHON)
-    message(STATUS "bench_whole_body: not built (set MOBMAN_BENCH_PYTHON to a Python with mobman installed)")
+  if(name IN_LIST MOBMAN_WHOLE_BODY_BENCHES AND NOT MOBMAN_BENCH_PYTHON)
+    message(STATUS "${name}: not built (set MOBMAN_BENCH_PYTHON to a Python with mobman installed)")
     continue()
   endif()
   add_executable(${name} ${src})
@@ -40,10 +41,10 @@ foreach(src ${MOBMAN_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE
     MOBMAN_LWA3_URDF="${PROJECT_SOURCE_DIR}/python/mobman/data/lwa3.urdf"
     MOBMAN_BENCH_FLAGS="${MOBMAN_BENCH_FLAGS}")
-  # bench_whole_body links the wheel's URDF parser, built with generic flags:
-  # a -march=native program crashes on the Model it returns (freeing it), so
-  # the native build times mobman alone there.
-  if(MOBMAN_PIN_PREFIX AND NOT (name STREQUAL "bench_whole_body" AND MOBMAN_NATIVE))
+  # The whole-body benchmarks link the wheel's URDF parser, built with generic
+  # flags: a -march=native program crashes on the Model it returns (freeing
+  # it), so the native build times mobman alone there.
+  if(MOBMAN_PIN_PREFIX AND NOT (name IN_LIST MOBMAN_WHOLE_BODY_BENCHES AND MOBMAN_NATIVE))
     target_include_directories(${name} SYSTEM PRIVATE ${MOBMAN_PIN_PREFIX}/include)
     target_compile_definitions(${name} PRIVATE MOBMAN_HAVE_PINOCCHIO
       BOOST_MPL_LIMIT_LIST_SIZE=30 BOOST_MPL_LIMIT_VECTOR_SIZE=30
@@ -51,11 +52,12 @@ foreach(src ${MOBMAN_BENCH_SOURCES})
   endif()
 endforeach()
 
-# bench_whole_body: the robot's parts written by Python (rewritten when a data
-# file or the script changes), and Pinocchio's URDF parser. The parser is the
-# one compiled part of Pinocchio used here (libpinocchio_parsers.so of the
-# wheel, configuration time only); the timed algorithms stay header-only.
-if(TARGET bench_whole_body)
+# The whole-body benchmarks: the robot's parts written by Python (rewritten
+# when a data file or the script changes), and Pinocchio's URDF parser. The
+# parser is the one compiled part of Pinocchio used here
+# (libpinocchio_parsers.so of the wheel, configuration time only); the timed
+# algorithms stay header-only.
+if(MOBMAN_BENCH_PYTHON)
   set(_data ${PROJECT_SOURCE_DIR}/python/mobman/data)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/whole_body_model)
   set(_files arm.urdf dh.toml base.toml whole_body.toml names.txt robot.urdf)
@@ -64,12 +66,14 @@ if(TARGET bench_whole_body)
     COMMAND ${MOBMAN_BENCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/whole_body_model.py ${_out}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/whole_body_model.py ${_data}/lwa3_rmp400.toml ${_data}/lwa3.toml
             ${_data}/rmp400.toml
-    COMMENT "bench_whole_body: the parts of MobileManipulator.lwa3_rmp400() (bench/whole_body_model.py)")
+    COMMENT "the whole-body benchmarks: the parts of MobileManipulator.lwa3_rmp400() (bench/whole_body_model.py)")
   add_custom_target(bench_whole_body_model DEPENDS ${_files})
-  add_dependencies(bench_whole_body bench_whole_body_model)
-  target_compile_definitions(bench_whole_body PRIVATE MOBMAN_WHOLE_BODY_DIR="${_out}")
-  if(MOBMAN_PIN_PREFIX AND NOT MOBMAN_NATIVE)
-    target_link_libraries(bench_whole_body PRIVATE ${MOBMAN_PIN_PREFIX}/lib/libpinocchio_parsers.so)
-    set_target_properties(bench_whole_body PROPERTIES BUILD_RPATH ${MOBMAN_PIN_PREFIX}/lib)
-  endif()
+  foreach(name ${MOBMAN_WHOLE_BODY_BENCHES})
+    add_dependencies(${name} bench_whole_body_model)
+    target_compile_definitions(${name} PRIVATE MOBMAN_WHOLE_BODY_DIR="${_out}")
+    if(MOBMAN_PIN_PREFIX AND NOT MOBMAN_NATIVE)
+      target_link_libraries(${name} PRIVATE ${MOBMAN_PIN_PREFIX}/lib/libpinocchio_parsers.so)
+      set_target_properties(${name} PROPERTIES BUILD_RPATH ${MOBMAN_PIN_PREFIX}/lib)
+    endif()
+  endforeach()
 endif()

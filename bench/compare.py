@@ -11,7 +11,9 @@ C++ side: runs the Google Benchmark program bench/bench_kinematics.cpp
 (mobman, Pinocchio header-only with mobman's flags, KDL's Debian library)
 with --benchmark_format=json, once per build given (portable, native), and
 takes the median of its repetitions; the same for bench/bench_whole_body.cpp
-(the whole robot's FK and J_n against Pinocchio, rows whole_body_*).
+(the whole robot's FK and J_n against Pinocchio) and
+bench/bench_whole_body_dynamics.cpp (its mass matrix and RNEA), rows
+whole_body_*.
 
 Figures are ns per call (per state for batches): the median of --repeats
 timings. Run pinned to one CPU for stable numbers:
@@ -36,8 +38,11 @@ import mobman
 
 ROOT = Path(__file__).resolve().parents[1]
 OPS = ("fk", "jacobian", "frames", "com")
-# bench/bench_whole_body.cpp (C++ only): the LWA3 on the RMP400, Pinocchio on its URDF with a planar root.
-WHOLE_BODY_OPS = ("whole_body_fk", "whole_body_jacobian", "whole_body_fk_jacobian", "whole_body_fk_jacobian_one_pass")
+# bench/bench_whole_body.cpp and bench_whole_body_dynamics.cpp (C++ only): the LWA3 on the RMP400,
+# Pinocchio on its URDF with a planar root.
+WHOLE_BODY_PROGRAMS = ("bench_whole_body", "bench_whole_body_dynamics")
+WHOLE_BODY_OPS = ("whole_body_fk", "whole_body_jacobian", "whole_body_fk_jacobian", "whole_body_fk_jacobian_one_pass",
+                  "whole_body_mass_matrix", "whole_body_mass_matrix_arm_block", "whole_body_rnea")
 PEERS = ("mobman", "pinocchio", "kdl")
 
 
@@ -219,6 +224,8 @@ def run_cpp(exe: Path, repeats: int):
 def add_cpp_rows(rows, figures, ops, res, label):
     for op in ops:
         vals = {peer: res.get((op, peer)) for peer in PEERS}
+        if all(v is None for v in vals.values()):
+            continue  # not this program's
         rows.append((op, label, vals))
         figures[f"{op} | {label}"] = vals
 
@@ -248,8 +255,8 @@ def main(argv=None):
                     help="bench_kinematics program(s) to run (default: build/bench/bench/bench_kinematics "
                          "and build/bench-native/bench/bench_kinematics when present)")
     ap.add_argument("--whole-body-exe", type=Path, action="append",
-                    help="bench_whole_body program(s) to run (default: build/bench/bench/bench_whole_body "
-                         "and build/bench-native/bench/bench_whole_body when present)")
+                    help="bench_whole_body and bench_whole_body_dynamics program(s) to run (default: both "
+                         "in build/bench/bench and build/bench-native/bench when present)")
     ap.add_argument("--no-cpp", action="store_true", help="Python timings only")
     ap.add_argument("--repeats", type=int, default=15, help="timings per figure (median taken)")
     ap.add_argument("--batch", type=int, default=1000, help="states per batched call")
@@ -291,9 +298,9 @@ def main(argv=None):
             label = "C++ native" if "-march=native" in flags else "C++ portable"
             print(f"{label}: {exe}, {flags}")
             add_cpp_rows(rows, figures, OPS, res, label)
-        wb_exes = args.whole_body_exe or [p for p in (ROOT / "build/bench/bench/bench_whole_body",
-                                                      ROOT / "build/bench-native/bench/bench_whole_body")
-                                          if p.exists()]
+        wb_exes = args.whole_body_exe or [p for build in ("build/bench", "build/bench-native")
+                                          for name in WHOLE_BODY_PROGRAMS
+                                          if (p := ROOT / build / "bench" / name).exists()]
         for exe in wb_exes:
             res, flags = run_cpp(exe, args.repeats)
             label = "C++ native" if "-march=native" in flags else "C++ portable"
@@ -318,7 +325,8 @@ def main(argv=None):
     print("\nns per call (per state for batches), median of", args.repeats, "timings. Pinocchio fk/frames:",
           "forwardKinematics + updateFramePlacement(flange); jacobian: computeFrameJacobian LOCAL_WORLD_ALIGNED;",
           "KDL inputs are prebuilt JntArrays; Pinocchio and KDL write into their own data, mobman returns new arrays.",
-          "whole_body_*: bench/bench_whole_body.cpp (Pinocchio fk_jacobian: computeFrameJacobian alone, which leaves the pose).")
+          "whole_body_*: bench/bench_whole_body.cpp (Pinocchio fk_jacobian: computeFrameJacobian alone, which leaves the pose)",
+          "and bench/bench_whole_body_dynamics.cpp (Pinocchio crba, upper triangle only, and rnea).")
     if args.json:
         args.json.write_text(json.dumps(figures, indent=1))
     return 0
