@@ -30,6 +30,7 @@
 
 #include "mobman/dynamics/mass_matrix.hpp"
 #include "mobman/dynamics/whole_body_mass_matrix.hpp"
+#include "mobman/plants/whole_body_plant.hpp"
 #include "mobman/dynamics/whole_body_rnea.hpp"
 #include "whole_body_robot.hpp"
 
@@ -130,6 +131,19 @@ void rnea_mobman(benchmark::State& st) {
   time_writes(st, tau.data(), [&](unsigned s) { mobman::whole_body_rnea(f.model, f.q[s], f.nu[s], f.nud[s], tau); });
 }
 
+// One derivative of the coupled plant (what RK4 calls 4x per period): M with
+// the momentum matrix, the RNEA, the load-coupled solve, the drive.
+void plant_derivative_mobman(benchmark::State& st) {
+  Fixture& f = fixture();
+  const mobman::WholeBodyPlant plant(f.model);
+  std::vector<mobman::WholeBodyPlant::State> x(kSamples);
+  for (int s = 0; s < kSamples; ++s)
+    x[static_cast<size_t>(s)] = mobman::WholeBodyPlant::state(f.q[s], f.nu[s], Eigen::Vector2d(3.0, -2.0));
+  const mobman::WholeBodyPlant::Input u = (mobman::WholeBodyPlant::Input() << 8.0, 6.0, 5, -4, 3, -2, 1, 0.5, -0.2).finished();
+  mobman::WholeBodyPlant::State dx;
+  time_writes(st, dx.data(), [&](unsigned s) { dx = plant.derivative(x[s], u, 0.0); });
+}
+
 #ifdef MOBMAN_HAVE_PINOCCHIO
 // ---------------------------------------------------------------- Pinocchio
 void mass_matrix_pinocchio(benchmark::State& st) {
@@ -169,6 +183,7 @@ int main(int argc, char** argv) {
   register_peers("whole_body_mass_matrix", {{"mobman", mass_matrix_mobman}, {"pinocchio", mass_matrix_pinocchio}});
   register_peers("whole_body_mass_matrix_arm_block", {{"mobman", mass_matrix_arm_block_mobman}});
   register_peers("whole_body_rnea", {{"mobman", rnea_mobman}, {"pinocchio", rnea_pinocchio}});
+  register_peers("whole_body_plant_derivative", {{"mobman", plant_derivative_mobman}});
   benchmark::AddCustomContext("mobman_flags", MOBMAN_BENCH_FLAGS);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

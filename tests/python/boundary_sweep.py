@@ -171,6 +171,7 @@ E.update({
     "Arm.from_urdf_string": lambda c: (_core.Arm.from_urdf_string, [c.arm.to_urdf(), c.arm.base_link,
                                                                      c.arm.tip_link], {}),
     "Arm.to_urdf": lambda c: (c.arm.to_urdf, [], {}),
+    "Arm.to_mjcf": lambda c: (c.arm.to_mjcf, [], {}),
     "Arm._scaled": lambda c: (c.arm._scaled, [_core.ModelScaling(mass_scale=1.1, inertia_scale=0.9, friction_scale=1.0)], {}),
     "Arm._with_friction_smoothing": lambda c: (c.arm._with_friction_smoothing, [0.05], {}),
     "SkidSteer.__init__": lambda c: (_core.SkidSteer, [c.base], {}),
@@ -301,6 +302,7 @@ E.update({
     "MobileManipulator.mount_from_xyz_rpy": lambda c: (_core.MobileManipulator.mount_from_xyz_rpy,
                                                        [np.array([0.3, 0.0, 0.53]), np.array([0.1, 0.2, 0.3])], {}),
     "MobileManipulator.to_urdf": lambda c: (c.mm.to_urdf, [], {}),
+    "MobileManipulator.to_mjcf": lambda c: (c.mm.to_mjcf, [], {}),
     "MobileManipulator.null_space": lambda c: (c.mm.null_space, [c.q_mm], {}),
     # the coupled dynamics
     "MobileManipulator.mass_matrix": lambda c: (c.mm.mass_matrix, [c.q_mm], {}),

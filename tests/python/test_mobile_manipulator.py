@@ -9,7 +9,7 @@ import pinocchio as pin
 import pytest
 
 import mobman
-from conftest import random_q
+from conftest import pinocchio_configuration, pinocchio_whole_robot, random_q
 
 N = 10_000
 
@@ -26,17 +26,8 @@ def _with_x_icr(mm, x_icr):
 
 
 def _pin_robot(mm):
-    model = pin.buildModelFromXML(mm.to_urdf(), pin.JointModelPlanar())
+    model = pinocchio_whole_robot(mm)
     return model, model.createData(), model.getFrameId(mm.arm.tip_link)
-
-
-def _pin_q(model, q):
-    """mobman's q = [x, y, beta, q_a] as Pinocchio's [x, y, cos beta, sin beta, q_a ...] (continuous joints as (cos, sin))."""
-    out, k = [q[0], q[1], np.cos(q[2]), np.sin(q[2])], 3
-    for joint in model.joints[2:]:
-        out += [np.cos(q[k]), np.sin(q[k])] if joint.nq == 2 else [q[k]]
-        k += 1
-    return np.array(out)
 
 
 def _random_configurations(mm, n, seed):
@@ -55,7 +46,7 @@ def test_fk_and_jacobians_match_pinocchio(mm, x_icr):
     # eta -> the planar joint's velocity [v_x, v_y, omega] in B: v_y = -x_ICR omega (3.87).
     to_planar = np.array([[1.0, 0.0], [0.0, -x_icr], [0.0, 1.0]])
     for k in range(N):
-        q = _pin_q(model, Q[k])
+        q = pinocchio_configuration(model, Q[k])
         pin.framesForwardKinematics(model, data, q)
         np.testing.assert_allclose(T[k], data.oMf[fid].homogeneous, rtol=0, atol=1e-12)
         Jp = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)
@@ -75,7 +66,7 @@ def test_jacobian_derivative_times_eta_is_pinocchios_classical_acceleration(mm, 
     A = mm.jacobian_derivative_times_eta(Q, eta)
     for k in range(len(Q)):
         v = np.concatenate([[eta[k, 0], -x_icr * eta[k, 1], eta[k, 1]], eta[k, 2:]])
-        pin.forwardKinematics(model, data, _pin_q(model, Q[k]), v, np.zeros(model.nv))
+        pin.forwardKinematics(model, data, pinocchio_configuration(model, Q[k]), v, np.zeros(model.nv))
         pin.updateFramePlacements(model, data)
         a = pin.getFrameClassicalAcceleration(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
         np.testing.assert_allclose(A[k], np.concatenate([a.linear, a.angular]), rtol=0, atol=1e-11)

@@ -53,6 +53,10 @@ def test_readme_python_snippets_do_what_their_comments_say():
     base_pose = np.array([[c, -s, 0, 1.0], [s, c, 0, 2.0], [0, 0, 1, 0], [0, 0, 0, 1]])
     np.testing.assert_allclose(a["T_world"], base_pose @ a["mm"].mount @ arm.fk(q), atol=1e-12)
     assert a["Jn"].shape == (6, 9)
+    np.testing.assert_allclose(a["Mw"], a["Mw"].T, atol=1e-12)
+    assert a["Mw"].shape == (10, 10) and a["loads"].shape == (4,) and (a["loads"] > 0).all()
+    assert a["ride"]["status"] == "ok" and a["ride"]["q"].shape == (1000, 10)
+    assert a["ride"]["mass"][-1] == pytest.approx(a["ride"]["mass"][0] + 2.0)  # the payload is held from 0.5 s
     # v = 0.5 m/s, omega = 0.2 rad/s (3.86): wheel speeds (v -+ c omega) / r, c = 0.31 m, r = 0.265 m
     assert (a["wl"], a["wr"]) == pytest.approx(((0.5 - 0.062) / 0.265, (0.5 + 0.062) / 0.265), rel=1e-12)
     assert (a["v"], a["w"]) == pytest.approx((0.5, 0.2), rel=1e-12)

@@ -11,7 +11,7 @@ import pinocchio as pin
 import pytest
 
 import mobman
-from conftest import random_q
+from conftest import pinocchio_configuration, pinocchio_whole_robot, random_q
 
 N = 10_000
 
@@ -22,17 +22,8 @@ def mm():
 
 
 def _pin_robot(mm):
-    model = pin.buildModelFromXML(mm.to_urdf(), pin.JointModelPlanar())
+    model = pinocchio_whole_robot(mm)
     return model, model.createData()
-
-
-def _pin_q(model, q):
-    """mobman's q = [x, y, beta, q_a] as Pinocchio's (planar: x, y, cos, sin; continuous joints as cos, sin)."""
-    out, k = [q[0], q[1], np.cos(q[2]), np.sin(q[2])], 3
-    for joint in model.joints[2:]:
-        out += [np.cos(q[k]), np.sin(q[k])] if joint.nq == 2 else [q[k]]
-        k += 1
-    return np.array(out)
 
 
 def _states(mm, n, seed):
@@ -59,7 +50,7 @@ def test_mass_matrix_inverse_dynamics_and_wrenches_match_pinocchio(mm):
     zmp = mm.support(q, nu, nud)["zmp"]
     worst = dict.fromkeys(["M", "tau", "h", "mount", "zmp"], 0.0)
     for k in range(N):
-        qp = _pin_q(model, q[k])
+        qp = pinocchio_configuration(model, q[k])
         Mp = pin.crba(model, data, qp)
         Mp = np.triu(Mp) + np.triu(Mp, 1).T
         worst["M"] = max(worst["M"], np.abs(M[k] - Mp).max() / np.abs(Mp).max())
@@ -202,7 +193,7 @@ def test_effective_base_parameters_match_pinocchio_and_differences(mm):
     M = mm.mass_matrix(q)
     np.testing.assert_allclose(p["yaw_inertia"], M[:, 2, 2], rtol=1e-13)
     for k in range(len(qa)):
-        qp = _pin_q(model, q[k])
+        qp = pinocchio_configuration(model, q[k])
         com = pin.centerOfMass(model, data, qp)
         np.testing.assert_allclose(p["com"][k], com, atol=1e-12)
         assert p["mass"][k] == pytest.approx(pin.computeTotalMass(model), rel=1e-13)
@@ -222,7 +213,7 @@ def test_payload_matches_pinocchio_with_the_body_appended(mm):
     q, nu, nud = _states(mm, 200, seed=21)
     M, tau = loaded.mass_matrix(q), loaded.inverse_dynamics(q, nu, nud)
     for k in range(len(q)):
-        qp = _pin_q(model, q[k])
+        qp = pinocchio_configuration(model, q[k])
         Mp = pin.crba(model, data, qp)
         np.testing.assert_allclose(M[k], np.triu(Mp) + np.triu(Mp, 1).T, atol=1e-9)
         np.testing.assert_allclose(tau[k], pin.rnea(model, data, qp, nu[k], nud[k]), atol=1e-8)

@@ -154,13 +154,18 @@ struct Composite {
 // as plain sums, entries as 6-vector dot products). M does not depend on q_0
 // (the chain's rotation about the base z axis): its sine and cosine are not
 // taken (187 -> 180 ns).
-template <class K>
-void crba(const ArmModel& model, const double* q, MatrixJ& M) noexcept {
+// With kBase, also the columns' forces and Ic_0 expressed in the frame in
+// which the arm's base has pose `parent` (BaseForces).
+// M: n x n, written entry by entry (a MatrixJ, or the arm's block of a larger matrix).
+template <class K, bool kBase, class Out>
+void crba(const ArmModel& model, const double* q, Out&& M, const Pose* parent, ArmBaseForces* out) noexcept {
   constexpr int kCap = chain::kCapacity<K::N>;
   const int n = chain::dof<K::N>(model);
   double s[kCap], c[kCap];
-  sincos_all(q + 1, n - 1, s + 1, c + 1);
-  M.resize(n, n);
+  if constexpr (kBase)
+    sincos_all(q, n, s, c);
+  else
+    sincos_all(q + 1, n - 1, s + 1, c + 1);
   double Fn[3][kCap], Ff[3][kCap];  // moment and force rows of F, link-j frame
   Composite Ic(model.link_inertia(n - 1));
   // Unrolled for the compile-time joint counts (j constant in each copy: the
@@ -171,19 +176,52 @@ void crba(const ArmModel& model, const double* q, MatrixJ& M) noexcept {
     Ff[0][j] = -Ic.h[1], Ff[1][j] = Ic.h[0], Ff[2][j] = 0.0;
     for (int i = j; i < n; ++i) M(j, i) = M(i, j) = Fn[2][i];
     const Pose& P = model.joint(j).placement;
-    to_parent<K, kCap>(LinkRotation<K>(P, c[j], s[j]), P.p, j, n, j == 1, Fn, Ff);
+    to_parent<K, kCap>(LinkRotation<K>(P, c[j], s[j]), P.p, j, n, j == 1 && !kBase, Fn, Ff);
     Ic.to_parent<K>(P, c[j], s[j]);  // at j = 1 only M_00 = Ic_0.I(2, 2) is used
     Ic += model.link_inertia(j - 1);
   }
   M(0, 0) = Ic.I[2][2];  // Ic_0
   for (int i = 1; i < n; ++i) M(0, i) = M(i, 0) = Fn[2][i];
+  if constexpr (kBase) {
+    Fn[0][0] = Ic.I[0][2], Fn[1][0] = Ic.I[1][2], Fn[2][0] = Ic.I[2][2];
+    Ff[0][0] = -Ic.h[1], Ff[1][0] = Ic.h[0], Ff[2][0] = 0.0;
+    // Link 0 in the parent frame, X = parent P_0 Rz(q_0): every column and Ic_0 moved there.
+    const Pose X = *parent * rotate_z(model.joint(0).placement, c[0], s[0]);
+    out->columns.resize(6, n);
+    const Matrix3d& R = X.R;
+    const Vector3d& p = X.p;
+    for (int i = 0; i < n; ++i) {
+      double f[3], m[3];
+      for (int r = 0; r < 3; ++r) {
+        f[r] = R(r, 0) * Ff[0][i] + R(r, 1) * Ff[1][i] + R(r, 2) * Ff[2][i];
+        m[r] = R(r, 0) * Fn[0][i] + R(r, 1) * Fn[1][i] + R(r, 2) * Fn[2][i];
+      }
+      double* col = out->columns.col(i).data();
+      col[0] = f[0], col[1] = f[1], col[2] = f[2];
+      col[3] = m[0] + p(1) * f[2] - p(2) * f[1];
+      col[4] = m[1] + p(2) * f[0] - p(0) * f[2];
+      col[5] = m[2] + p(0) * f[1] - p(1) * f[0];
+    }
+    BodyInertia arm;
+    arm.m = Ic.m;
+    arm.h = Eigen::Map<const Vector3d>(Ic.h);
+    arm.I = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&Ic.I[0][0]);
+    out->composite = spatial::to_parent(X, arm);
+  }
 }
 
 }  // namespace
 
 void mass_matrix(const ArmModel& model, const VectorRef& q, MatrixJ& M) noexcept {
   assert(q.size() == model.dof());
-  chain::dispatch(model, [&](auto K) { crba<decltype(K)>(model, q.data(), M); });
+  M.resize(model.dof(), model.dof());
+  chain::dispatch(model, [&](auto K) { crba<decltype(K), false>(model, q.data(), M, nullptr, nullptr); });
+}
+
+void mass_matrix(const ArmModel& model, const VectorRef& q, ArmMassBlock M, const Pose& parent,
+                 ArmBaseForces& base) noexcept {
+  assert(q.size() == model.dof() && M.rows() == model.dof() && M.cols() == model.dof());
+  chain::dispatch(model, [&](auto K) { crba<decltype(K), true>(model, q.data(), M, &parent, &base); });
 }
 
 }  // namespace mobman

@@ -1,7 +1,9 @@
 #pragma once
-// Internal: the arm's links in the base frame B (through the mount), shared
-// by the whole-body mass matrix and the effective base parameters: each
-// link's inertia about B's origin and its joint's axis as a motion in B.
+// Internal: the arm's links in the base frame B (through the mount), for the
+// effective base parameters (their yaw inertia's rate needs each link's
+// velocity): each link's inertia about B's origin and its joint's axis as a
+// motion in B. (The mass matrix carries the CRBA's own sweep on into B
+// instead: dynamics/mass_matrix.hpp.)
 #include <array>
 
 #include "mobman/kinematics/forward_kinematics.hpp"

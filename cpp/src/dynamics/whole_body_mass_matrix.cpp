@@ -1,10 +1,8 @@
 #include "mobman/dynamics/whole_body_mass_matrix.hpp"
 
-#include <array>
 #include <cassert>
 
 #include "mobman/dynamics/mass_matrix.hpp"
-#include "whole_body_links.hpp"
 
 namespace mobman {
 
@@ -17,29 +15,23 @@ template <bool kMomentum>
 void crba(const MobileManipulator& model, const VectorRef& q, WholeBodyMassMatrix& M, MomentumMatrix* A) noexcept {
   const int n = model.arm_dof();
   assert(q.size() == n + 3);
-  MatrixJ Ma;
-  mass_matrix(model.arm(), q.tail(n), Ma);
   M.resize(n + 3, n + 3);
-  M.bottomRightCorner(n, n) = Ma;
-  const whole_body::LinksInBase links(model, q.tail(n));
-  // Backward over the arm: the composite inertia of links j..n-1 in B, and the
-  // force (f_x, f_y, n_z rows: M's) it needs for joint j's unit acceleration.
-  BodyInertia composite;
-  for (int j = n - 1; j >= 0; --j) {
-    composite += links.inertia[static_cast<size_t>(j)];
-    const Vector6d f = composite * links.axis[static_cast<size_t>(j)];
-    M(0, 3 + j) = M(3 + j, 0) = f(0);
-    M(1, 3 + j) = M(3 + j, 1) = f(1);
-    M(2, 3 + j) = M(3 + j, 2) = f(5);
-    if constexpr (kMomentum) A->col(3 + j) = f;
-  }
+  ArmBaseForces arm;  // the arm's CRBA carried on into B through the mount
+  mass_matrix(model.arm(), q.tail(n), M.bottomRightCorner(n, n), model.mount(), arm);
+  // The columns' (f_x, f_y, n_z) in B are the coupling.
+  M.block(0, 3, 1, n) = arm.columns.row(0);
+  M.block(1, 3, 1, n) = arm.columns.row(1);
+  M.block(2, 3, 1, n) = arm.columns.row(5);
+  M.block(3, 0, n, 3) = M.block(0, 3, 3, n).transpose();
+  if constexpr (kMomentum) A->rightCols(n) = arm.columns;
+  BodyInertia composite = arm.composite;
   composite += model.base_inertia();
-  // The whole robot's inertia times the planar motions e_x, e_y (linear) and e_z (angular).
-  for (int k = 0; k < 3; ++k) {
-    const Vector6d f = composite * Vector6d::Unit(k < 2 ? k : 5);
-    M(0, k) = f(0), M(1, k) = f(1), M(2, k) = f(5);
-    if constexpr (kMomentum) A->col(k) = f;
-  }
+  // S_b^T I S_b for the planar motions e_x, e_y (linear) and e_z (angular).
+  M.topLeftCorner<3, 3>() << composite.m, 0.0, -composite.h.y(),  //
+      0.0, composite.m, composite.h.x(),                           //
+      -composite.h.y(), composite.h.x(), composite.I(2, 2);
+  if constexpr (kMomentum)
+    for (int k = 0; k < 3; ++k) A->col(k) = composite * Vector6d::Unit(k < 2 ? k : 5);
 }
 
 }  // namespace
