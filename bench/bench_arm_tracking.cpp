@@ -27,7 +27,7 @@ CartesianPath path() {
   p.amplitude = {0.1, 0.0, 0.1};
   p.phase = {0.0, 0.0, M_PI / 2};
   p.angular_frequency = 0.25;
-  p.orientation = rotation_from_rpy({0.0, M_PI, 0.0});
+  p.orientation = rotation_from_roll_pitch_yaw({0.0, M_PI, 0.0});
   return p;
 }
 

@@ -29,6 +29,7 @@ py::dict report_dict(const ResolverReport& r) {
   d["singular"] = r.singular;
   d["solved"] = r.solved;
   d["iterations"] = r.iterations;
+  d["pose_error"] = Vector6d(r.pose_error);
   return d;
 }
 

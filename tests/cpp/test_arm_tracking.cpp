@@ -30,7 +30,7 @@ CartesianPath feasible_path() {
   p.amplitude = {r, 0.0, r};
   p.phase = {0.0, 0.0, M_PI / 2};
   p.angular_frequency = w;
-  p.orientation = rotation_from_rpy({0.0, M_PI, 0.0});
+  p.orientation = rotation_from_roll_pitch_yaw({0.0, M_PI, 0.0});
   return p;
 }
 

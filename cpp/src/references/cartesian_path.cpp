@@ -51,14 +51,8 @@ CartesianPath CartesianPathOptions::path() const {
   p.amplitude = amplitude;
   p.phase = phase;
   p.angular_frequency = angular_frequency;
-  p.orientation = rotation_from_rpy(orientation_rpy);
+  p.orientation = rotation_from_roll_pitch_yaw(orientation_rpy);
   return p;
-}
-
-Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) noexcept {
-  return (Eigen::AngleAxisd(rpy(2), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy(1), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy(0), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
 }
 
 }  // namespace mobman

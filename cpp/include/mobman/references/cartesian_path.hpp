@@ -35,9 +35,6 @@ struct CartesianPath {
   Eigen::Vector3d acceleration(double t) const noexcept;
 };
 
-// R = Rz(yaw) Ry(pitch) Rx(roll) (rpy: roll, pitch, yaw [rad]).
-Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) noexcept;
-
 // A CartesianPath as the data files give it (orientation as roll, pitch, yaw).
 struct CartesianPathOptions {
   Eigen::Vector3d centre = Eigen::Vector3d::Constant(kUnset);           // [m]

@@ -2,8 +2,6 @@
 
 #include <chrono>
 
-#include "mobman/control/whole_body/pose_error.hpp"
-#include "mobman/kinematics/whole_body_forward_kinematics.hpp"
 #include "mobman/sim/log.hpp"
 
 namespace mobman {
@@ -14,7 +12,6 @@ WholeBodyKinematicPlant::Input WholeBodyController::step(const WholeBodyKinemati
   resolver_.step(q, r.pose, r.twist, eta_);
   step_ns_ = static_cast<double>(
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
-  error_ = pose_error(r.pose, whole_body_forward_kinematics(resolver_.model(), q));
   return eta_;
 }
 
@@ -33,7 +30,7 @@ void WholeBodyController::channels(sim::Log& log) const {
 
 void WholeBodyController::record(sim::LogRow& row) const noexcept {
   const ResolverReport& r = resolver_.report();
-  row.put(eta_, error_, r.min_singular_value, r.damping, r.rate_scale, r.objective, r.singular, r.solved,
+  row.put(eta_, r.pose_error, r.min_singular_value, r.damping, r.rate_scale, r.objective, r.singular, r.solved,
           static_cast<double>(r.iterations), step_ns_);
 }
 

@@ -92,7 +92,11 @@ WholeBodyResolver& WholeBodyResolver::operator=(WholeBodyResolver&&) noexcept = 
 
 Vector6d WholeBodyResolver::task_command(const VectorRef& q, const Pose& desired,
                                          const Vector6d& desired_twist) const noexcept {
-  Vector6d nu = pose_error(desired, whole_body_forward_kinematics(model_, q));
+  return task_command(pose_error(desired, whole_body_forward_kinematics(model_, q)), desired_twist);
+}
+
+Vector6d WholeBodyResolver::task_command(const Vector6d& error, const Vector6d& desired_twist) const noexcept {
+  Vector6d nu = error;
   nu.head<3>() *= options_.position_gain;
   nu.tail<3>() *= options_.orientation_gain;
   return nu + desired_twist;
@@ -116,9 +120,11 @@ double WholeBodyResolver::scale_into_limits(WholeBodyInputs& eta) const noexcept
 const ResolverReport& WholeBodyResolver::step(const VectorRef& q, const Pose& desired, const Vector6d& desired_twist,
                                               WholeBodyInputs& eta) noexcept {
   WholeBodyJacobian Jn;
-  whole_body_jacobian(model_, q, Jn);
-  const Vector6d nu = task_command(q, desired, desired_twist);
+  Pose current;  // the end-effector, from the Jacobian's pass
+  whole_body_jacobian(model_, q, Jn, current);
   report_ = ResolverReport{};
+  report_.pose_error = pose_error(desired, current);
+  const Vector6d nu = task_command(report_.pose_error, desired_twist);
   report_.min_singular_value = smallest_singular_value(Jn);
   report_.singular = report_.min_singular_value < options_.singular_threshold;
   solve(q, Jn, nu, eta);

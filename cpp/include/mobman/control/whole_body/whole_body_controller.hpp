@@ -29,7 +29,6 @@ class WholeBodyController {
  private:
   WholeBodyResolver resolver_;
   WholeBodyInputs eta_;
-  Vector6d error_ = Vector6d::Zero();
   double step_ns_ = 0.0;
 };
 

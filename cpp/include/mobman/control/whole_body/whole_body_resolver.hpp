@@ -159,6 +159,7 @@ struct ResolverReport {
   bool singular = false;            // min_singular_value < singular_threshold
   bool solved = true;               // qp: ProxQP converged (else the dls solution was used)
   int iterations = 0;               // qp: ProxQP's iterations
+  Vector6d pose_error = Vector6d::Zero();  // e at q (pose_error.hpp: position [m], rotation vector [rad], world)
 };
 
 class QpResolution;
@@ -179,6 +180,8 @@ class WholeBodyResolver {
 
   // The velocity command nu = xi_d' + K e at q.
   Vector6d task_command(const VectorRef& q, const Pose& desired, const Vector6d& desired_twist) const noexcept;
+  // The same from the pose error e.
+  Vector6d task_command(const Vector6d& error, const Vector6d& desired_twist) const noexcept;
 
   // eta scaled uniformly into the rate limits (returns the factor, <= 1).
   double scale_into_limits(WholeBodyInputs& eta) const noexcept;
