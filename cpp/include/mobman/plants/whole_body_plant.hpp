@@ -39,11 +39,11 @@ class LogRow;
 
 // A rigid payload at the flange, held from pick_time to release_time.
 struct FlangePayload {
-  double mass = kUnset;                              // [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Constant(kUnset);            // in the flange frame [m]
+  double mass = kUnset;                                                   // [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Constant(kUnset);                // in the flange frame [m]
   Eigen::Vector3d principal_inertia = Eigen::Vector3d::Constant(kUnset);  // about the CoM, flange axes [kg m^2]
-  double pick_time = kUnset;                         // [s]
-  double release_time = kUnset;                      // [s] (> pick_time; infinity: kept)
+  double pick_time = kUnset;                                              // [s]
+  double release_time = kUnset;                                           // [s] (> pick_time; infinity: kept)
   static auto fields() {
     using S = FlangePayload;
     using namespace options;
@@ -93,7 +93,8 @@ class WholeBodyPlant {
   Measurement measure(const State& x) const noexcept;
 
   // Kinetic energy 1/2 nu^T M nu, potential m g z_com and the armatures'
-  // magnetic energy (2 L_a i^2 per side... as FreeBodyPlant's) at t [J].
+  // magnetic energy L_a i^2 per side (its two motors, 1/2 L_a i^2 each, as
+  // FreeBodyPlant's) at t [J].
   double energy(const State& x, double t) const noexcept;
 
   // The model at t (with the payload while it is held).
