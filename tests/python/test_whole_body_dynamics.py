@@ -350,3 +350,5 @@ def test_simulation_carries_a_payload_between_its_times_and_refuses_bad_input(mm
         mm.simulate(-1.0)
     with pytest.raises(ValueError, match="payload.release_time"):
         mm.simulate(0.01, payload=dict(payload, release_time=0.1))
+    kept = mm.simulate(0.01, payload=dict(payload, pick_time=0.0, release_time=np.inf))  # held to the end
+    np.testing.assert_allclose(kept["mass"], bare + 3.0, rtol=1e-14)

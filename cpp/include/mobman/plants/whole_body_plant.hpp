@@ -53,7 +53,7 @@ struct FlangePayload {
         option("principal_inertia", &S::principal_inertia, non_negative(),
                "inertia about the CoM along the flange axes [kg m^2] (zeros: a point mass)"),
         option("pick_time", &S::pick_time, non_negative(), "when the gripper takes it [s]"),
-        option("release_time", &S::release_time, non_negative(), "when it is put down [s] (inf: never)"));
+        option("release_time", &S::release_time, extended(non_negative()), "when it is put down [s] (inf: never)"));
   }
   void check(const std::string& where) const;
   Inertial inertial() const;
