@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "mobman/io/kdl_chain.hpp"
 #include "mobman/io/urdf.hpp"
 #include "mobman/kinematics/center_of_mass.hpp"
@@ -54,7 +55,9 @@ using mobman::Pose;
 using mobman::test::pose_error;  // against a KDL::Frame (the tests'); against Pinocchio below
 
 constexpr int kSamples = 64;  // joint vectors cycled through (power of two)
-using Bench = void (*)(benchmark::State&);
+using mobman_bench::Bench;
+using mobman_bench::register_peers;
+using mobman_bench::time_writes;
 
 struct Fixture {
   ArmModel model = mobman::load_urdf_file(MOBMAN_LWA3_URDF, "base_link", "flange");
@@ -156,19 +159,6 @@ bool peers_agree() {
   return err < 1e-12;
 }
 
-// Times compute(s) over the cycled samples s, one per iteration, for a
-// computation that writes its result: DoNotOptimize(written) and
-// ClobberMemory keep the writes.
-template <class Written, class Compute>
-void time_writes(benchmark::State& st, const Written& written, Compute compute) {
-  unsigned k = 0;
-  for (auto _ : st) {
-    compute(k++ & (kSamples - 1));
-    benchmark::DoNotOptimize(written);
-    benchmark::ClobberMemory();
-  }
-}
-
 // ------------------------------------------------------------------- mobman
 void fk_mobman(benchmark::State& st) {
   Fixture& f = fixture();
@@ -182,13 +172,13 @@ void fk_mobman(benchmark::State& st) {
 void jacobian_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::Jacobian J;
-  time_writes(st, J.data(), [&](unsigned s) { mobman::jacobian(f.model, f.q[s], J); });
+  time_writes<kSamples>(st, J.data(), [&](unsigned s) { mobman::jacobian(f.model, f.q[s], J); });
 }
 
 void frames_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::FrameArray frames;
-  time_writes(st, frames.data(), [&](unsigned s) { mobman::joint_frames(f.model, f.q[s], frames); });
+  time_writes<kSamples>(st, frames.data(), [&](unsigned s) { mobman::joint_frames(f.model, f.q[s], frames); });
 }
 
 void com_mobman(benchmark::State& st) {
@@ -204,19 +194,19 @@ void com_mobman(benchmark::State& st) {
 void fk_kdl(benchmark::State& st) {
   Fixture& f = fixture();
   KDL::Frame T;
-  time_writes(st, T, [&](unsigned s) { f.kdl_fk.JntToCart(f.q_kdl[s], T); });
+  time_writes<kSamples>(st, T, [&](unsigned s) { f.kdl_fk.JntToCart(f.q_kdl[s], T); });
 }
 
 void jacobian_kdl(benchmark::State& st) {
   Fixture& f = fixture();
   KDL::Jacobian J(f.chain.getNrOfJoints());
-  time_writes(st, J.data.data(), [&](unsigned s) { f.kdl_jac.JntToJac(f.q_kdl[s], J); });
+  time_writes<kSamples>(st, J.data.data(), [&](unsigned s) { f.kdl_jac.JntToJac(f.q_kdl[s], J); });
 }
 
 void frames_kdl(benchmark::State& st) {
   Fixture& f = fixture();
   std::vector<KDL::Frame> frames(f.chain.getNrOfSegments());
-  time_writes(st, frames.data(), [&](unsigned s) { f.kdl_fk.JntToCart(f.q_kdl[s], frames); });
+  time_writes<kSamples>(st, frames.data(), [&](unsigned s) { f.kdl_fk.JntToCart(f.q_kdl[s], frames); });
 }
 
 #ifdef MOBMAN_HAVE_PINOCCHIO
@@ -224,7 +214,7 @@ void frames_kdl(benchmark::State& st) {
 void fk_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
-  time_writes(st, data.oMf[f.pin_flange], [&](unsigned s) {
+  time_writes<kSamples>(st, data.oMf[f.pin_flange], [&](unsigned s) {
     pinocchio::forwardKinematics(f.pin_model, data, f.q[s]);
     pinocchio::updateFramePlacement(f.pin_model, data, f.pin_flange);
   });
@@ -234,7 +224,7 @@ void jacobian_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
   pinocchio::Data::Matrix6x J = pinocchio::Data::Matrix6x::Zero(6, f.pin_model.nv);
-  time_writes(st, J.data(), [&](unsigned s) {
+  time_writes<kSamples>(st, J.data(), [&](unsigned s) {
     pinocchio::computeFrameJacobian(f.pin_model, data, f.q[s], f.pin_flange, pinocchio::LOCAL_WORLD_ALIGNED, J);
   });
 }
@@ -242,19 +232,12 @@ void jacobian_pinocchio(benchmark::State& st) {
 void com_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
-  time_writes(st, data.com[0], [&](unsigned s) { pinocchio::centerOfMass(f.pin_model, data, f.q[s]); });
+  time_writes<kSamples>(st, data.com[0], [&](unsigned s) { pinocchio::centerOfMass(f.pin_model, data, f.q[s]); });
 }
 #else
 constexpr Bench fk_pinocchio = nullptr, jacobian_pinocchio = nullptr, com_pinocchio = nullptr;  // not built
 #endif
 
-// Registers quantity/mobman, quantity/pinocchio and quantity/kdl in that
-// order, the peers that are null (not built, or without the quantity) left out.
-void register_peers(const std::string& quantity, Bench mobman, Bench pinocchio, Bench kdl) {
-  benchmark::RegisterBenchmark((quantity + "/mobman").c_str(), mobman);
-  if (pinocchio) benchmark::RegisterBenchmark((quantity + "/pinocchio").c_str(), pinocchio);
-  if (kdl) benchmark::RegisterBenchmark((quantity + "/kdl").c_str(), kdl);
-}
 
 }  // namespace
 
@@ -263,10 +246,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_kinematics: the peers disagree; the timings would compare different work\n");
     return 1;
   }
-  register_peers("fk", fk_mobman, fk_pinocchio, fk_kdl);
-  register_peers("jacobian", jacobian_mobman, jacobian_pinocchio, jacobian_kdl);
-  register_peers("frames", frames_mobman, fk_pinocchio, frames_kdl);  // Pinocchio's fk computes every frame
-  register_peers("com", com_mobman, com_pinocchio, nullptr);          // KDL has no centre of mass
+  register_peers("fk", {{"mobman", fk_mobman}, {"pinocchio", fk_pinocchio}, {"kdl", fk_kdl}});
+  register_peers("jacobian", {{"mobman", jacobian_mobman}, {"pinocchio", jacobian_pinocchio}, {"kdl", jacobian_kdl}});
+  register_peers("frames", {{"mobman", frames_mobman}, {"pinocchio", fk_pinocchio}, {"kdl", frames_kdl}});  // Pinocchio's fk computes every frame
+  register_peers("com", {{"mobman", com_mobman}, {"pinocchio", com_pinocchio}});          // KDL has no centre of mass
   benchmark::AddCustomContext("mobman_flags", MOBMAN_BENCH_FLAGS);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -32,6 +32,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bench_support.hpp"
 #include "mobman/kinematics/whole_body_forward_kinematics.hpp"
 #include "mobman/kinematics/whole_body_jacobian.hpp"
 #include "whole_body_robot.hpp"
@@ -48,7 +49,9 @@ using mobman::MobileManipulator;
 using mobman::Pose;
 using mobman_bench::kSamples;
 
-using Bench = void (*)(benchmark::State&);
+using mobman_bench::Bench;
+using mobman_bench::register_peers;
+using mobman_bench::time_writes;
 
 struct Fixture : mobman_bench::WholeBodyRobot {
 #ifdef MOBMAN_HAVE_PINOCCHIO
@@ -113,19 +116,6 @@ bool peers_agree() {
 #endif
 }
 
-// Times compute(s) over the cycled samples s, one per iteration, for a
-// computation that writes its result: DoNotOptimize(written) and
-// ClobberMemory keep the writes.
-template <class Written, class Compute>
-void time_writes(benchmark::State& st, const Written& written, Compute compute) {
-  unsigned k = 0;
-  for (auto _ : st) {
-    compute(k++ & (kSamples - 1));
-    benchmark::DoNotOptimize(written);
-    benchmark::ClobberMemory();
-  }
-}
-
 // ------------------------------------------------------------------- mobman
 void fk_mobman(benchmark::State& st) {
   Fixture& f = fixture();
@@ -139,14 +129,14 @@ void fk_mobman(benchmark::State& st) {
 void jacobian_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::WholeBodyJacobian Jn(6, f.model.input_size());
-  time_writes(st, Jn.data(), [&](unsigned s) { mobman::whole_body_jacobian(f.model, f.q[s], Jn); });
+  time_writes<kSamples>(st, Jn.data(), [&](unsigned s) { mobman::whole_body_jacobian(f.model, f.q[s], Jn); });
 }
 
 void fk_jacobian_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::WholeBodyJacobian Jn(6, f.model.input_size());
   Pose T;
-  time_writes(st, Jn.data(), [&](unsigned s) {
+  time_writes<kSamples>(st, Jn.data(), [&](unsigned s) {
     T = mobman::whole_body_forward_kinematics(f.model, f.q[s]);
     benchmark::DoNotOptimize(T);
     mobman::whole_body_jacobian(f.model, f.q[s], Jn);
@@ -158,7 +148,7 @@ void fk_jacobian_one_pass_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::WholeBodyJacobian Jn(6, f.model.input_size());
   Pose T;
-  time_writes(st, Jn.data(), [&](unsigned s) {
+  time_writes<kSamples>(st, Jn.data(), [&](unsigned s) {
     mobman::whole_body_jacobian(f.model, f.q[s], Jn, T);
     benchmark::DoNotOptimize(T);
   });
@@ -169,7 +159,7 @@ void fk_jacobian_one_pass_mobman(benchmark::State& st) {
 void fk_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
-  time_writes(st, data.oMf[f.pin_tip], [&](unsigned s) {
+  time_writes<kSamples>(st, data.oMf[f.pin_tip], [&](unsigned s) {
     pinocchio::forwardKinematics(f.pin_model, data, f.q_pin[s]);
     pinocchio::updateFramePlacement(f.pin_model, data, f.pin_tip);
   });
@@ -181,7 +171,7 @@ void jacobian_pinocchio(benchmark::State& st) {
   pinocchio::Data data(f.pin_model);
   pinocchio::Data::Matrix6x J = pinocchio::Data::Matrix6x::Zero(6, f.pin_model.nv);
   const double x_icr = f.model.base().x_icr;
-  time_writes(st, J.data(), [&](unsigned s) {
+  time_writes<kSamples>(st, J.data(), [&](unsigned s) {
     pinocchio::computeFrameJacobian(f.pin_model, data, f.q_pin[s], f.pin_tip, pinocchio::LOCAL_WORLD_ALIGNED, J);
     to_input_columns(x_icr, J);
     benchmark::DoNotOptimize(data.oMf[f.pin_tip]);
@@ -191,11 +181,6 @@ void jacobian_pinocchio(benchmark::State& st) {
 constexpr Bench fk_pinocchio = nullptr, jacobian_pinocchio = nullptr;  // not built
 #endif
 
-// Registers quantity/mobman and quantity/pinocchio (left out when not built).
-void register_peers(const std::string& quantity, Bench mobman, Bench pinocchio) {
-  benchmark::RegisterBenchmark((quantity + "/mobman").c_str(), mobman);
-  if (pinocchio) benchmark::RegisterBenchmark((quantity + "/pinocchio").c_str(), pinocchio);
-}
 
 }  // namespace
 
@@ -209,11 +194,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_whole_body: %s\n", e.what());
     return 1;
   }
-  register_peers("whole_body_fk", fk_mobman, fk_pinocchio);
-  register_peers("whole_body_jacobian", jacobian_mobman, jacobian_pinocchio);
+  register_peers("whole_body_fk", {{"mobman", fk_mobman}, {"pinocchio", fk_pinocchio}});
+  register_peers("whole_body_jacobian", {{"mobman", jacobian_mobman}, {"pinocchio", jacobian_pinocchio}});
   // Pinocchio's Jacobian pass gives the pose too.
-  register_peers("whole_body_fk_jacobian", fk_jacobian_mobman, jacobian_pinocchio);
-  register_peers("whole_body_fk_jacobian_one_pass", fk_jacobian_one_pass_mobman, jacobian_pinocchio);
+  register_peers("whole_body_fk_jacobian", {{"mobman", fk_jacobian_mobman}, {"pinocchio", jacobian_pinocchio}});
+  register_peers("whole_body_fk_jacobian_one_pass", {{"mobman", fk_jacobian_one_pass_mobman}, {"pinocchio", jacobian_pinocchio}});
   benchmark::AddCustomContext("mobman_flags", MOBMAN_BENCH_FLAGS);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

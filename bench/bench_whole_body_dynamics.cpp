@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "mobman/dynamics/mass_matrix.hpp"
 #include "mobman/dynamics/whole_body_mass_matrix.hpp"
 #include "mobman/plants/whole_body_plant.hpp"
@@ -42,7 +43,9 @@
 namespace {
 
 using mobman_bench::kSamples;
-using Bench = void (*)(benchmark::State&);
+using mobman_bench::Bench;
+using mobman_bench::register_peers;
+using mobman_bench::time_writes;
 
 struct Fixture : mobman_bench::WholeBodyRobot {
   std::vector<Eigen::VectorXd> nu, nud;  // as the tests draw them: |v|, |omega| <= 1.5, |qd_a| <= 1, |nud| <= 3
@@ -97,38 +100,25 @@ bool peers_agree() {
 #endif
 }
 
-// Times compute(s) over the cycled samples s, one per iteration, for a
-// computation that writes its result: DoNotOptimize(written) and
-// ClobberMemory keep the writes.
-template <class Written, class Compute>
-void time_writes(benchmark::State& st, const Written& written, Compute compute) {
-  unsigned k = 0;
-  for (auto _ : st) {
-    compute(k++ & (kSamples - 1));
-    benchmark::DoNotOptimize(written);
-    benchmark::ClobberMemory();
-  }
-}
-
 // ------------------------------------------------------------------- mobman
 void mass_matrix_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   const int n = f.model.configuration_size();
   mobman::WholeBodyMassMatrix M(n, n);
-  time_writes(st, M.data(), [&](unsigned s) { mobman::whole_body_mass_matrix(f.model, f.q[s], M); });
+  time_writes<kSamples>(st, M.data(), [&](unsigned s) { mobman::whole_body_mass_matrix(f.model, f.q[s], M); });
 }
 
 void mass_matrix_arm_block_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   const int n = f.model.arm_dof();
   mobman::MatrixJ M;
-  time_writes(st, M.data(), [&](unsigned s) { mobman::mass_matrix(f.model.arm(), f.q[s].tail(n), M); });
+  time_writes<kSamples>(st, M.data(), [&](unsigned s) { mobman::mass_matrix(f.model.arm(), f.q[s].tail(n), M); });
 }
 
 void rnea_mobman(benchmark::State& st) {
   Fixture& f = fixture();
   mobman::WholeBodyVelocity tau(f.model.configuration_size());
-  time_writes(st, tau.data(), [&](unsigned s) { mobman::whole_body_rnea(f.model, f.q[s], f.nu[s], f.nud[s], tau); });
+  time_writes<kSamples>(st, tau.data(), [&](unsigned s) { mobman::whole_body_rnea(f.model, f.q[s], f.nu[s], f.nud[s], tau); });
 }
 
 // One derivative of the coupled plant (what RK4 calls 4x per period): M with
@@ -141,7 +131,7 @@ void plant_derivative_mobman(benchmark::State& st) {
     x[static_cast<size_t>(s)] = mobman::WholeBodyPlant::state(f.q[s], f.nu[s], Eigen::Vector2d(3.0, -2.0));
   const mobman::WholeBodyPlant::Input u = (mobman::WholeBodyPlant::Input() << 8.0, 6.0, 5, -4, 3, -2, 1, 0.5, -0.2).finished();
   mobman::WholeBodyPlant::State dx;
-  time_writes(st, dx.data(), [&](unsigned s) { dx = plant.derivative(x[s], u, 0.0); });
+  time_writes<kSamples>(st, dx.data(), [&](unsigned s) { dx = plant.derivative(x[s], u, 0.0); });
 }
 
 #ifdef MOBMAN_HAVE_PINOCCHIO
@@ -149,24 +139,19 @@ void plant_derivative_mobman(benchmark::State& st) {
 void mass_matrix_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
-  time_writes(st, data.M.data(), [&](unsigned s) { pinocchio::crba(f.pin_model, data, f.q_pin[s]); });
+  time_writes<kSamples>(st, data.M.data(), [&](unsigned s) { pinocchio::crba(f.pin_model, data, f.q_pin[s]); });
 }
 
 void rnea_pinocchio(benchmark::State& st) {
   Fixture& f = fixture();
   pinocchio::Data data(f.pin_model);
-  time_writes(st, data.tau.data(),
+  time_writes<kSamples>(st, data.tau.data(),
               [&](unsigned s) { pinocchio::rnea(f.pin_model, data, f.q_pin[s], f.nu[s], f.nud[s]); });
 }
 #else
 constexpr Bench mass_matrix_pinocchio = nullptr, rnea_pinocchio = nullptr;  // not built
 #endif
 
-// Registers quantity/<peer> for each peer built.
-void register_peers(const std::string& quantity, std::initializer_list<std::pair<const char*, Bench>> peers) {
-  for (const auto& [peer, bench] : peers)
-    if (bench) benchmark::RegisterBenchmark((quantity + "/" + peer).c_str(), bench);
-}
 
 }  // namespace
 
