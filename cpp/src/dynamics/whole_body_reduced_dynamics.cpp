@@ -38,7 +38,8 @@ void whole_body_reduced_dynamics(const MobileManipulator& model, const VectorRef
   constrained_velocity(model, eta_dot, nud);
   // Mbar = S^T M S: S is the identity but for v_y = -x omega.
   WholeBodyMassMatrix M;
-  whole_body_mass_matrix(model, q, M);
+  MomentumMatrix A;
+  whole_body_mass_matrix(model, q, M, A);
   const WholeBodyMassMatrix::ColXpr vy_col = M.col(1);
   WholeBodyMassMatrix MS(n + 3, n + 2);  // M S
   MS << M.col(0), M.col(2) - x * vy_col, M.rightCols(n);
@@ -46,13 +47,15 @@ void whole_body_reduced_dynamics(const MobileManipulator& model, const VectorRef
   out.M.row(0) = MS.row(0);
   out.M.row(1) = MS.row(2) - x * MS.row(1);
   out.M.bottomRows(n) = MS.bottomRows(n);
-  // Cbar eta from h without gravity; the loads from the support at (eta, eta_d).
+  // Cbar eta from h without gravity; the loads from the support at (eta, eta_d),
+  // which grows from its value at nud = 0 by A nud (the momentum's rate).
   const WholeBodyVelocity zero = WholeBodyVelocity::Zero(n + 3);
   WholeBodyWrenches w;
   whole_body_rnea(model, q, zero, zero, g);
-  whole_body_rnea(model, q, nu, zero, tau);
+  whole_body_rnea(model, q, nu, zero, tau, w);
   project(x, WholeBodyVelocity(tau - g), out.C_eta);
-  whole_body_rnea(model, q, nu, nud, tau, w);
+  w.support.f += A.topRows<3>() * nud;
+  w.support.n += A.bottomRows<3>() * nud;
   out.loads = wheel_loads(p, w.support);
   const GroundResistance r = ground_resistance(p, nu(0), nu(1), nu(2), out.loads.normal);
   VectorJ F;
