@@ -155,7 +155,7 @@ set(MOBMAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mobman)
 install(TARGETS mobman_core EXPORT mobmanTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY cpp/include/mobman DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES python/mobman/data/lwa3.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/mobman)
+install(FILES python/mobman/data/lwa3.urdf python/mobman/data/rmp400.toml DESTINATION ${CMAKE_INSTALL_DATADIR}/mobman)
 install(EXPORT mobmanTargets NAMESPACE mobman:: DESTINATION ${MOBMAN_CMAKE_DIR})
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/mobmanConfig.cmake.in

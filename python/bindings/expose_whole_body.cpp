@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "expose.hpp"
+#include "mobman/experiments/mobile_manipulation.hpp"
 #include "mobman/experiments/whole_body.hpp"
 #include "mobman/kinematics/null_space.hpp"
 #include "mobman/kinematics/whole_body_jacobian.hpp"
@@ -197,6 +198,14 @@ void expose_whole_body(py::module_& m, py::module_& control, py::module_& plants
       py::arg("model"), py::arg("options"),
       "(reach, run): whether the task's heights are within the arm's reach on the base, and the run (None "
       "when out of reach).");
+  bind_options<MobileManipulationControllerOptions>(
+      control, "MobileManipulationControllerOptions",
+      "The adaptive whole-body loop (control/whole_body/mobile_manipulation_controller.hpp).");
+  bind_options<MobileManipulationOptions>(experiments, "MobileManipulationOptions",
+                                          "The adaptive whole-body experiment (experiments/mobile_manipulation.hpp).");
+  experiments.def("run_mobile_manipulation", &run_mobile_manipulation, py::arg("model"), py::arg("options"),
+                  py::call_guard<py::gil_scoped_release>(),
+                  "The coupled plant with the adaptive whole-body loop; ValueError for a task out of reach.");
 }
 
 }  // namespace mobman::py_bind

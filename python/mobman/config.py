@@ -33,6 +33,7 @@ from mobman.toml_file import parse_toml, read_toml
 
 DATA = resources.files("mobman") / "data"
 MODES = "modes"
+INHERIT = "inherit"  # [inherit] "dotted.destination" = "other.toml:dotted.source"
 
 
 @lru_cache(maxsize=None)
@@ -41,8 +42,27 @@ def _parsed(name: str) -> dict:
 
 
 def defaults(name: str) -> dict:
-    """The parsed data file mobman/data/<name> (a fresh copy)."""
-    return copy.deepcopy(_parsed(name))
+    """The parsed data file mobman/data/<name> (a fresh copy), with the tables and keys it takes from
+    other data files ([inherit]: one home for every default; what the file sets itself wins)."""
+    config = copy.deepcopy(_parsed(name))
+    for destination, source in config.pop(INHERIT, {}).items():
+        file, _, path = source.partition(":")
+        value = defaults(file)
+        for key in path.split("."):
+            value = value[key]
+        *tables, last = destination.split(".")
+        table = config
+        for key in tables:
+            table = table.setdefault(key, {})
+        table[last] = _filled(table[last], value) if last in table else value
+    return config
+
+
+def _filled(own, inherited):
+    """own, with what it lacks taken from inherited (tables recursively)."""
+    if not (isinstance(own, dict) and isinstance(inherited, dict)):
+        return own
+    return {**inherited, **{k: _filled(v, inherited.get(k)) for k, v in own.items()}}
 
 
 def modes(name: str) -> list[str]:

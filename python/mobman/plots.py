@@ -641,3 +641,84 @@ def whole_body_figures(mm, log: dict, out: Path, title: str) -> list[Path]:
             whole_body_top_view(mm, log, out / "whole_body_top_view.png", title),
             whole_body_joints(mm, log, out / "whole_body_joints.png", title),
             whole_body_animation(mm, log, out / "whole_body.gif", title)]
+
+
+def _events(ax, events) -> None:
+    for k, te in enumerate(events):
+        ax.axvline(te, color="tab:gray", ls=":", lw=1.0, label="payload picked up / put down" if k == 0 else None)
+
+
+def mobile_manipulation_parameters(log: dict, x_icr: float, events, path: Path, title: str = "") -> Path:
+    """The seed's Fig 5.4 for parameters that vary: m_hat against m(t), I_hat against I(t) (J = I + m x_icr^2)."""
+    t, est = log["t"], log["estimates"]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    i_hat = est[:, 1] - est[:, 0] * x_icr ** 2
+    for ax, true, hat, label in [(axes[0], log["mass"], est[:, 0], "m [kg]"),
+                                 (axes[1], log["yaw_inertia"], i_hat, "I [kg m²] (about B's vertical axis)")]:
+        ax.plot(t, true, "k", lw=1.2, label="true")
+        ax.plot(t, hat, color="tab:blue", lw=1.0, label="controller's")
+        _events(ax, events)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[0].set_title(title or "Estimates against the time-varying parameters")
+    axes[1].set_xlabel("t [s]")
+    return _save(fig, path)
+
+
+def mobile_manipulation_errors(log: dict, events, path: Path, title: str = "") -> Path:
+    """End-effector error against the task and the base's error against its reference, over time."""
+    t = log["t"]
+    ee = np.linalg.norm(log["ee_position"] - log["desired_position"], axis=1)
+    base = np.linalg.norm(log["q"][:, :2] - log["reference_configuration"][:, :2], axis=1)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.semilogy(t, np.maximum(ee, 1e-9), color="tab:blue", lw=1.0, label="end-effector |p - p_d|")
+    ax.semilogy(t, np.maximum(base, 1e-9), color="tab:orange", lw=1.0, label="base |(x, y) - (x_d, y_d)|")
+    _events(ax, events)
+    return _save_single(fig, ax, path, title or "Tracking errors", "t [s]", "error [m]", grid="both")
+
+
+def mobile_manipulation_wheel_torques(log: dict, peak: float, continuous: float, path: Path, title: str = "") -> Path:
+    """Each side's wheel torque (its two motors share the current) against the drive's limits."""
+    t, tau = log["t"], log["side_torque"] / 2
+    fig, ax = plt.subplots(figsize=(8, 4))
+    ax.plot(t, tau[:, 0], lw=1.0, label="left wheels")
+    ax.plot(t, tau[:, 1], lw=1.0, label="right wheels")
+    for limit, style, label in [(peak, "--", "peak"), (continuous, ":", "continuous")]:
+        ax.axhline(limit, color="tab:red", ls=style, lw=0.8, label=f"{label} limit")
+        ax.axhline(-limit, color="tab:red", ls=style, lw=0.8)
+    return _save_single(fig, ax, path, title or "Wheel torques", "t [s]", "torque per wheel [N m]")
+
+
+def mobile_manipulation_joint_torques(log: dict, limits: np.ndarray, path: Path, title: str = "") -> Path:
+    """The arm's applied joint torques against their peak limits."""
+    t, tau = log["t"], log["joint_torque"]
+    n = tau.shape[1]
+    fig, axes = plt.subplots((n + 1) // 2, 2, figsize=(10, 1.9 * ((n + 1) // 2)), sharex=True)
+    for i, ax in enumerate(axes.flat):
+        if i >= n:
+            ax.axis("off")
+            continue
+        ax.plot(t, tau[:, i], color="tab:blue", lw=1.0)
+        ax.axhline(limits[i], color="tab:red", ls="--", lw=0.8)
+        ax.axhline(-limits[i], color="tab:red", ls="--", lw=0.8)
+        ax.set_ylabel(f"tau{i + 1} [N m]")
+        ax.grid(alpha=0.3)
+    fig.suptitle(title or "Joint torques and their peak limits")
+    return _save(fig, path)
+
+
+def mobile_manipulation_figures(mm, log: dict, config: dict, out: Path, title: str, animation: bool) -> list[Path]:
+    """Every figure of one mobile-manipulation run (the GIF only when `animation`)."""
+    events = [config["payload"]["pick_time"], config["payload"]["release_time"]]
+    figures = [
+        mobile_manipulation_parameters(log, config["controller"]["x_icr"], events, out / "parameters.png", title),
+        mobile_manipulation_errors(log, events, out / "errors.png", title),
+        whole_body_top_view(mm, log, out / "base_path.png", title),
+        mobile_manipulation_wheel_torques(log, mm.base.peak_wheel_torque, mm.base.continuous_wheel_torque,
+                                          out / "wheel_torques.png", title),
+        mobile_manipulation_joint_torques(log, mm.arm.torque_limits, out / "joint_torques.png", title),
+    ]
+    if animation:
+        figures.append(whole_body_animation(mm, log, out / "mobile_manipulation.gif", title))
+    return figures

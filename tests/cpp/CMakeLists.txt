@@ -30,3 +30,9 @@ set_tests_properties(example_install PROPERTIES FIXTURES_SETUP example_installed
 set_tests_properties(example_configure PROPERTIES FIXTURES_REQUIRED example_installed FIXTURES_SETUP example_configured)
 set_tests_properties(example_build PROPERTIES FIXTURES_REQUIRED example_configured FIXTURES_SETUP example_built)
 set_tests_properties(example_run PROPERTIES FIXTURES_REQUIRED example_built PASS_REGULAR_EXPRESSION "flange at q=0: +0 +0 +1.2902")
+# The real-time loop, briefly (its 60 s run and figures: bench/RESULTS.md); it fails on a heap
+# allocation after the start.
+add_test(NAME example_realtime_run
+  COMMAND ${PROJECT_BINARY_DIR}/example/realtime_mobile_manipulator ${MOBMAN_TEST_PREFIX}/share/mobman 3)
+set_tests_properties(example_realtime_run PROPERTIES FIXTURES_REQUIRED example_built
+  PASS_REGULAR_EXPRESSION "heap allocations after the start: 0")

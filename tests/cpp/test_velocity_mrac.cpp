@@ -347,6 +347,47 @@ TEST(VelocityMrac, OnTheConstrainedModelBothEstimatesConverge) {
   EXPECT_GT(est[2 * (n - 1) + 1], est[2 * (n / 2) + 1]);  // still approaching from below
 }
 
+TEST(VelocityMrac, AKnownForceEntersTheModelAndLeavesTheLaw) {
+  // The law subtracts the known generalised force d: tau(d) - tau(0) = -Bbar^-1 d (3.125), and the
+  // parametric model's z adds it.
+  const BaseParams p = vehicle();
+  BaseMeasurement y;
+  y.body_velocity << 0.3, 0.0, 0.2;
+  y.current << 5.0, 7.0;
+  const Eigen::Vector2d eta_c(0.4, 0.1), d(30.0, -4.0);
+  VelocityMrac plain(p, options(175.0, 5.469), 1e-3), known(p, options(175.0, 5.469), 1e-3);
+  known.set_known_force(d);
+  plain.set_frozen(true);  // the same estimates in both (the model's z differs: below)
+  known.set_frozen(true);
+  const Eigen::Vector2d delta = known.torque_command(y, eta_c, Eigen::Vector2d::Zero()) -
+                                plain.torque_command(y, eta_c, Eigen::Vector2d::Zero());
+  const Eigen::Matrix2d B = reduced_dynamics(p, Eigen::Vector2d::Zero(), p.x_icr).B;
+  EXPECT_LT((B * delta + d).norm(), 1e-9 * d.norm());
+  // One step after the first sample the filtered z differs by the filtered d, which is not zero.
+  EXPECT_GT((known.z() - plain.z()).norm(), 0.0);
+}
+
+TEST(VelocityMrac, LoadSharesChangeTheResistanceAsTheWheelsCarry) {
+  // All the weight on the front wheels: rho is the front contacts' resistance alone, by hand
+  // from (3.98)-(3.99) and (3.107) at a pure forward speed (no lateral or yaw motion).
+  const BaseParams p = vehicle();
+  VelocityMrac mrac(p, options(175.0, 5.469), 1e-3);
+  const Eigen::Vector2d eta(0.5, 0.0);
+  const Eigen::Vector2d symmetric = mrac.mass_terms(eta, 0.0);
+  mrac.set_load_share(Eigen::Vector4d(0.0, 0.5, 0.5, 0.0));
+  const Eigen::Vector2d front = mrac.mass_terms(eta, 0.0);
+  const double f = p.mu_longitudinal * smooth_sign(0.5, p.smooth_sign_gain) * p.gravity;  // per kg, both sides
+  EXPECT_NEAR(front(0), f, 1e-12);
+  EXPECT_NEAR(symmetric(0), f, 1e-12);  // the forward resistance does not depend on where the weight is
+  EXPECT_NEAR(front(1), 0.0, 1e-12);    // the sides' moments cancel at omega = 0
+  // Turning while skidding sideways (v_y = 0.1 m/s, omega = 0.4 rad/s), the front contacts slide
+  // sideways at 0.1 + 0.29 * 0.4 m/s and the rear ones at 0.1 - 0.29 * 0.4: the moment depends on
+  // which wheels carry the weight.
+  const Eigen::Vector2d turn(0.0, 0.4);
+  VelocityMrac even(p, options(175.0, 5.469), 1e-3);
+  EXPECT_GT(std::abs(mrac.mass_terms(turn, 0.1)(1) - even.mass_terms(turn, 0.1)(1)), 0.1);
+}
+
 TEST(VelocityMrac, LoopDoesNotAllocate) {
   const BaseParams p = vehicle();
   const BaseTrajectory ref = BaseTrajectory::sine({0, 0}, 0.1, 1.0, 1.0);

@@ -19,7 +19,7 @@ import numpy as np
 
 import mobman
 from mobman import _core, config
-from mobman.scenarios import mrac, whole_body
+from mobman.scenarios import mobile_manipulation, mrac, whole_body
 
 SUBMODULES = ["control", "plants", "references", "sim", "experiments"]
 OK_ERRORS = (TypeError, ValueError, MemoryError)
@@ -87,6 +87,9 @@ def context() -> SimpleNamespace:
     c.base_body, c.whole_body_limits = c.mm.base_body, c.mm.limits
     wb = config.load(whole_body.DEFAULTS)
     c.wb_options = whole_body.options_of(dict(wb, duration=0.01))
+    mmc = config.load(mobile_manipulation.DEFAULTS)
+    mmc["payload"] = dict(mmc["payload"], pick_time=0.002, release_time=0.004)
+    c.mm_options = mobile_manipulation.options_of(dict(mmc, duration=0.01))
     c.resolver_options = c.wb_options.resolver
     c.resolver = _core.control.WholeBodyResolver(c.mm, "qp", c.resolver_options)
     c.wb_plant = _core.plants.WholeBodyKinematicPlant(c.mm)
@@ -343,6 +346,8 @@ E.update({
     "control.WholeBodyResolver.task_command": lambda c: (c.resolver.task_command,
                                                          [c.q_mm, c.mm.task_vector(c.q_mm), np.full(6, 0.01)], {}),
     "experiments.run_whole_body": lambda c: (_core.experiments.run_whole_body, [c.mm, c.wb_options], {}),
+    "experiments.run_mobile_manipulation": lambda c: (_core.experiments.run_mobile_manipulation,
+                                                      [c.mm, c.mm_options], {}),
     "plants.WholeBodyKinematicPlant.__init__": lambda c: (_core.plants.WholeBodyKinematicPlant, [c.mm], {}),
     "plants.WholeBodyKinematicPlant.applied": lambda c: (c.wb_plant.applied, [c.q_mm, c.eta], {}),
     "references.WholeBodyTask.__init__": lambda c: (_core.references.WholeBodyTask, [c.wb_options.task], {}),

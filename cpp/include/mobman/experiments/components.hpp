@@ -12,6 +12,7 @@
 #include "mobman/control/base/base_tracking_controller.hpp"
 #include "mobman/control/base/velocity_command.hpp"
 #include "mobman/control/interface.hpp"
+#include "mobman/control/whole_body/mobile_manipulation_controller.hpp"
 #include "mobman/control/whole_body/whole_body_controller.hpp"
 #include "mobman/plants/arm_plant.hpp"
 #include "mobman/plants/constrained_plant.hpp"
@@ -29,7 +30,8 @@ namespace mobman::components {
 using Plants =
     std::tuple<ArmPlant, FreeBodyPlant, ConstrainedPlant, DecoupledPlanarPlant, WholeBodyKinematicPlant, WholeBodyPlant>;
 using Controllers =
-    std::tuple<ComputedTorque, PdGravity, PiBaseTracking, MracBaseTracking, MracVelocityStep, WholeBodyController>;
+    std::tuple<ComputedTorque, PdGravity, PiBaseTracking, MracBaseTracking, MracVelocityStep, WholeBodyController,
+               MobileManipulationController>;
 using ContinuousControllers = std::tuple<PlanarMrac, PlanarDirectMrac>;
 using References = std::tuple<JointReference, BaseTrajectory, PoseStep, NoBaseMotion, WholeBodyTask>;
 
@@ -54,6 +56,7 @@ static_assert(is_controller_for<PiBaseTracking, ConstrainedPlant, BaseTrajectory
 static_assert(is_controller_for<MracBaseTracking, FreeBodyPlant, BaseTrajectory>::value);
 static_assert(is_controller_for<MracVelocityStep, FreeBodyPlant, NoBaseMotion>::value);
 static_assert(is_controller_for<WholeBodyController, WholeBodyKinematicPlant, WholeBodyTask>::value);
+static_assert(is_controller_for<MobileManipulationController, WholeBodyPlant, WholeBodyTask>::value);
 static_assert(is_continuous_controller_for<PlanarMrac, DecoupledPlanarPlant, BaseTrajectory>::value);
 static_assert(is_continuous_controller_for<PlanarDirectMrac, DecoupledPlanarPlant, PoseStep>::value);
 

@@ -43,6 +43,7 @@ VelocityMrac::VelocityMrac(const BaseParams& model, const VelocityMracOptions& o
       est_(options.estimator),
       drive_(model, options.current_bandwidth) {
   unit_.mass = 1.0;
+  unit_loads_ = wheel_normal_loads(unit_);
   a_ << pole_from_settling(opt_.settling_time_v), pole_from_settling(opt_.settling_time_w);
   decay_ = (-a_ * dt_).array().exp().matrix();
   gain_ = (Eigen::Vector2d::Ones() - decay_) / dt_;
@@ -58,6 +59,7 @@ void VelocityMrac::reset() noexcept {
   zf_.setZero();
   ef_.setZero();
   mf_.setZero();
+  known_.setZero();
   df_ = 0;
   eta_m_.setZero();
   r_.setZero();
@@ -74,7 +76,7 @@ Eigen::Vector2d VelocityMrac::mass_terms(const Eigen::Vector2d& eta, double v_y)
   // (3.121)-(3.124) with m = 1 (Rbar = rho) and the resistance at the given
   // v_y: yaw equation minus x_ICR times the lateral one (header comment).
   const double x = unit_.x_icr, v = eta(0), w = eta(1), delta = v_y + x * w;
-  const GroundResistance g = ground_resistance(unit_, v, v_y, w);
+  const GroundResistance g = ground_resistance(unit_, v, v_y, w, unit_loads_);
   return {g.longitudinal + x * w * w - delta * w, -x * g.lateral + g.moment - x * v * w};
 }
 
@@ -85,8 +87,9 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
   const double v_y = lateral_velocity(y.body_velocity(1), eta(1));
   const double delta = v_y + unit_.x_icr * eta(1);  // the skid off (3.87)
   const Eigen::Vector2d rho = mass_terms(eta, v_y);
-  // Parametric model from the torque actually applied (measured currents, 3.70).
-  const Eigen::Vector2d force = B_ * side_torques(unit_, y.current);
+  // Parametric model from the torque actually applied (measured currents, 3.70)
+  // and the known force.
+  const Eigen::Vector2d force = B_ * side_torques(unit_, y.current) + known_;
   if (first_) {  // the signals before the first sample: constant
     force_prev_ = force;
     eta_prev_ = eta;
@@ -125,7 +128,7 @@ Eigen::Vector2d VelocityMrac::torque_command(const BaseMeasurement& y, const Eig
   // v_y there is -x_ICR omega + delta.
   const Eigen::Vector2d eta_mid = eta + 0.5 * dt_ * accel;
   const Eigen::Vector2d F = th.cwiseProduct(accel) + th(0) * mass_terms(eta_mid, delta - unit_.x_icr * eta_mid(1));
-  tau_ = B_inv_ * F;
+  tau_ = B_inv_ * (F - known_);
   return tau_;
 }
 

@@ -119,6 +119,18 @@ class VelocityMrac {
   Eigen::Vector2d estimates() const noexcept { return est_.estimate().head<2>(); }
   void set_estimates(const Eigen::Vector2d& theta) noexcept;
   void set_frozen(bool frozen) noexcept { hold_ = frozen; }
+  // A generalised force on the channels [v, omega] besides the side torques
+  // [N, N m], known for the steps that follow (e.g. the reaction of an arm
+  // on board, from its measured motion: control/whole_body/mobile_manipulation_controller.hpp):
+  // the parametric model's z adds it, the control law subtracts it.
+  void set_known_force(const Eigen::Vector2d& force) noexcept { known_ = force; }
+  // Each wheel's share of the weight (wheels 1..4, summing to 1) for the
+  // resistance per unit mass rho, for the steps that follow: (3.94)'s by
+  // default; a base carrying an arm shares its weight as the arm stands
+  // (dynamics/wheel_loads.hpp). The rho = Rbar / m of the header holds with
+  // any fixed shares.
+  void set_load_share(const Eigen::Vector4d& share) noexcept { unit_loads_ = unit_.gravity * share; }
+  const Eigen::Vector2d& known_force() const noexcept { return known_; }
   const GradientEstimator& estimator() const noexcept { return est_; }
 
   // Reference model poles a = [a_v, a_w] [1/s] (derived from the settling times).
@@ -155,6 +167,7 @@ class VelocityMrac {
 
  private:
   BaseParams unit_;  // the model with m = 1: its Rbar is rho
+  Eigen::Vector4d unit_loads_;  // the wheels' normal loads per kilogram [N/kg]
   VelocityMracOptions opt_;
   double dt_;
   Eigen::Vector2d a_, gain_, decay_;
@@ -169,7 +182,7 @@ class VelocityMrac {
   // filter states: of F (2), of eta (2), of the mass terms (2)
   Eigen::Vector2d zf_ = Eigen::Vector2d::Zero(), ef_ = Eigen::Vector2d::Zero(), mf_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d eta_m_ = Eigen::Vector2d::Zero(), r_ = Eigen::Vector2d::Zero(), tau_ = Eigen::Vector2d::Zero(),
-                  z_ = Eigen::Vector2d::Zero();
+                  z_ = Eigen::Vector2d::Zero(), known_ = Eigen::Vector2d::Zero();
   Eigen::Matrix2d phi_ = Eigen::Matrix2d::Zero();
 };
 
