@@ -4,8 +4,9 @@
 // measurement, then the plant advances one period (RK4), then the thread sleeps until the next
 // period's start (clock_nanosleep, TIMER_ABSTIME). Reports the step's compute time (p50, p99, p99.9,
 // max), the wake-up jitter, and the heap allocations after the start (counted; must be 0).
-//   realtime_mobile_manipulator SHARE_DIR [SECONDS]
-// SHARE_DIR: the installed share/mobman (lwa3.urdf, rmp400.toml). The configuration below is the
+//   realtime_mobile_manipulator SHARE_DIR [SECONDS] [RESOLVER]
+// SHARE_DIR: the installed share/mobman (lwa3.urdf, rmp400.toml); RESOLVER: pinv (default), wpinv,
+// dls, priority, rg, pg or qp. The configuration below is the
 // values of python/mobman/data/mobile_manipulation.toml, set in code as a C++ user would.
 #include <time.h>
 
@@ -78,9 +79,9 @@ MobileManipulator robot(const std::string& share) {
                            WholeBodyLimits{1.5, 1.5, 30.4});
 }
 
-MobileManipulationControllerOptions controller_options() {
+MobileManipulationControllerOptions controller_options(ResolverKind kind) {
   MobileManipulationControllerOptions o;
-  o.resolver_kind = ResolverKind::kPinv;
+  o.resolver_kind = kind;
   o.natural_frequency = Vector7d::Constant(20.0);
   o.damping = Vector7d::Ones();
   o.x_icr = 0.29;
@@ -158,8 +159,19 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: realtime_mobile_manipulator SHARE_DIR [SECONDS]\n");
+    std::fprintf(stderr, "usage: realtime_mobile_manipulator SHARE_DIR [SECONDS] [RESOLVER]\n");
     return 2;
+  }
+  ResolverKind kind = ResolverKind::kPinv;
+  if (argc > 3) {
+    bool known = false;
+    for (const auto& [k, name] : options::EnumNames<ResolverKind>::values)
+      if (std::string(argv[3]) == name) kind = k, known = true;
+    if (!known) {
+      std::fprintf(stderr, "RESOLVER: must be one of %s, got %s\n", options::enum_choices<ResolverKind>().c_str(),
+                   argv[3]);
+      return 2;
+    }
   }
   const double seconds = argc > 2 ? std::atof(argv[2]) : 60.0;
   if (!(seconds > 0.0 && seconds <= 3600.0)) {
@@ -177,7 +189,7 @@ int main(int argc, char** argv) {
   payload.release_time = 0.6 * seconds;
   const WholeBodyPlant plant(mm, payload);
   const WholeBodyTask task(helix());
-  MobileManipulationController controller(mm, controller_options(), dt, payload);
+  MobileManipulationController controller(mm, controller_options(kind), dt, payload);
   Eigen::Matrix<double, 10, 1> q0;
   q0 << 0.0, -0.15, M_PI / 2, 0.1343, -0.0692, -0.1169, 1.0968, -0.0342, 0.5428, -1.5495;
   WholeBodyPlant::State x = WholeBodyPlant::state(q0, Eigen::Matrix<double, 10, 1>::Zero());
@@ -212,8 +224,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "the plant's state became non-finite\n");
     return 1;
   }
-  std::printf("periods: %ld at 1 kHz (%.1f s), payload %.1f kg held from %.1f to %.1f s\n", steps, seconds,
-              payload.mass, payload.pick_time, payload.release_time);
+  std::printf("periods: %ld at 1 kHz (%.1f s), resolver %s, payload %.1f kg held from %.1f to %.1f s\n", steps,
+              seconds, argc > 3 ? argv[3] : "pinv", payload.mass, payload.pick_time, payload.release_time);
   std::printf("control step [us]: p50 %.2f  p99 %.2f  p99.9 %.2f  max %.2f\n", percentile(compute, 0.5) / 1e3,
               percentile(compute, 0.99) / 1e3, percentile(compute, 0.999) / 1e3,
               *std::max_element(compute.begin(), compute.end()) / 1e3);

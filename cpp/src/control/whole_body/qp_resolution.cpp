@@ -142,7 +142,12 @@ bool QpResolution::solve(const VectorRef& q, const WholeBodyJacobian& Jn, const 
     return false;
   }
   iterations = static_cast<int>(s.qp.results.info.iter);
-  if (s.qp.results.info.status != pq::QPSolverOutput::PROXQP_SOLVED || !s.qp.results.x.allFinite()) return false;
+  const bool solved = s.qp.results.info.status == pq::QPSolverOutput::PROXQP_SOLVED && s.qp.results.x.allFinite();
+  // A failed solve leaves a result that is no start for the next period's (a cold start
+  // then, else every later call may run to max_iterations from it).
+  s.qp.settings.initial_guess =
+      solved ? pq::InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT : pq::InitialGuessStatus::NO_INITIAL_GUESS;
+  if (!solved) return false;
   eta = s.qp.results.x.head(s.n);
   return true;
 }
