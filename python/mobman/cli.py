@@ -81,6 +81,26 @@ def _demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _replay(args: argparse.Namespace) -> int:
+    """DIR's replay.html (DIR may be the page itself) in the default browser; its path is printed either way."""
+    import webbrowser
+
+    page = Path(args.dir)
+    if page.is_dir():
+        page = page / "replay.html"
+    if not page.is_file():
+        raise ValueError(f"{args.dir}: no replay.html (a simulated scenario writes one: mobman run NAME --out DIR)")
+    uri = page.resolve().as_uri()
+    opened = False
+    if not args.print_only:
+        try:
+            opened = webbrowser.open(uri)
+        except webbrowser.Error:
+            opened = False
+    print(f"{'opened' if opened else 'replay'}: {page.resolve()}")
+    return 0
+
+
 def _message(error: BaseException) -> str:
     """The error as one line: what went wrong, never a traceback."""
     if isinstance(error, UnicodeDecodeError):  # a text (file, error message) that is not UTF-8
@@ -119,6 +139,12 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("demo", help="run every scenario into --out and print a summary table")
     p.add_argument("--out", default="mobman-out")
     p.set_defaults(func=_demo)
+
+    p = sub.add_parser("replay", help="open the 3-D replay page of a finished run (DIR/replay.html)")
+    p.add_argument("dir", metavar="DIR", help="a run's output directory, e.g. mobman-out/arm-hold")
+    p.add_argument("--print", dest="print_only", action="store_true",
+                   help="only print the page's path (also what happens where there is no browser)")
+    p.set_defaults(func=_replay)
 
     args = parser.parse_args(argv)
     try:

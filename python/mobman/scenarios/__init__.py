@@ -4,7 +4,9 @@ A scenario module defines NAME, DEFAULTS (the name of its TOML file in
 mobman/data) and run(config, out, mode) -> Result; the named variants of its
 data file ([modes.*], mobman/config.py) are its modes, and `mobman demo` runs
 each (or the scenario once when it has none). Adding a scenario is adding a
-module and its data file and listing the module in _MODULES.
+module and its data file and listing the module in _MODULES. A simulated scenario
+returns its robot and log as Result.replay = (model, log): run() writes them as
+OUT/NAME/replay.html (mobman.viewer.replay; docs/design.md, "Replay viewer").
 """
 from __future__ import annotations
 
@@ -29,6 +31,7 @@ class Result:
     figures: list[str] = field(default_factory=list)
     headline: str = ""  # one short sentence for the summary table
     table: str = ""     # a comparison of variants, printed by `mobman demo` below the summary
+    replay: tuple | None = None  # (model, log) of a simulated run: drawn as replay.html (mobman.viewer)
 
     def summary_line(self) -> str:
         return f"{self.name}: {self.headline} ({self.metrics.get('wall_time_s', 0):.2f} s)"
@@ -54,8 +57,22 @@ def run(name: str, config: str | os.PathLike | None = None, out: str | os.PathLi
     start = time.perf_counter()
     result = module.run(cfg, out_dir, mode)
     result.metrics.setdefault("wall_time_s", time.perf_counter() - start)
+    if result.replay is not None:
+        _write_replay(result, out_dir / "replay.html")
     _write_metrics(out_dir / "metrics.json", result.metrics)
     return result
+
+
+def _write_replay(result: Result, path: Path) -> None:
+    """The run's 3-D replay page; its size and the time it took go into the metrics."""
+    from mobman import viewer
+
+    start = time.perf_counter()
+    model, log = result.replay
+    viewer.replay(model, log, path, title=result.name)
+    result.metrics["replay_wall_time_s"] = time.perf_counter() - start
+    result.metrics["replay_bytes"] = path.stat().st_size
+    result.figures.append(str(path))
 
 
 def _strict_json(value):

@@ -67,4 +67,4 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     figures = [plots.arm_joint_errors(log, out / "arm_joint_errors.png", "PD + gravity holding a pose")]
     headline = (f"steady error {np.abs(e[-1]).max():.2e} rad (predicted -T_d/K_P: {np.abs(predicted).max():.2e}), "
                 f"flange offset {metrics['flange_offset_m'] * 1e3:.2f} mm")
-    return Result(NAME, metrics, [str(f) for f in figures], headline)
+    return Result(NAME, metrics, [str(f) for f in figures], headline, replay=(arm, log))

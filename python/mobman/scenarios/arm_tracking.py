@@ -155,4 +155,4 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     headline = (f"{mode}: max |e_ee| after {config['settle_time']:g} s {metrics['max_ee_position_error_m']:.2e} m, "
                 f"peak |tau|/limit {max(metrics['max_torque_ratio']):.2f}; literal (3.59) "
                 f"{'feasible' if literal['feasible'] else 'infeasible'}{why}")
-    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
+    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline, replay=(arm, log))

@@ -130,4 +130,4 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     headline = (f"{metrics['reference']}: max |e| after {config['settle_time']:g} s "
                 f"{metrics['max_position_error_after_settle_m'] * 1e3:.2f} mm (initial {metrics['initial_position_error_m']:.2f} m), "
                 f"max wheel torque {metrics['max_wheel_torque_Nm']:.0f}/{vehicle.peak_wheel_torque:.0f} N m")
-    return Result(NAME, metrics, [str(f) for f in figures], headline)
+    return Result(NAME, metrics, [str(f) for f in figures], headline, replay=(vehicle, log))

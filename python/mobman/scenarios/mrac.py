@@ -205,7 +205,8 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
                 f"(1 % {_at(metrics['t_converge_1pct_m_s'])}), I_hat {metrics['I_hat_final']:.3f}/"
                 f"{metrics['I_true']:g}, step {metrics['step_settling_time_s']:.2f} s / "
                 f"{metrics['step_overshoot_pct']:.1f} %")
-    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
+    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline,
+                  replay=(_consistent_vehicle(config), log))
 
 
 # ---- design "consistent" (docs/mrac.md) ---------------------------------------------------------------
@@ -218,6 +219,7 @@ def _table(config: dict, key: str) -> dict:
 
 
 def _consistent_vehicle(config: dict):
+    """The RMP400 with the plant's mass and inertia (the seed design's planar body is drawn as it too)."""
     from mobman.base import SkidSteer
     plant = _core.plants.PlanarPlantOptions.from_dict(config["plant"], "plant")  # the declaration of [plant]
     return SkidSteer.rmp400().with_params(mass=plant.mass, yaw_inertia=plant.yaw_inertia)
@@ -429,7 +431,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
                 f"{metrics['J_true']:g} ({metrics['I_error_pct']:.2f} %; 2 % {_at(metrics['t_converge_2pct_I_s'])}), step of v "
                 f"{metrics['step_settling_time_s']:.2f} s / {metrics['step_overshoot_pct']:.1f} %, "
                 f"saturated {metrics['saturation_fraction'] * 100:.1f} %")
-    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
+    return Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline, replay=(vehicle, log))
 
 
 # ---- design "direct" (docs/mrac.md, "Direct form") -----------------------------------------------------
@@ -569,4 +571,5 @@ def _run_seed_direct(config: dict, out: Path) -> Result:
                 f"{head['step_settling_time_s']:.2f} s / {head['step_overshoot_pct']:.1f} %; {other} "
                 f"{s['m_hat_final']:.2f} kg (1 % {_at(s['t_converge_1pct_m_s'])}); indirect "
                 f"{forms['indirect']['m_hat_final']:.2f} kg (1 % {_at(forms['indirect']['t_converge_1pct_m_s'])})")
-    return Result(f"{NAME}-seed-direct", metrics, [str(f) for f in figures], headline)
+    return Result(f"{NAME}-seed-direct", metrics, [str(f) for f in figures], headline,
+                  replay=(_consistent_vehicle(config), logs[headline_form]))

@@ -163,7 +163,8 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     metrics.update(metrics_of(log, mm, settle))
     title = f"{kind} on the {options.task.kind} task"
     figures = plots.whole_body_figures(mm, log, out, title)
-    result = Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], f"{kind}: {_headline(metrics)}")
+    result = Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], f"{kind}: {_headline(metrics)}",
+                    replay=(mm, log))
     if kind == DEFAULT_MODE and mode == DEFAULT_MODE:
         logs, rows = {kind: log}, {kind: dict(metrics_of(log, mm, settle), simulation_wall_time_s=wall)}
         for other in RESOLVERS:
