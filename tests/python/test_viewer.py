@@ -148,3 +148,16 @@ def test_cli_replay_prints_the_page_or_refuses(tmp_path, capsys, monkeypatch):
     assert capsys.readouterr().out.strip() == f"replay: {page.resolve()}"
     assert cli.main(["replay", str(tmp_path / "nothing")]) == 2
     assert "no replay.html" in capsys.readouterr().err
+
+
+def test_quaternions_are_meshcats_and_take_the_short_way():
+    import meshcat.transformations as tf
+
+    rng = np.random.default_rng(3)
+    q = rng.normal(size=(500, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    R = np.array([tf.quaternion_matrix(x)[:3, :3] for x in q])
+    out = viewer.page._quaternions(R)
+    expected = q[:, [1, 2, 3, 0]]  # meshcat's [w, x, y, z] as three.js's [x, y, z, w]
+    np.testing.assert_allclose(np.abs(np.sum(out * expected, axis=1)), 1.0, atol=1e-12)
+    assert np.all(np.sum(out[1:] * out[:-1], axis=1) >= 0)

@@ -35,10 +35,14 @@ for (const command of COMMANDS) viewer.handle_command_bytearray(bytesOf(command)
 const VIEW = %(view)s;
 // meshcat's scene is y up (three.js), the world z up: (x, y, z) -> (x, z, -y).
 const threeOf = (p) => new MeshCat.THREE.Vector3(p[0], p[2], -p[1]);
-viewer.camera.position.copy(threeOf(VIEW.eye));
+function look(eye, target) {
+  viewer.camera.position.copy(threeOf(eye));
+  viewer.controls.target.copy(threeOf(target));
+  viewer.controls.update();
+  viewer.render();
+}
 viewer.camera.far = VIEW.far;
-viewer.controls.target.copy(threeOf(VIEW.target));
-viewer.controls.update();
+look(VIEW.eye, VIEW.target);
 viewer.gui.open();
 const animator = viewer.animator;
 const caption = document.getElementById("mobman-caption");
@@ -50,6 +54,7 @@ window.mobman = {
   playing: () => animator.playing,
   play: () => animator.play(),
   pause: () => animator.pause(),
+  look: look,  // the camera at eye looking at target (world points [m])
   seek: (t) => { animator.time_scrubber.setValue(t - VIEW.start); viewer.render(); },
   paths: () => { const out = []; viewer.scene.traverse((o) => { if (o.name) out.push(o.name); }); return out; },
   has: (path) => viewer.scene_tree.find(path.split("/").filter((s) => s)).object.children.length > 0,
@@ -152,18 +157,19 @@ def ground_commands(lo: np.ndarray, hi: np.ndarray, spacing: float = 0.5) -> lis
 
 
 def _quaternions(R: np.ndarray) -> np.ndarray:
-    """(k, 4) unit quaternions [x, y, z, w] (three.js order) of rotations (k, 3, 3), each the
-    one nearer the previous (so that three.js interpolates the short way)."""
-    import meshcat.transformations as tf
-
-    q = np.empty((len(R), 4))
-    T = np.eye(4)
-    for i, Ri in enumerate(R):
-        T[:3, :3] = Ri
-        w, x, y, z = tf.quaternion_from_matrix(T)
-        q[i] = [x, y, z, w]
-        if i and np.dot(q[i], q[i - 1]) < 0:
-            q[i] = -q[i]
+    """(k, 4) unit quaternions [x, y, z, w] (three.js order) of rotations (k, 3, 3), each the one
+    nearer the previous (so that three.js interpolates the short way). Bar-Itzhack's method, as
+    meshcat.transformations.quaternion_from_matrix, for all k in one batched eigh: the
+    quaternion is the eigenvector of the largest eigenvalue of a symmetric 4x4 K."""
+    (m00, m01, m02), (m10, m11, m12), (m20, m21, m22) = np.moveaxis(R, (-2, -1), (0, 1))
+    K = np.stack([np.stack([m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12], -1),
+                  np.stack([m01 + m10, m11 - m00 - m22, m12 + m21, m02 - m20], -1),
+                  np.stack([m02 + m20, m12 + m21, m22 - m00 - m11, m10 - m01], -1),
+                  np.stack([m21 - m12, m02 - m20, m10 - m01, m00 + m11 + m22], -1)], -2) / 3.0
+    q = np.linalg.eigh(K)[1][..., -1]  # [x, y, z, w]: eigh's eigenvalues ascend
+    sign = np.sign(np.sum(q[1:] * q[:-1], axis=1))
+    sign[sign == 0] = 1.0
+    q[1:] *= np.cumprod(sign)[:, None]
     return q
 
 

@@ -118,7 +118,7 @@ def gripper(d: float) -> list[Shape]:
     palm = Shape("box", (1.2 * d, 0.5 * d, 0.4 * d), translation([0, 0, 0.2 * d]), GRIPPER)
     fingers = [Shape("box", (0.2 * d, 0.4 * d, 1.0 * d), translation([s * 0.45 * d, 0, 0.9 * d]), GRIPPER)
                for s in (-1.0, 1.0)]
-    marker = Shape("sphere", (0.7 * d,), np.eye(4), EE_MARKER, unlit=True)
+    marker = Shape("sphere", (1.2 * d,), np.eye(4), EE_MARKER, unlit=True)
     return [palm, *fingers, marker]
 
 
