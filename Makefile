@@ -9,8 +9,10 @@ PY ?= python3
 VENV := .venv
 BUILD := build/cpp
 JOBS ?= $(shell nproc)
+# chromium and chromium-driver: the replay page's tests in a real browser (tests/python/test_viewer_browser.py).
 DEB_PACKAGES := build-essential cmake pkg-config libeigen3-dev liborocos-kdl-dev liburdfdom-dev \
-                libgtest-dev libbenchmark-dev libcereal-dev python3-pykdl python3-venv ninja-build
+                libgtest-dev libbenchmark-dev libcereal-dev python3-pykdl python3-venv ninja-build \
+                chromium chromium-driver
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: all demo test system-deps venv install cpp-test py-test sanitize fuzz bench mutate clean
