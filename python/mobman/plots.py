@@ -46,25 +46,65 @@ def workspace(points: np.ndarray, manipulability: np.ndarray, path: Path) -> Pat
     return path
 
 
-def arm_frames(frames: np.ndarray, path: Path) -> Path:
-    """Stick figure of the chain through its joint frames, with each frame's axes."""
+def draw_robot(ax, model, q) -> np.ndarray:
+    """The model at configuration q as the replay page draws it (mobman.viewer's scene: the same
+    shapes and sizes), on a 3-D axis; returns the drawn points (k, 3), for the axis limits."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    from mobman.viewer import scene
+    from mobman.viewer.robots import Figure
+
+    figure = Figure(model)
+    key = "pose" if figure.kind == "base" else "q"
+    poses = {k: v[0] for k, v in figure.poses({key: np.asarray(q, dtype=float)[None, :]}).items()}
+    world = scene.world_poses(figure.drawing, poses)
+    faces, colours = [], []
+    for node, shapes in figure.drawing.nodes.items():
+        for shape in shapes:
+            polygons = scene.surface(shape, world[node])
+            colour = np.array([((shape.color >> s) & 0xFF) / 255 for s in (16, 8, 0)])
+            light = np.ones(len(polygons)) if shape.unlit else _lambert(polygons)
+            faces += polygons
+            colours.append(colour * light[:, None])
+    # One collection: mplot3d orders the faces by depth within a collection, not across them.
+    ax.add_collection3d(Poly3DCollection(faces, facecolors=np.concatenate(colours), edgecolors="none"))
+    return np.concatenate(faces)
+
+
+def _lambert(faces: list[np.ndarray], light=(0.4, -0.5, 0.77)) -> np.ndarray:
+    """Per face, the brightness of a matte face lit from `light` (either side): flat shading."""
+    normals = np.array([np.cross(f[1] - f[0], f[2] - f[0]) for f in faces])
+    normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+    return 0.45 + 0.55 * np.abs(normals @ (np.asarray(light) / np.linalg.norm(light)))
+
+
+def _equal_box(ax, points: np.ndarray, floor: float | None = 0.0) -> None:
+    """Axis limits around the points at one scale on every axis (z from the floor)."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    if floor is not None:
+        lo[2] = min(lo[2], floor)
+    span = max(float(np.max(hi - lo)), 1e-3) / 2
+    mid = (hi + lo) / 2
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
+        setter(c - span, c + span)
+    ax.set_box_aspect((1, 1, 1))
+
+
+def arm_pose(arm, q, path: Path) -> Path:
+    """The arm at q as the replay page draws it, with its joint frames' axes (x red, y green, z blue)."""
     fig = plt.figure(figsize=(6, 6))
     ax = fig.add_subplot(projection="3d")
-    p = frames[:, :3, 3]
-    ax.plot(p[:, 0], p[:, 1], p[:, 2], "-o", color="k", lw=2)
+    points = draw_robot(ax, arm, q)
     scale = 0.08
-    for F in frames:
+    for F in arm.frames(q):
         for k, c in enumerate("rgb"):
             a = F[:3, 3] + scale * F[:3, k]
-            ax.plot([F[0, 3], a[0]], [F[1, 3], a[1]], [F[2, 3], a[2]], color=c, lw=1)
+            ax.plot([F[0, 3], a[0]], [F[1, 3], a[1]], [F[2, 3], a[2]], color=c, lw=1.2, zorder=10)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
-    lim = max(np.abs(p).max(), 0.5)
-    ax.set_xlim(-lim, lim)
-    ax.set_ylim(-lim, lim)
-    ax.set_zlim(0, 2 * lim)
-    ax.set_title("Joint frames (x red, y green, z blue)")
+    _equal_box(ax, points)
+    ax.set_title("Arm pose and joint frames (x red, y green, z blue)")
     return _save(fig, path)
 
 
@@ -337,21 +377,20 @@ def mrac_consistent_drive(log: dict, path: Path) -> Path:
 # ---- Arm computed-torque tracking (seed Figs 3.7-3.14) -------------------------
 
 
-def arm_ee_path(log: dict, path: Path, title: str = "") -> Path:
-    """Fig 3.7: desired and actual flange path in 3D (base frame), with the error along the path."""
+def arm_ee_path(log: dict, path: Path, title: str = "", arm=None) -> Path:
+    """Fig 3.7: desired and actual flange path in 3D (base frame), with the error along the path;
+    with `arm`, the arm at the run's start as the replay page draws it."""
     d, p, t = log["ee_desired"], log["ee_position"], log["t"]
     fig = plt.figure(figsize=(11, 4.8))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    ax.plot(d[:, 0], d[:, 1], d[:, 2], "k--", lw=1.5, label="desired")
-    ax.plot(p[:, 0], p[:, 1], p[:, 2], color="tab:blue", lw=1.0, label="actual")
-    ax.scatter(*p[0], color="tab:red", s=15, label="start (actual)")
+    drawn = draw_robot(ax, arm, log["q"][0]) if arm is not None else np.empty((0, 3))
+    ax.plot(d[:, 0], d[:, 1], d[:, 2], "k--", lw=1.5, label="desired", zorder=10)
+    ax.plot(p[:, 0], p[:, 1], p[:, 2], color="tab:blue", lw=1.0, label="actual", zorder=10)
+    ax.scatter(*p[0], color="tab:red", s=15, label="start (actual)", zorder=11)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_zlabel("z [m]")
-    span = max(np.ptp(d, axis=0).max(), 1e-3) / 2
-    mid = (d.max(axis=0) + d.min(axis=0)) / 2
-    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
-        setter(c - span, c + span)
+    _equal_box(ax, np.vstack([d, drawn]), floor=0.0 if arm is not None else None)
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
         axis.set_major_locator(matplotlib.ticker.MaxNLocator(4))
     ax.legend(loc="upper left", fontsize=8)

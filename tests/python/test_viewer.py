@@ -130,9 +130,8 @@ def test_bad_model_fps_and_state_are_refused(tmp_path, lwa3):
 def test_a_simulated_scenario_writes_its_replay(tmp_path):
     cfg = tmp_path / "short.toml"
     cfg.write_text("duration = 1.0\nsettle_time = 0.5\n")
-    result = scenarios.run("arm-hold", config=cfg, out=tmp_path)
+    scenarios.run("arm-hold", config=cfg, out=tmp_path)
     page = tmp_path / "arm-hold" / "replay.html"
-    assert str(page) in result.figures
     metrics = json.loads((tmp_path / "arm-hold" / "metrics.json").read_text())
     assert metrics["replay_bytes"] == page.stat().st_size
     view = json.loads(re.search(r"const VIEW = (\{.*?\});", page.read_text()).group(1))

@@ -72,7 +72,6 @@ def _write_replay(result: Result, path: Path) -> None:
     viewer.replay(model, log, path, title=result.name)
     result.metrics["replay_wall_time_s"] = time.perf_counter() - start
     result.metrics["replay_bytes"] = path.stat().st_size
-    result.figures.append(str(path))
 
 
 def _strict_json(value):

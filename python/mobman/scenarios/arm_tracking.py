@@ -135,7 +135,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
              else "PD + gravity compensation" if controller["kind"] == "pd_gravity"
              else f"computed torque, model masses x {model['mass_scale']:g}")
     figures = [
-        plots.arm_ee_path(log, out / "arm_ee_path.png", title),
+        plots.arm_ee_path(log, out / "arm_ee_path.png", title, arm=arm),
         plots.arm_joint_angles(log, out / "arm_joint_angles.png", title),
         plots.arm_joint_errors(log, out / "arm_joint_errors.png", title),
         plots.arm_torques(log, arm.torque_limits, out / "arm_torques.png", title),

@@ -57,7 +57,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     }
     figures = [
         plots.workspace(T[:, :3, 3], manip, out / "workspace.png"),
-        plots.arm_frames(arm.frames(s["pose_q"]), out / "arm_pose.png"),
+        plots.arm_pose(arm, s["pose_q"], out / "arm_pose.png"),
     ]
     headline = (f"flange at q=0 z={metrics['flange_at_zero_m'][2]:.4f} m, mass {arm.mass:.3f} kg, "
                 f"J vs FD {metrics['jacobian_fd_max_error']:.1e}")

@@ -175,3 +175,39 @@ def wheel_spin(angle: np.ndarray) -> np.ndarray:
     T = np.broadcast_to(np.eye(4), (len(angle), 4, 4)).copy()
     T[:, 0, 0], T[:, 0, 2], T[:, 2, 0], T[:, 2, 2] = c, s, -s, c
     return T
+
+
+def world_poses(drawing: Drawing, poses: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Every node's pose (4, 4) in the world at one instant: its pose (poses, else its placement,
+    else the identity) after its parents'."""
+    out = {}
+    for path in drawing.nodes:
+        local = poses.get(path, drawing.placements.get(path, np.eye(4)))
+        parent = path.rpartition("/")[0]
+        out[path] = (out[parent] if parent in out else np.eye(4)) @ local
+    return out
+
+
+def surface(shape: Shape, T: np.ndarray, segments: int = 18) -> list[np.ndarray]:
+    """The shape's faces at pose T as polygons (each (m, 3), world points): for a renderer that
+    takes polygons (matplotlib's Poly3DCollection)."""
+    M = T @ shape.pose
+    if shape.kind == "box":
+        h = np.asarray(shape.size) / 2
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * h
+        faces = [[0, 1, 3, 2], [4, 5, 7, 6], [0, 1, 5, 4], [2, 3, 7, 6], [0, 2, 6, 4], [1, 3, 7, 5]]
+        local = [corners[f] for f in faces]
+    elif shape.kind == "cylinder":
+        length, r = shape.size[0], shape.size[1] / 2
+        a = np.linspace(0, 2 * np.pi, segments + 1)
+        ring = np.column_stack([r * np.cos(a), r * np.sin(a)])
+        bottom, top = (np.column_stack([ring, np.full(len(a), z)]) for z in (-length / 2, length / 2))
+        local = [np.array([bottom[k], bottom[k + 1], top[k + 1], top[k]]) for k in range(segments)]
+        local += [bottom[:-1], top[:-1]]
+    else:
+        r = shape.size[0] / 2
+        u, v = np.meshgrid(np.linspace(0, 2 * np.pi, segments + 1), np.linspace(0, np.pi, segments // 2 + 1))
+        P = r * np.stack([np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v)], axis=-1)
+        local = [np.array([P[i, j], P[i, j + 1], P[i + 1, j + 1], P[i + 1, j]])
+                 for i in range(P.shape[0] - 1) for j in range(P.shape[1] - 1)]
+    return [f @ M[:3, :3].T + M[:3, 3] for f in local]
