@@ -56,6 +56,8 @@ def test_demo_runs_every_scenario(tmp_path):
         for key in runs:  # one directory per scenario (and mode)
             assert key in proc.stdout
             assert _strict_json(tmp_path / key / "metrics.json") == combined[key]
+            if combined[key].get("sim_time_s"):  # a simulated run: its 3-D replay beside its figures
+                assert (tmp_path / key / "replay.html").stat().st_size == combined[key]["replay_bytes"], key
 
 
 # ---- every expected failure of the installed command: one line on stderr, exit status 2, no traceback

@@ -1,7 +1,7 @@
 """The robots as simple shapes sized from their model data (no drawing library here: numpy only).
 
 A drawing is a set of nodes, each a rigid frame holding shapes in its own coordinates; the
-animated nodes get a pose per displayed frame from a configuration (drawing.poses), the
+animated nodes get a pose per displayed frame from a configuration (robots.Figure.poses), the
 others keep a fixed placement in their parent. Frames: the world is z up (the ground z = 0);
 a base's node is its frame B (x forward, y left, on the ground below the centre of mass); an
 arm's links are its joint frames (mobman.Arm.frames), so what is drawn at the last link is
