@@ -48,14 +48,16 @@ def test_base_is_sized_from_its_parameters():
 
 def test_flange_node_is_the_fk_of_the_arm_and_of_the_mobile_manipulator(lwa3):
     q = np.random.default_rng(1).uniform(-1, 1, (5, 7))
-    poses = Figure(lwa3).poses({"q": q})
-    np.testing.assert_allclose(poses["robot/arm/link_7"], lwa3.fk(q), atol=1e-12)
+    figure = Figure(lwa3)
+    np.testing.assert_allclose(figure.poses({"q": q})[figure.flange], lwa3.fk(q), atol=1e-12)
     mm = mobman.MobileManipulator.lwa3_rmp400()
     Q = np.column_stack([np.random.default_rng(2).uniform(-3, 3, (5, 3)), q])
     figure = Figure(mm)
     poses = figure.poses({"q": Q})
-    world = poses["robot"] @ figure.drawing.placements["robot/arm"] @ poses["robot/arm/link_7"]
+    world = poses["robot"] @ figure.drawing.placements["robot/arm"] @ poses[figure.flange]
     np.testing.assert_allclose(world, mm.fk(Q), atol=1e-12)
+    at_2 = scene.world_poses(figure.drawing, {k: v[2] for k, v in poses.items()})
+    np.testing.assert_allclose(at_2[figure.flange], mm.fk(Q[2]), atol=1e-12)
 
 
 def test_wheels_spin_by_the_integral_of_their_speed():
@@ -160,3 +162,20 @@ def test_quaternions_are_meshcats_and_take_the_short_way():
     expected = q[:, [1, 2, 3, 0]]  # meshcat's [w, x, y, z] as three.js's [x, y, z, w]
     np.testing.assert_allclose(np.abs(np.sum(out * expected, axis=1)), 1.0, atol=1e-12)
     assert np.all(np.sum(out[1:] * out[:-1], axis=1) >= 0)
+
+
+def test_static_figures_draw_the_same_scene(lwa3):
+    """plots.draw_robot's polygons are the page's shapes at the same pose: the flange marker (the
+    sphere of the gripper) is centred on the FK's flange."""
+    import matplotlib.pyplot as plt
+
+    from mobman import plots
+
+    q = np.array([0.3, 0.6, -0.2, 1.1, 0.4, 0.9, -0.5])
+    ax = plt.figure().add_subplot(projection="3d")
+    points = plots.draw_robot(ax, lwa3, q)
+    plt.close("all")
+    marker = next(s for s in Figure(lwa3).drawing.nodes[Figure(lwa3).flange] if s.kind == "sphere")
+    ball = scene.surface(marker, lwa3.fk(q))
+    assert np.concatenate(ball).mean(axis=0) == pytest.approx(lwa3.fk(q)[:3, 3], abs=1e-3)
+    assert np.all(np.isin(np.round(np.concatenate(ball), 12), np.round(points, 12)))

@@ -182,7 +182,7 @@ def test_scenario_writes_metrics_figures_and_the_comparison(tmp_path):
     for line, kind in zip(result.table.splitlines()[2:], m["comparison"]):
         assert line.startswith(kind)
     names = sorted(p.name for p in (tmp_path / "whole-body-pinv").iterdir())
-    assert names == ["comparison.txt", "metrics.json", "whole_body.gif", "whole_body_comparison.png",
+    assert names == ["comparison.txt", "metrics.json", "replay.html", "whole_body.gif", "whole_body_comparison.png",
                      "whole_body_joints.png", "whole_body_path.png", "whole_body_top_view.png"]
     from PIL import Image
     with Image.open(tmp_path / "whole-body-pinv" / "whole_body.gif") as gif:
