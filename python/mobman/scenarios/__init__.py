@@ -98,6 +98,7 @@ def run_all(out: str | os.PathLike = "mobman-out") -> list[Result]:
     for name in names():
         for mode in modes(_module(name).DEFAULTS) or [None]:
             results.append(run(name, out=out, mode=mode))
+            results[-1].replay = None  # written: the logs of every run would add up in memory
     combined = {r.name: r.metrics for r in results}
     _write_metrics(Path(out, "metrics.json"), combined)
     return results
