@@ -56,8 +56,10 @@ class Config(dict):
     given: frozenset[str] = frozenset()
 
 
-def load(name: str, user_file: str | os.PathLike | None = None, mode: str | None = None) -> Config:
-    """The defaults of `name`, with the variant `mode` and then the user's file applied."""
+def load(name: str, user_file: str | os.PathLike | None = None, mode: str | None = None,
+         overrides: dict | None = None) -> Config:
+    """The defaults of `name`, with the variant `mode`, then the user's file, then `overrides` (a table as the
+    user's file: the values of a sample of mobman sweep) applied."""
     config = Config(defaults(name))
     variants = config.pop(MODES, {})
     given: set[str] = set()
@@ -71,6 +73,9 @@ def load(name: str, user_file: str | os.PathLike | None = None, mode: str | None
         user = read_toml(user_file)
         merge(config, user, "")
         given |= set(_leaves(user))
+    if overrides:
+        merge(config, overrides, "")
+        given |= set(_leaves(overrides))
     config.given = frozenset(given)
     return config
 

@@ -1,7 +1,11 @@
 """matplotlib figures (no simulation here). Each function writes one PNG and
-returns its path."""
+returns its path; inside `disabled()` (a sample of `mobman sweep`) every such
+function draws nothing and returns None."""
 from __future__ import annotations
 
+import contextvars
+import functools
+from contextlib import contextmanager
 from pathlib import Path
 
 import matplotlib
@@ -641,3 +645,31 @@ def whole_body_figures(mm, log: dict, out: Path, title: str) -> list[Path]:
             whole_body_top_view(mm, log, out / "whole_body_top_view.png", title),
             whole_body_joints(mm, log, out / "whole_body_joints.png", title),
             whole_body_animation(mm, log, out / "whole_body.gif", title)]
+
+
+_DISABLED = contextvars.ContextVar("mobman_plots_disabled", default=False)
+
+
+@contextmanager
+def disabled():
+    """No figure drawn inside: the figure functions (those returning a Path) return None (a run's metrics without
+    its plotting time, mobman/sweep)."""
+    token = _DISABLED.set(True)
+    try:
+        yield
+    finally:
+        _DISABLED.reset(token)
+
+
+def _skippable(draw):
+    @functools.wraps(draw)
+    def figure(*args, **kwargs):
+        return None if _DISABLED.get() else draw(*args, **kwargs)
+    return figure
+
+
+# Every figure function of this module, also one added later, honours disabled().
+for _name, _function in list(globals().items()):
+    if (callable(_function) and not _name.startswith("_") and getattr(_function, "__module__", "") == __name__
+            and getattr(_function, "__annotations__", {}).get("return") == "Path"):
+        globals()[_name] = _skippable(_function)

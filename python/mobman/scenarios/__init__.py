@@ -12,10 +12,12 @@ import importlib
 import json
 import math
 import os
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from mobman import plots
 from mobman._core.sim import SimulationOptions
 from mobman.config import Domain, load, modes
 
@@ -40,6 +42,11 @@ def _module(name: str):
     return importlib.import_module(f"mobman.scenarios.{name.replace('-', '_')}")
 
 
+def defaults_of(name: str) -> str:
+    """The name of the scenario's data file in mobman/data."""
+    return _module(name).DEFAULTS
+
+
 def names() -> list[str]:
     return [m.replace("_", "-") for m in _MODULES]
 
@@ -56,6 +63,19 @@ def run(name: str, config: str | os.PathLike | None = None, out: str | os.PathLi
     result.metrics.setdefault("wall_time_s", time.perf_counter() - start)
     _write_metrics(out_dir / "metrics.json", result.metrics)
     return result
+
+
+def simulate(name: str, mode: str | None = None, overrides: dict | None = None) -> dict:
+    """The metrics of one run without figures (what run() writes to metrics.json), `overrides` applied over the
+    defaults and the mode (config.load); whatever the run writes goes to a temporary directory. A sample of
+    mobman sweep."""
+    module = _module(name)
+    cfg = load(module.DEFAULTS, None, mode, overrides)
+    with tempfile.TemporaryDirectory(prefix="mobman-sample-") as out, plots.disabled():
+        start = time.perf_counter()
+        result = module.run(cfg, Path(out), mode)
+    result.metrics.setdefault("wall_time_s", time.perf_counter() - start)
+    return _strict_json(result.metrics)
 
 
 def _strict_json(value):

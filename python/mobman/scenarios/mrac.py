@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from mobman import _core, plots
-from mobman.config import refuse_override, renamed
+from mobman.config import Domain, number, refuse_override, renamed
 from mobman.scenarios import Result, require_ok, run_length
 
 NAME = "mrac"
@@ -223,6 +223,14 @@ def _consistent_vehicle(config: dict):
     return SkidSteer.rmp400().with_params(mass=plant.mass, yaw_inertia=plant.yaw_inertia)
 
 
+def _true_base(config: dict, vehicle):
+    """The simulated base: `vehicle` (the controller's model) with its friction coefficients times
+    consistent.friction_scale (a friction the controller does not know; 1: the model's)."""
+    scale = number(Domain.positive()).read(config["consistent"]["friction_scale"], "consistent.friction_scale")
+    p = vehicle.params
+    return vehicle.with_params(mu_lateral=p["mu_lateral"] * scale, mu_longitudinal=p["mu_longitudinal"] * scale)
+
+
 def step_options(step: dict, dt: float, where: str):
     """A step response's options (its duration at the run's dt, checked under `where`)."""
     run_length(step["duration"], dt, where)
@@ -274,7 +282,8 @@ def _simulate_consistent(config: dict, vehicle, reference_key: str, payload: dic
     with renamed(sources):
         options = _experiments.BaseMracOptions.from_dict(options, "consistent")
     trajectory = _references.BaseTrajectory.from_dict(dict(reference), vehicle.params["x_icr"], reference_key)
-    return logged(_experiments.run_base_mrac(vehicle, vehicle, trajectory, options), vehicle.params["x_icr"])
+    return logged(_experiments.run_base_mrac(_true_base(config, vehicle), vehicle, trajectory, options),
+                  vehicle.params["x_icr"])
 
 
 def _excitation(log: dict, estimator: dict, t0: float = 10.0) -> dict:
@@ -345,7 +354,7 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     # Step response of v on the vehicle as it is at the end, with the final estimates.
     final = vehicle.with_params(mass=float(m_true[-1]), yaw_inertia=float(I_true[-1]))
     step_log = logged(_experiments.base_mrac_step_response(
-        final, final, velocity_mrac(config, estimator), [float(m_hat[-1]), float(J_hat[-1])],
+        _true_base(config, final), final, velocity_mrac(config, estimator), [float(m_hat[-1]), float(J_hat[-1])],
         step_opts, c["dt"]))
     # The excitation and saturation studies run with mode consistent only (the
     # payload does not change them); their straight line is also plotted. The
