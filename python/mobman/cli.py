@@ -81,6 +81,26 @@ def _demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    from mobman import sweep
+
+    if args.samples is not None and args.samples < 1:
+        raise ValueError(f"--samples: must be >= 1, got {args.samples}")
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers: must be >= 1, got {args.workers}")
+    study = sweep.load(args.study, args.samples)
+    out = _output_dir(args.out or str(Path("mobman-out") / f"sweep-{study.name}"))
+    try:
+        outcome = sweep.run(study, out, executor="dask-local" if args.cluster else "local", workers=args.workers,
+                            scheduler=args.scheduler, progress=not args.quiet)
+    except sweep.SweepIncomplete as e:
+        raise ValueError(str(e)) from None
+    print(outcome.summary)
+    print(f"\n{outcome.ran} samples run in {outcome.wall_time_s:.1f} s; table {out}/samples.parquet, "
+          f"summary {out}/summary.txt, figures: {', '.join(p.name for p in outcome.figures)}")
+    return 0
+
+
 def _message(error: BaseException) -> str:
     """The error as one line: what went wrong, never a traceback."""
     if isinstance(error, UnicodeDecodeError):  # a text (file, error message) that is not UTF-8
@@ -119,6 +139,18 @@ def main(argv: list[str] | None = None) -> int:
     p = sub.add_parser("demo", help="run every scenario into --out and print a summary table")
     p.add_argument("--out", default="mobman-out")
     p.set_defaults(func=_demo)
+
+    p = sub.add_parser("sweep", help="a Monte Carlo robustness study: samples of a scenario under uncertainty "
+                                     "(docs/sweeps.md)")
+    p.add_argument("study", help="the study file (TOML), or the name of a shipped one: mrac-robustness, arm-mismatch")
+    p.add_argument("--samples", type=int, help="the number of draws (default: the study's)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDR", help="run on this Dask scheduler (tcp://HOST:PORT)")
+    where.add_argument("--cluster", choices=["local"], help="start a Dask LocalCluster and run on it")
+    p.add_argument("--workers", type=int, help="processes of the local pool or the LocalCluster (default: every core)")
+    p.add_argument("--out", help="output directory (default: mobman-out/sweep-STUDY); a rerun into it resumes")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_sweep)
 
     args = parser.parse_args(argv)
     try:

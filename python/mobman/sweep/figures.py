@@ -116,7 +116,7 @@ def envelope(table, study: Study, path: Path, bins: int = 8) -> Path:
                 centres.append(0.5 * (a + b))
                 worst.append(y[inside].max())
                 median.append(np.median(y[inside]))
-        color = line.get_facecolor()[0]
+        color = line.get_facecolor()[0][:3]  # opaque: the points are faint, the envelope is not
         ax.plot(centres, worst, "-o", color=color, lw=2, ms=4, label=f"{label} worst" if label else "worst")
         ax.plot(centres, median, "--", color=color, lw=1, label=f"{label} median" if label else "median")
     _threshold_lines(ax, study, env["metric"], vertical=False)
