@@ -63,6 +63,8 @@ def test_serial_run_writes_every_sample_its_summary_and_figures(serial, tmp_path
     assert table.column("sample_id").to_pylist() == list(range(8))
     assert set(table.column("grid_point").to_pylist()) == {"adaptive", "nominal"}
     assert table.column("status").to_pylist() == ["ok"] * 8
+    # The run's warnings are kept with its row (4 s: the window 10 s after the payload is empty), not printed.
+    assert all("Mean of empty slice" in w for w in table.column("warnings").to_pylist())
     # A row is the sample's metrics.json row (without its times) with its parameters.
     metrics = json.loads(table.column("metrics_json")[0].as_py())
     assert metrics["rms_tracking_error"]["y"] == table.column("metric.rms_tracking_error.y")[0].as_py()
@@ -109,12 +111,14 @@ def test_a_killed_dask_worker_loses_no_sample(serial, tmp_path):
                 pid = next(iter(pids.values()))
                 os.kill(pid, signal.SIGKILL)
                 killed.append(pid)
-        out = sweep.run(_study(tmp_path, samples=8), tmp_path / "out", pool=client.get_executor(pure=False),
+        out = sweep.run(_study(tmp_path, samples=8), tmp_path / "out", scheduler=cluster.scheduler_address,
                         on_row=kill_one, figures_too=False)
         assert killed and killed[0] not in client.run(os.getpid).values()
     ids = out.table.column("sample_id").to_pylist()
     assert ids == list(range(16)) and len(set(ids)) == 16
     assert out.table.column("status").to_pylist() == ["ok"] * 16
+    serial_16 = sweep.run(_study(tmp_path, samples=8), tmp_path / "serial", executor="serial", figures_too=False)
+    assert _reproducible(out.table) == _reproducible(serial_16.table)
 
 
 def test_an_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path):
@@ -188,9 +192,15 @@ def test_a_bad_study_is_refused_before_any_sample_runs(tmp_path, capsys, change,
 def test_bad_command_line_values_are_refused(tmp_path, capsys):
     study = _study(tmp_path)
     for args, needle in ((["--samples", "0"], "--samples"), (["--workers", "0"], "--workers"),
-                         (["--scheduler", "tcp://127.0.0.1:9"], "--scheduler")):
-        assert cli.main(["sweep", str(study), "--out", str(tmp_path / "o"), "--quiet", *args]) == 2
-        assert needle in capsys.readouterr().err
+                         (["--scheduler", "127.0.0.1"], "--scheduler"),
+                         (["--scheduler", "tcp://h:1", "--cluster", "local"], "not allowed with")):
+        try:
+            code = cli.main(["sweep", str(study), "--out", str(tmp_path / "o"), "--quiet", *args])
+        except SystemExit as e:  # argparse's own refusals
+            code = e.code
+        err = capsys.readouterr().err
+        assert code == 2 and err.startswith("mobman: error: ") and needle in err, err
+    assert not (tmp_path / "o" / "parts").exists()
 
 
 def test_another_study_in_the_same_directory_is_refused(serial, tmp_path):

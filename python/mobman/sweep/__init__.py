@@ -19,7 +19,7 @@ from pathlib import Path
 import pyarrow as pa
 
 from mobman.sweep import figures, report
-from mobman.sweep.executors import KINDS, default_workers, imap_unordered, open_executor
+from mobman.sweep.executors import KINDS, check, default_workers, imap_unordered, open_executor
 from mobman.sweep.samples import Task, row, run_sample, tasks
 from mobman.sweep.store import TABLE, Store
 from mobman.sweep.study import Study, is_timing, load, shipped
@@ -47,6 +47,8 @@ def run(study: Study | str | os.PathLike, out: str | os.PathLike, *, executor: s
     """Runs the study's samples that OUT does not hold yet, then writes OUT/samples.parquet, OUT/summary.txt
     and the figures. `executor`: one of KINDS ("dask" with `scheduler`); or `pool`: any
     concurrent.futures.Executor (e.g. a Dask client's get_executor()). on_row(row) is called as each finishes."""
+    if pool is None:
+        check(executor if not scheduler else "dask", workers, scheduler)
     study = study if isinstance(study, Study) else load(study, samples)
     store = Store(out, study)
     done = store.done()

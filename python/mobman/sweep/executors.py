@@ -6,6 +6,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 import logging
 import os
+import re
 from contextlib import contextmanager
 
 KINDS = ("serial", "local", "dask-local", "dask")
@@ -27,13 +28,20 @@ def default_workers() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
-@contextmanager
-def open_executor(kind: str = "local", workers: int | None = None, scheduler: str | None = None):
-    """The executor of `kind` (KINDS; "dask" needs the scheduler's address tcp://HOST:PORT), closed on exit."""
+def check(kind: str, workers: int | None, scheduler: str | None) -> None:
+    """ValueError naming the option, before anything starts."""
     if kind not in KINDS:
         raise ValueError(f"executor: must be one of {list(KINDS)}, got {kind!r}")
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
         raise ValueError(f"--workers: must be an integer >= 1, got {workers!r}")
+    if kind == "dask" and (not scheduler or not re.match(r"^[a-z]+://[^/]+$", scheduler)):
+        raise ValueError(f"--scheduler: must be a Dask scheduler's address (tcp://HOST:PORT), got {scheduler!r}")
+
+
+@contextmanager
+def open_executor(kind: str = "local", workers: int | None = None, scheduler: str | None = None):
+    """The executor of `kind` (KINDS; "dask" needs the scheduler's address tcp://HOST:PORT), closed on exit."""
+    check(kind, workers, scheduler)
     if kind == "serial":
         yield SerialExecutor()
     elif kind == "local":
@@ -49,8 +57,6 @@ def _dask_client(kind: str, workers: int | None, scheduler: str | None):
     from distributed import Client, LocalCluster
 
     if kind == "dask":
-        if not scheduler:
-            raise ValueError("--scheduler: the address of a Dask scheduler (tcp://HOST:PORT) is needed")
         try:
             client = Client(scheduler, timeout="20s")
         except (OSError, TimeoutError) as e:

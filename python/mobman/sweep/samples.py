@@ -7,6 +7,7 @@ import json
 import math
 import time
 import traceback
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,13 +48,22 @@ def tasks(study: Study) -> list[Task]:
     return out
 
 
+def simulate(scenario: str, mode: str | None, overrides: dict) -> tuple[dict, str | None]:
+    """The run's metrics and the warnings it raised (numpy's on an empty window, say), one line each, kept with
+    the row rather than printed once per sample."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        metrics = scenarios.simulate(scenario, mode, overrides)
+    return metrics, "; ".join(dict.fromkeys(f"{w.category.__name__}: {w.message}" for w in caught)) or None
+
+
 def run_sample(task: Task) -> dict:
     """One sample's run: {'metrics': its metrics.json row} or, when it raised or diverged, {'error': why}; and
     its wall time. Never raises for a failure of the run itself: a failed sample is a result."""
     start = time.perf_counter()
     try:
-        metrics = scenarios.simulate(task.scenario, task.mode, task.overrides)
-        out = {"metrics": metrics}
+        metrics, caught = simulate(task.scenario, task.mode, task.overrides)
+        out = {"metrics": metrics, "warnings": caught}
     except Exception as e:  # noqa: BLE001 - recorded with the sample
         last = traceback.extract_tb(e.__traceback__)[-1:] or [None]
         where = f" (at {last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last[0] else ""
@@ -77,6 +87,7 @@ def row(study: Study, task: Task, result: dict) -> dict:
     failed = [c for c in checks if c]
     out = {"sample_id": task.sample_id, "draw": task.draw, "grid_point": task.grid_point,
            "status": "ok" if metrics is not None else "failed", "error": result.get("error"),
+           "warnings": result.get("warnings"),
            "passed": metrics is not None and not failed, "failed_checks": "; ".join(failed) or None,
            "wall_time_s": float(result["wall_time_s"])}
     if study.sample_seed_key:

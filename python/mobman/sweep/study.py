@@ -436,7 +436,8 @@ def _seed_key(study: Study, key, where: str) -> str:
 
 def _nominal(study: Study, where: str) -> dict:
     try:
-        return scenarios.simulate(study.scenario, study.mode, study.overrides(study.nominal_values()))
+        from mobman.sweep.samples import simulate
+        return simulate(study.scenario, study.mode, study.overrides(study.nominal_values()))[0]
     except Exception as e:  # noqa: BLE001 - any failure of the nominal run refuses the study
         raise ValueError(f"{where}: the nominal run (every parameter at its distribution's centre) fails: "
                          f"{e}") from None
