@@ -71,14 +71,33 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+# The studies `mobman demo` runs (a few dozen samples each, on every core; docs/sweeps.md).
+DEMO_STUDIES = ("mrac-robustness", "arm-mismatch")
+
+
 def _demo(args: argparse.Namespace) -> int:
-    results = scenarios.run_all(out=_output_dir(args.out))
+    out = _output_dir(args.out)
+    results = scenarios.run_all(out=out)
     print(scenarios.summary_table(results))
     for r in results:
         if r.table:
             print(f"\n{r.name}:\n{r.table}")
+    for name in DEMO_STUDIES:
+        print(f"\nsweep {name}:\n{_demo_sweep(name, out / f'sweep-{name}')}")
     print(f"figures and metrics.json in {args.out}/")
     return 0
+
+
+def _demo_sweep(name: str, out: Path) -> str:
+    """A shipped study run afresh into `out` (the demo's own directory: a previous demo's samples are replaced,
+    not resumed, so that a changed study file runs as it is now)."""
+    import shutil
+
+    from mobman import sweep
+
+    if out.exists():
+        shutil.rmtree(out)
+    return sweep.run(name, out).summary
 
 
 def _sweep(args: argparse.Namespace) -> int:

@@ -56,6 +56,9 @@ def test_demo_runs_every_scenario(tmp_path):
         for key in runs:  # one directory per scenario (and mode)
             assert key in proc.stdout
             assert _strict_json(tmp_path / key / "metrics.json") == combined[key]
+    for study in cli.DEMO_STUDIES:  # and the shipped robustness studies (docs/sweeps.md)
+        assert f"sweep {study}:" in proc.stdout and f"study {study}:" in proc.stdout
+        assert (tmp_path / f"sweep-{study}" / "samples.parquet").exists()
 
 
 # ---- every expected failure of the installed command: one line on stderr, exit status 2, no traceback
