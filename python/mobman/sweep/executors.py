@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import logging
+import multiprocessing
 import os
 import re
 from contextlib import contextmanager
@@ -45,7 +46,9 @@ def open_executor(kind: str = "local", workers: int | None = None, scheduler: st
     if kind == "serial":
         yield SerialExecutor()
     elif kind == "local":
-        with cf.ProcessPoolExecutor(max_workers=workers or default_workers()) as pool:
+        # spawn, not fork: the client has threads (the progress bar's, Dask's), which a fork would copy mid-state.
+        with cf.ProcessPoolExecutor(max_workers=workers or default_workers(),
+                                    mp_context=multiprocessing.get_context("spawn")) as pool:
             yield pool
     else:
         with _dask_client(kind, workers, scheduler) as client:

@@ -60,7 +60,7 @@ def _threshold_lines(table: pa.Table, study: Study) -> list[str]:
         fails = np.array([ok[i] and t.violation(v[i]) is not None for i in range(len(v))])
         bound = " and ".join(([f">= {t.low:g}"] if t.low is not None else []) + ([f"<= {t.high:g}"] if t.high is not None else []))
         per = ", ".join(f"{g or 'all'} {int(fails[m].sum())}/{int((ok & m).sum())}" for g, m in groups(table, study).items())
-        lines.append(f"  {t.metric} {bound}: fails {int(fails.sum())} of {int(ok.sum())} run ({per})")
+        lines.append(f"  {t.metric} {bound}: fails {int(fails.sum())} of {int(ok.sum())} runs ({per})")
     return lines
 
 

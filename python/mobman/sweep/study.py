@@ -376,9 +376,10 @@ def load(path: str | os.PathLike, samples: int | None = None) -> Study:
         study.sample_seed_key = _seed_key(study, data["sample_seed_key"], where)
     study.nominal = _nominal(study, where)
     names = set(flatten(study.nominal))
-    study.thresholds = [_threshold(_metric(m, names, study, f"{where}: [thresholds]"), spec, f"{where}: [thresholds]")
-                        for m, spec in _dotted(_table(data, "thresholds", where), f"{where}: [thresholds]",
-                                               lambda v: bool(set(v) & {"min", "max"})).items()]
+    at = f"{where}: [thresholds]"
+    thresholds = [_threshold(m, spec, at) for m, spec in _dotted(_table(data, "thresholds", where), at,
+                                                                  lambda v: bool(set(v) & {"min", "max"})).items()]
+    study.thresholds = [t for t in thresholds if _metric(t.metric, names, study, at)]
     _report(study, _table(data, "report", where), names, where)
     return study
 
