@@ -60,7 +60,7 @@ def simulate(scenario: str, mode: str | None, overrides: dict) -> tuple[dict, st
 def run_sample(task: Task) -> dict:
     """One sample's run: {'metrics': its metrics.json row} or, when it raised or diverged, {'error': why}; and
     its wall time. Never raises for a failure of the run itself: a failed sample is a result."""
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     try:
         metrics, caught = simulate(task.scenario, task.mode, task.overrides)
         out = {"metrics": metrics, "warnings": caught}
@@ -68,7 +68,7 @@ def run_sample(task: Task) -> dict:
         last = traceback.extract_tb(e.__traceback__)[-1:] or [None]
         where = f" (at {last[0].filename.rsplit('/', 1)[-1]}:{last[0].lineno})" if last[0] else ""
         out = {"error": f"{type(e).__name__}: {e}{where}"}
-    out["wall_time_s"] = time.perf_counter() - start
+    out["wall_time_s"], out["cpu_time_s"] = time.perf_counter() - start, time.process_time() - cpu
     return out
 
 
@@ -89,7 +89,7 @@ def row(study: Study, task: Task, result: dict) -> dict:
            "status": "ok" if metrics is not None else "failed", "error": result.get("error"),
            "warnings": result.get("warnings"),
            "passed": metrics is not None and not failed, "failed_checks": "; ".join(failed) or None,
-           "wall_time_s": float(result["wall_time_s"])}
+           "wall_time_s": float(result["wall_time_s"]), "cpu_time_s": float(result["cpu_time_s"])}
     if study.sample_seed_key:
         out["sample_seed"] = task.values[study.sample_seed_key]
     out.update({f"param.{k}": cell(task.values[k]) for k in study.parameters})

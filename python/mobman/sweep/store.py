@@ -21,7 +21,7 @@ def schema(study: Study) -> pa.Schema:
     """The table's columns: ids, status, pass/fail, parameters (their values' type), metrics (float64)."""
     fields = [("sample_id", pa.int64()), ("draw", pa.int64()), ("grid_point", pa.string()),
               ("status", pa.string()), ("error", pa.string()), ("warnings", pa.string()), ("passed", pa.bool_()),
-              ("failed_checks", pa.string()), ("wall_time_s", pa.float64())]
+              ("failed_checks", pa.string()), ("wall_time_s", pa.float64()), ("cpu_time_s", pa.float64())]
     if study.sample_seed_key:
         fields.append(("sample_seed", pa.int64()))
     for key, d in study.parameters.items():

@@ -215,7 +215,7 @@ def _dotted(table: dict, where: str, leaf, prefix: str = "") -> dict:
 
 # ---- metrics ------------------------------------------------------------------------------------------------
 
-_TIMING = re.compile(r"(wall_time_s|_ns_p\d+)$")
+_TIMING = re.compile(r"(wall_time_s|cpu_time_s|_ns_p\d+)$")
 
 
 def is_timing(name: str) -> bool:
