@@ -223,3 +223,10 @@ def test_plots_draw_nothing_when_disabled(tmp_path):
         assert plots.mrac_trajectory(log, tmp_path / "a.png") is None
     assert not (tmp_path / "a.png").exists()
     assert plots.mrac_trajectory(log, tmp_path / "a.png") == tmp_path / "a.png" and (tmp_path / "a.png").exists()
+
+
+def test_the_example_of_docs_sweeps_is_a_valid_study(tmp_path):
+    text = (Path(__file__).resolve().parents[2] / "docs" / "sweeps.md").read_text()
+    block = text.split("```toml\n", 1)[1].split("```", 1)[0]
+    study = sweep.load(_study(tmp_path, block.replace("{", "{{").replace("}", "}}"), name="docs"))
+    assert len(study.parameters) == 7 and len(study.grid_points) == 2 and study.envelope

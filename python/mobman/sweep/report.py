@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pyarrow as pa
 
-from mobman.sweep.study import Study, is_timing
+from mobman.sweep.study import Study, flatten, is_timing
 
 QUANTILES = (0.05, 0.5, 0.95)
 WORST = 5
@@ -48,7 +48,7 @@ def _quantile_lines(table: pa.Table, study: Study, metrics: list[str]) -> list[s
 
 
 def study_value(study: Study, metric: str) -> float:
-    from mobman.sweep.study import flatten
+    """The nominal run's value of a metric."""
     return flatten(study.nominal).get(metric, math.nan)
 
 
