@@ -230,3 +230,13 @@ def test_the_example_of_docs_sweeps_is_a_valid_study(tmp_path):
     block = text.split("```toml\n", 1)[1].split("```", 1)[0]
     study = sweep.load(_study(tmp_path, block.replace("{", "{{").replace("}", "}}"), name="docs"))
     assert len(study.parameters) == 7 and len(study.grid_points) == 2 and study.envelope
+
+
+def test_each_draw_has_its_own_noise_seed():
+    study = sweep.load("arm-mismatch", 6)
+    runs = tasks(study)
+    seeds = [t.values["noise.seed"] for t in runs]
+    assert len(set(seeds)) == 6 and all(0 <= s <= 2**31 - 1 for s in seeds)
+    assert [t.overrides["noise"]["seed"] for t in runs] == seeds
+    # A list key given one number: every joint's noise.
+    assert all(t.overrides["noise"]["position_std"] == [t.values["noise.position_std"]] * 7 for t in runs)
