@@ -240,3 +240,14 @@ def test_each_draw_has_its_own_noise_seed():
     assert [t.overrides["noise"]["seed"] for t in runs] == seeds
     # A list key given one number: every joint's noise.
     assert all(t.overrides["noise"]["position_std"] == [t.values["noise.position_std"]] * 7 for t in runs)
+
+
+def test_a_choice_of_lists_is_a_json_column_and_an_envelope_series(tmp_path):
+    text = TINY.replace('"consistent.estimator.dead_zone" = {{ distribution = "grid", values = [0.0, 1e300], '
+                        'labels = ["adaptive", "nominal"] }}',
+                        '"consistent.estimator.gamma" = {{ distribution = "choice", values = [[20.0, 50.0], [5.0, 5.0]], '
+                        'labels = ["fast", "slow"] }}').replace("consistent.estimator.dead_zone", "consistent.estimator.gamma")
+    out = sweep.run(_study(tmp_path, text, samples=6), tmp_path / "out", executor="serial")
+    gammas = out.table.column("param.consistent.estimator.gamma").to_pylist()
+    assert set(gammas) <= {"[20.0, 50.0]", "[5.0, 5.0]"} and len(gammas) == 6
+    assert (tmp_path / "out" / "envelope.png").stat().st_size > 10_000

@@ -12,7 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from mobman.sweep.report import column, groups  # noqa: E402
-from mobman.sweep.samples import cell  # noqa: E402
+from mobman.sweep.samples import cell, column_kind  # noqa: E402
 from mobman.sweep.study import Study  # noqa: E402
 
 _MAX_PANELS = 6  # metrics or parameters per figure side: a page stays readable
@@ -101,12 +101,13 @@ def envelope(table, study: Study, path: Path, bins: int = 8) -> Path:
     env = study.envelope
     x_all, y_all = column(table, f"param.{env['parameter']}").astype(float), column(table, f"metric.{env['metric']}")
     series = column(table, f"param.{env['series']}") if env["series"] else np.zeros(len(x_all))
-    labels = dict(zip(study.parameters[env["series"]].values, study.parameters[env["series"]].labels)) \
-        if env["series"] else {0.0: ""}
+    labels = (list(zip(study.parameters[env["series"]].values, study.parameters[env["series"]].labels))
+              if env["series"] else [(0.0, "")])
     edges = np.linspace(np.nanmin(x_all), np.nanmax(x_all), bins + 1) if len(x_all) else np.zeros(2)
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
-    for value, label in labels.items():
-        mask = np.array([s == cell(value) for s in series], dtype=bool)
+    for value, label in labels:
+        kind = column_kind(study.parameters[env["series"]]) if env["series"] else "float"
+        mask = np.array([s == cell(value, kind) for s in series], dtype=bool)
         x, y = x_all[mask], y_all[mask]
         line = ax.scatter(x, y, s=8, alpha=0.35, label=None)
         centres, worst, median = [], [], []

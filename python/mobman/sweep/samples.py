@@ -72,11 +72,22 @@ def run_sample(task: Task) -> dict:
     return out
 
 
-def cell(value):
-    """A parameter's value as a table cell: numbers and strings as they are, lists and tables as JSON."""
-    if isinstance(value, (list, dict)):
+def column_kind(dist) -> str:
+    """The table type of a parameter's column: "bool", "float" (numbers) or "string" (anything else, as JSON
+    unless a string)."""
+    values = dist.values if not dist.continuous else (0.0,)
+    if all(isinstance(v, bool) for v in values):
+        return "bool"
+    if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values):
+        return "float"
+    return "string"
+
+
+def cell(value, kind: str = "string"):
+    """A parameter's value as a cell of a column of `kind`."""
+    if kind == "string" and not isinstance(value, str):
         return json.dumps(value)
-    return value
+    return float(value) if kind == "float" else value
 
 
 def row(study: Study, task: Task, result: dict) -> dict:
@@ -92,7 +103,7 @@ def row(study: Study, task: Task, result: dict) -> dict:
            "wall_time_s": float(result["wall_time_s"]), "cpu_time_s": float(result["cpu_time_s"])}
     if study.sample_seed_key:
         out["sample_seed"] = task.values[study.sample_seed_key]
-    out.update({f"param.{k}": cell(task.values[k]) for k in study.parameters})
+    out.update({f"param.{k}": cell(task.values[k], column_kind(d)) for k, d in study.parameters.items()})
     out.update({f"metric.{m}": flat.get(m, math.nan) for m in study.metric_names()})
     out["metrics_json"] = json.dumps(without_timing(metrics), sort_keys=True) if metrics is not None else None
     return out

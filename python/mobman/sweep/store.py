@@ -12,6 +12,7 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from mobman.sweep.samples import column_kind
 from mobman.sweep.study import Study
 
 TABLE = "samples.parquet"
@@ -24,12 +25,8 @@ def schema(study: Study) -> pa.Schema:
               ("failed_checks", pa.string()), ("wall_time_s", pa.float64()), ("cpu_time_s", pa.float64())]
     if study.sample_seed_key:
         fields.append(("sample_seed", pa.int64()))
-    for key, d in study.parameters.items():
-        values = d.values if not d.continuous else (0.0,)
-        kind = (pa.bool_() if all(isinstance(v, bool) for v in values)
-                else pa.float64() if all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in values)
-                else pa.string())
-        fields.append((f"param.{key}", kind))
+    types = {"bool": pa.bool_(), "float": pa.float64(), "string": pa.string()}
+    fields += [(f"param.{key}", types[column_kind(d)]) for key, d in study.parameters.items()]
     fields += [(f"metric.{m}", pa.float64()) for m in study.metric_names()]
     fields.append(("metrics_json", pa.string()))
     return pa.schema(fields)

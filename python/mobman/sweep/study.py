@@ -102,7 +102,7 @@ class Distribution:
 
 
 _PARAMETERS = {"uniform": ("low", "high"), "normal": ("mean", "std"), "log-uniform": ("low", "high"),
-               "choice": ("values",), "grid": ("values", "low", "high", "count", "labels")}
+               "choice": ("values", "labels"), "grid": ("values", "low", "high", "count", "labels")}
 
 
 def distribution(spec: dict, where: str) -> Distribution:
