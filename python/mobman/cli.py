@@ -71,12 +71,19 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
+# The studies `mobman demo` runs (a few dozen samples each, on every core; docs/sweeps.md).
+DEMO_STUDIES = ("mrac-robustness", "arm-mismatch")
+
+
 def _demo(args: argparse.Namespace) -> int:
-    results = scenarios.run_all(out=_output_dir(args.out))
+    out = _output_dir(args.out)
+    results = scenarios.run_all(out=out)
     print(scenarios.summary_table(results))
     for r in results:
         if r.table:
             print(f"\n{r.name}:\n{r.table}")
+    for name in DEMO_STUDIES:
+        print(f"\nsweep {name}:\n{_demo_sweep(name, out / f'sweep-{name}')}")
     print(f"figures and metrics.json in {args.out}/")
     return 0
 
@@ -98,6 +105,38 @@ def _replay(args: argparse.Namespace) -> int:
         except webbrowser.Error:
             opened = False
     print(f"{'opened' if opened else 'replay'}: {page.resolve()}")
+    return 0
+
+
+def _demo_sweep(name: str, out: Path) -> str:
+    """A shipped study run afresh into `out` (the demo's own directory: a previous demo's samples are replaced,
+    not resumed, so that a changed study file runs as it is now)."""
+    import shutil
+
+    from mobman import sweep
+
+    if out.exists():
+        shutil.rmtree(out)
+    return sweep.run(name, out).summary
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from mobman import sweep
+
+    if args.samples is not None and args.samples < 1:
+        raise ValueError(f"--samples: must be >= 1, got {args.samples}")
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers: must be >= 1, got {args.workers}")
+    study = sweep.load(args.study, args.samples)
+    out = _output_dir(args.out or str(Path("mobman-out") / f"sweep-{study.name}"))
+    try:
+        outcome = sweep.run(study, out, executor="dask-local" if args.cluster else "local", workers=args.workers,
+                            scheduler=args.scheduler, progress=not args.quiet)
+    except sweep.SweepIncomplete as e:
+        raise ValueError(str(e)) from None
+    print(outcome.summary)
+    print(f"\n{outcome.ran} samples run in {outcome.wall_time_s:.1f} s; table {out}/samples.parquet, "
+          f"summary {out}/summary.txt, figures: {', '.join(p.name for p in outcome.figures)}")
     return 0
 
 
@@ -145,6 +184,17 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--print", dest="print_only", action="store_true",
                    help="only print the page's path (also what happens where there is no browser)")
     p.set_defaults(func=_replay)
+    p = sub.add_parser("sweep", help="a Monte Carlo robustness study: samples of a scenario under uncertainty "
+                                     "(docs/sweeps.md)")
+    p.add_argument("study", help="the study file (TOML), or the name of a shipped one: mrac-robustness, arm-mismatch")
+    p.add_argument("--samples", type=int, help="the number of draws (default: the study's)")
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--scheduler", metavar="ADDR", help="run on this Dask scheduler (tcp://HOST:PORT)")
+    where.add_argument("--cluster", choices=["local"], help="start a Dask LocalCluster and run on it")
+    p.add_argument("--workers", type=int, help="processes of the local pool or the LocalCluster (default: every core)")
+    p.add_argument("--out", help="output directory (default: mobman-out/sweep-STUDY); a rerun into it resumes")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_sweep)
 
     args = parser.parse_args(argv)
     try:

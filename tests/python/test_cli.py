@@ -58,6 +58,9 @@ def test_demo_runs_every_scenario(tmp_path):
             assert _strict_json(tmp_path / key / "metrics.json") == combined[key]
             if combined[key].get("sim_time_s"):  # a simulated run: its 3-D replay beside its figures
                 assert (tmp_path / key / "replay.html").stat().st_size == combined[key]["replay_bytes"], key
+    for study in cli.DEMO_STUDIES:  # and the shipped robustness studies (docs/sweeps.md)
+        assert f"sweep {study}:" in proc.stdout and f"study {study}:" in proc.stdout
+        assert (tmp_path / f"sweep-{study}" / "samples.parquet").exists()
 
 
 # ---- every expected failure of the installed command: one line on stderr, exit status 2, no traceback
