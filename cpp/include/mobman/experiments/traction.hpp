@@ -1,0 +1,31 @@
+#pragma once
+// The traction experiments (python/mobman/scenarios/traction.py,
+// docs/traction.md): one wheel tracking a speed (or slip) reference over a
+// road whose friction changes, under the direct MRAC, the frozen law or the
+// PI; and the four-wheel base on the split-mu track.
+#include "mobman/control/traction/wheel_control.hpp"
+#include "mobman/options.hpp"
+#include "mobman/plants/wheel_plant.hpp"
+#include "mobman/sim/run.hpp"
+
+namespace mobman {
+
+struct SingleWheelOptions {
+  sim::SimulationOptions simulation;
+  QuarterVehicleOptions plant;
+  WheelControlOptions controller;
+  WheelReferenceOptions reference;
+  static auto fields() {
+    using S = SingleWheelOptions;
+    using namespace options;
+    return std::make_tuple(option("simulation", &S::simulation, "duration, dt, substeps"),
+                           option("plant", &S::plant, "the quarter vehicle"),
+                           option("controller", &S::controller, "the wheel's controller"),
+                           option("reference", &S::reference, "the wheel's speed or slip reference"));
+  }
+};
+
+// From rest ([x, v, omega] = 0).
+sim::RunResult run_single_wheel(const SingleWheelOptions& options);
+
+}  // namespace mobman
