@@ -34,6 +34,8 @@ void expose_sim(py::module_& m);
 void expose_experiments(py::module_& m);
 void expose_whole_body(py::module_& m, py::module_& control, py::module_& plants, py::module_& references,
                        py::module_& experiments);
+void expose_traction(py::module_& m, py::module_& control, py::module_& plants, py::module_& references,
+                     py::module_& experiments);
 
 // One pose from a (4, 4) array: a proper rotation and the last row [0, 0, 0, 1] (ValueError naming `name`).
 Pose pose_arg(py::handle h, const char* name);

@@ -39,6 +39,7 @@ PYBIND11_MODULE(_core, m) {
   py::module_ experiments = m.def_submodule("experiments", "The experiments of the scenarios (cpp/include/mobman/experiments).");
   expose_experiments(experiments);
   expose_whole_body(m, control, plants, references, experiments);
+  expose_traction(m, control, plants, references, experiments);
   py::module_ options = m.def_submodule("options", "The domain of a number, for keys read in Python (mobman/options.hpp).");
   expose_options(options);
 }

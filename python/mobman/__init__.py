@@ -10,7 +10,7 @@ together) and the experiments of the scenarios in mobman.experiments.
 """
 import sys
 
-from mobman._core import ModelError, ModelScaling, control, experiments, plants, references, sim
+from mobman._core import ModelError, ModelScaling, TyreModel, control, experiments, plants, references, sim
 from mobman._core.control import GradientEstimator, MrcGains, ReferenceModel
 from mobman.arm import Arm
 from mobman.base import SkidSteer
@@ -18,7 +18,7 @@ from mobman.mobile_manipulator import MobileManipulator
 from mobman.whole_body import WholeBodyResolver
 
 __all__ = ["Arm", "GradientEstimator", "MobileManipulator", "ModelError", "ModelScaling", "MrcGains", "ReferenceModel",
-           "SkidSteer", "WholeBodyResolver", "control", "experiments", "plants", "references", "sim"]
+           "SkidSteer", "TyreModel", "WholeBodyResolver", "control", "experiments", "plants", "references", "sim"]
 __version__ = "0.1.0"
 
 # `import mobman.sim` and `from mobman.plants import FreeBodyPlant` work like the attributes.

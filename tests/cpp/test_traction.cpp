@@ -8,6 +8,7 @@
 #include "mobman/base/slip.hpp"
 #include "mobman/base/tyre_model.hpp"
 #include "mobman/experiments/traction.hpp"
+#include "mobman/io/number_table.hpp"
 #include "mobman/model/model_error.hpp"
 
 namespace mobman {
@@ -186,6 +187,85 @@ TEST(WheelMrac, TracksThroughRoadChangesBetterThanTheFrozenLaw) {
   std::printf("late rms error: mrac %.4g, frozen %.4g, pi %.4g rad/s\n", e_a, e_f, e_p);
   EXPECT_LT(e_a, 0.2 * e_f);
   EXPECT_LT(e_a, 0.5 * e_p);
+}
+
+}  // namespace
+}  // namespace mobman
+
+namespace mobman {
+namespace {
+
+const BaseParams& rmp400() {
+  static const BaseParams p = [] {
+    std::string f = MOBMAN_LWA3_URDF;
+    return load_base_params(f.substr(0, f.find_last_of('/') + 1) + "rmp400.toml");
+  }();
+  return p;
+}
+
+// The scenario's split-mu mode (python/mobman/data/traction.toml).
+SplitMuOptions split_mu(TractionControlKind kind) {
+  SplitMuOptions o;
+  o.simulation.duration = 100.0;
+  o.simulation.dt = 1e-3;
+  o.simulation.substeps = 4;
+  o.plant.cog_height = 0.35;
+  o.plant.wheel = {0.3, 0.05, 0.015, 1.2, 0.9, 0.6, 0.2, {}};
+  o.plant.wheel.tyre.burckhardt = TyreModel::road("dry_asphalt");
+  o.plant.road.phase_times = ParameterVector::Zero(1);
+  o.plant.road.phase_scales = ParameterVector::Ones(1);
+  o.plant.road.left_scale = 0.05 / 1.17;
+  o.plant.road.left_time = 50.0;
+  o.plant.road.left_x_min = -std::numeric_limits<double>::infinity();
+  o.plant.road.left_x_max = std::numeric_limits<double>::infinity();
+  o.track = {1.0, 20.0, 1.0, 0.1};
+  TractionBaseControlOptions& c = o.controller;
+  c.kind = kind;
+  c.torque_limit = 119.0;
+  c.speed_gain = 0.5;
+  c.heading_gain = 2.0;
+  c.lateral_gain = 1.0;
+  c.slip_limit = 0.1;
+  c.cut_rate = 50.0;
+  const double j_grip = 0.3 + 25.0 * 0.265 * 0.265;
+  c.mrac = {20.0, j_grip, 0.2, 1.5 * j_grip, 0.05, 0.265 * 245.0, 1.5, ParameterVector(4), 0.0, 0.0};
+  c.mrac.gamma << 20.0, 20.0, 2.0, 2.0;
+  c.pi = {j_grip, 5.0};
+  c.body_bandwidth = 2.0;
+  return o;
+}
+
+// The largest distance of the path from the track's centre line after t0 [m].
+double max_lateral_deviation(const sim::RunResult& r, const Track& track, double t0) {
+  const auto& t = r.log.channel("t").data;
+  const auto& pose = r.log.channel("pose").data;
+  double worst = 0.0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0) {
+      const double x = pose[3 * k], y = pose[3 * k + 1];
+      const Eigen::Vector3d line = track.line(x);
+      worst = std::max(worst, std::abs(y - line(0)) / std::sqrt(1.0 + line(1) * line(1)));
+    }
+  return worst;
+}
+
+TEST(SplitMu, AdaptiveKeepsTheTrackWithoutTractionControlItIsLost) {
+  const Track track(split_mu(TractionControlKind::kMrac).track);
+  double dev[3];
+  const TractionControlKind kinds[3] = {TractionControlKind::kMrac, TractionControlKind::kPi, TractionControlKind::kNone};
+  for (int i = 0; i < 3; ++i) {
+    const sim::RunResult r = run_split_mu(rmp400(), split_mu(kinds[i]));
+    ASSERT_TRUE(r.ok());
+    dev[i] = max_lateral_deviation(r, track, 0.0);
+    const auto& slip = r.log.channel("slip").data;
+    double peak = 0.0;
+    for (double s : slip) peak = std::max(peak, std::abs(s));
+    std::printf("%s: max lateral deviation %.3f m, peak slip %.3f\n", options::enum_name(kinds[i]), dev[i], peak);
+  }
+  // The stated bound (docs/traction.md), better than the PI, and the track is lost without traction control.
+  EXPECT_LT(dev[0], 0.25);
+  EXPECT_LT(dev[0], 0.8 * dev[1]);
+  EXPECT_GT(dev[2], 4.0);
 }
 
 }  // namespace
