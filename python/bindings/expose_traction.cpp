@@ -80,6 +80,11 @@ void expose_traction(py::module_& m, py::module_& control, py::module_& plants, 
   bind_options<WheelPiOptions>(control, "WheelPiOptions", "The PI baseline of a wheel's speed.");
   bind_options<WheelControlOptions>(control, "WheelControlOptions", "One wheel's traction controller.");
   bind_options<SingleWheelOptions>(experiments, "SingleWheelOptions", "The single-wheel experiment.");
+  bind_options<TractionBaseOptions>(plants, "TractionBaseOptions",
+                                    "The four-wheel base's wheels, COG height and road (plants/traction_base_plant.hpp).");
+  bind_options<TractionBaseControlOptions>(control, "TractionBaseControlOptions",
+                                           "Traction control of the four-wheel base (control/traction/).");
+  bind_options<SplitMuOptions>(experiments, "SplitMuOptions", "The seed's 4WD split-mu experiment.");
 
   py::class_<TyreModel>(m, "TyreModel", "Tyre-road friction model (base/tyre_model.hpp, docs/traction.md).")
       .def(py::init<const TyreOptions&>(), py::arg("options"))
@@ -115,6 +120,9 @@ void expose_traction(py::module_& m, py::module_& control, py::module_& plants, 
 
   experiments.def("run_single_wheel", &run_single_wheel, py::arg("options"),
                   py::call_guard<py::gil_scoped_release>(), "One wheel on a changing road (experiments/traction.hpp).");
+  experiments.def("run_split_mu", &run_split_mu, py::arg("vehicle"), py::arg("options"),
+                  py::call_guard<py::gil_scoped_release>(),
+                  "The four-wheel base on the track, the left side's friction dropping (experiments/traction.hpp).");
 }
 
 }  // namespace mobman::py_bind

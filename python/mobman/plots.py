@@ -641,3 +641,73 @@ def whole_body_figures(mm, log: dict, out: Path, title: str) -> list[Path]:
             whole_body_top_view(mm, log, out / "whole_body_top_view.png", title),
             whole_body_joints(mm, log, out / "whole_body_joints.png", title),
             whole_body_animation(mm, log, out / "whole_body.gif", title)]
+
+
+def _traction_time(logs: dict, channel: str, path: Path, title: str, ylabel: str, ref: str | None = None,
+                   level: float | None = None) -> Path:
+    """One channel of each controller's run against time (and its reference channel, or a level)."""
+    fig, ax = plt.subplots(figsize=(9, 4))
+    for kind, log in logs.items():
+        line, = ax.plot(log["t"], log[channel], lw=1, label=kind)
+        if ref is not None:
+            ax.plot(log["t"], log[ref], lw=0.8, ls="--", color=line.get_color(), label=f"{kind}: {ref}")
+    if level is not None:
+        ax.axhline(level, color="k", lw=0.8, ls=":", label="reference")
+    return _save_single(fig, ax, path, title, "t [s]", ylabel)
+
+
+def traction_wheel_speeds(logs: dict, path: Path, title: str = "") -> Path:
+    return _traction_time(logs, "omega", path, title, "wheel speed [rad/s]", ref="omega_m")
+
+
+def traction_wheel_slip(logs: dict, path: Path, title: str = "", level: float | None = None) -> Path:
+    return _traction_time(logs, "slip", path, title, "slip ratio [-]", level=level)
+
+
+def traction_wheel_torque(logs: dict, path: Path, title: str = "") -> Path:
+    return _traction_time(logs, "tau", path, title, "torque [N m]")
+
+
+def traction_path(logs: dict, left_time: float, path: Path, title: str = "") -> Path:
+    """Each controller's path and the track, the region left of the track shaded from left_time on."""
+    fig, ax = plt.subplots(figsize=(10, 4))
+    first = next(iter(logs.values()))
+    track = first["pose_d"]
+    ax.plot(track[:, 0], track[:, 1], "k--", lw=1, label="track")
+    icy = first["t"] >= left_time
+    if icy.any():
+        ax.fill_between(track[icy, 0], track[icy, 1], track[icy, 1] + 3.0, color="tab:cyan", alpha=0.25,
+                        label="low mu (left of the track)")
+    for kind, log in logs.items():
+        ax.plot(log["pose"][:, 0], log["pose"][:, 1], lw=1.2, label=kind)
+    ax.set_ylim(min(track[:, 1].min() - 2.0, -3.0), track[:, 1].max() + 3.5)
+    return _save_single(fig, ax, path, title, "x [m]", "y [m]")
+
+
+def traction_base_wheels(logs: dict, channel: str, ylabel: str, path: Path) -> Path:
+    """A per-wheel channel of each controller's run: one panel per controller, one line per wheel."""
+    fig, axes = plt.subplots(len(logs), 1, figsize=(9, 2.6 * len(logs)), sharex=True, squeeze=False)
+    names = ["1 rear-left", "2 front-left", "3 front-right", "4 rear-right"]
+    for ax, (kind, log) in zip(axes[:, 0], logs.items()):
+        for i in range(4):
+            ax.plot(log["t"], log[channel][:, i], lw=0.9, label=names[i])
+        if channel == "omega":
+            ax.plot(log["t"], log["omega_ref"][:, 0], "k:", lw=0.8, label="reference (left)")
+            ax.plot(log["t"], log["omega_ref"][:, 3], "k--", lw=0.8, label="reference (right)")
+        ax.set_ylabel(ylabel)
+        ax.set_title(kind)
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=7, ncol=3)
+    axes[-1, 0].set_xlabel("t [s]")
+    return _save(fig, path)
+
+
+def tyre_curves(models: dict, path: Path) -> Path:
+    """mu against the slip ratio of each tyre model, its peak marked."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    s = np.linspace(0.0, 1.0, 401)
+    for name, model in models.items():
+        line, = ax.plot(s, model.mu(s), lw=1.2, label=name)
+        s_peak, mu_peak = model.peak()
+        ax.plot([s_peak], [mu_peak], "o", color=line.get_color(), ms=4)
+    return _save_single(fig, ax, path, "mu-slip curves of the tyre models (peaks marked)", "slip ratio [-]", "mu [-]")

@@ -137,6 +137,17 @@ def context() -> SimpleNamespace:
     c.mrac_step = _core.control.MracVelocityStep(c.base, c.velocity_mrac, 1e-3, np.array([0.5, 0.0]))
     c.scaling = _core.ModelScaling(mass_scale=1.1, inertia_scale=0.9, friction_scale=1.0)
     c.payload = mrac.planar_plant(m, True).payload
+    from mobman.scenarios import traction
+    tr = config.load(traction.DEFAULTS)
+    short = {"duration": 0.01, "dt": 1e-3, "substeps": 2, "integrator": "rk4"}
+    single = dict(traction._with_tyre(tr["single_wheel"], "single_wheel"), simulation=short)
+    c.single_wheel = _core.experiments.SingleWheelOptions.from_dict(single, "single_wheel")
+    split = dict(traction._with_tyre(tr["split_mu"], "split_mu"), simulation=short)
+    c.split_mu = _core.experiments.SplitMuOptions.from_dict(split, "split_mu")
+    step = traction._with_tyre(tr["mu_step"], "mu_step")
+    c.mu_step_tyre = _core.plants.TyreOptions.from_dict(step["plant"]["wheel"]["tyre"], "tyre")
+    c.unitire = _core.plants.TyreOptions.from_dict({"kind": "unitire", "unitire": tr["tyre_curves"]["unitire"]}, "")
+    c.tyre = _core.TyreModel.burckhardt("dry_asphalt")
     c.dh = c.arm.dh
     c.joints = [dict(name=n, link=l, mass=li["mass"], com=li["com"], inertia=li["inertia"])
                 for n, l, li in zip(c.arm.joint_names, c.arm.link_names, c.arm.link_inertials)]
@@ -352,6 +363,20 @@ E.update({
                                                      [mobman.arm.DATA / "lwa3_rmp400.toml"], {}),
     "mobman.MobileManipulator.from_config": lambda c: (mobman.MobileManipulator.from_config,
                                                        [config.defaults("lwa3_rmp400.toml"), mobman.arm.DATA], {}),
+    # traction (docs/traction.md)
+    "TyreModel.__init__": lambda c: (_core.TyreModel, [c.unitire], {}),
+    "TyreModel.burckhardt": lambda c: (_core.TyreModel.burckhardt, ["snow"], {}),
+    "TyreModel.magic_formula": lambda c: (_core.TyreModel.magic_formula, [17.16, 1.401, 1.2005, 0.1], {}),
+    "TyreModel.unitire": lambda c: (_core.TyreModel.unitire, [0.9, 30.0, 18.0, 12.0, 0.3], {}),
+    "TyreModel.road_names": lambda c: (_core.TyreModel.road_names, [], {}),
+    "TyreModel.mu": lambda c: (c.tyre.mu, [np.array([0.0, 0.05, -0.3])], {}),
+    "TyreModel.forces": lambda c: (c.tyre.forces, [np.array([0.1, -0.2]), 0.05, np.array([1000.0, 2000.0])],
+                                   {"sliding_speed": 0.5}),
+    "TyreModel.peak": lambda c: (c.tyre.peak, [], {}),
+    "TyreModel.stiffness": lambda c: (c.tyre.stiffness, [], {}),
+    "TyreModel.friction_bound": lambda c: (c.tyre.friction_bound, [2.0], {}),
+    "experiments.run_single_wheel": lambda c: (_core.experiments.run_single_wheel, [c.single_wheel], {}),
+    "experiments.run_split_mu": lambda c: (_core.experiments.run_split_mu, [c.base, c.split_mu], {}),
     # the Python classes
     "mobman.Arm.lwa3": lambda c: (mobman.Arm.lwa3, [], {}),
     "mobman.Arm.from_dh_config": lambda c: (mobman.Arm.from_dh_config, [config.defaults("lwa3.toml")], {}),

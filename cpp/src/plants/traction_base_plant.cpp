@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mobman/base/slip.hpp"
+#include "mobman/math/angles.hpp"
 
 namespace mobman {
 
@@ -74,15 +75,20 @@ TractionBasePlant::State TractionBasePlant::derivative(const State& x, const Inp
   return d;
 }
 
+Eigen::Vector2d TractionBasePlant::track_offset(const State& x) const noexcept {
+  const Eigen::Vector3d line = road_.track().line(x(0));
+  return Eigen::Vector2d((x(1) - line(0)) / std::sqrt(1.0 + line(1) * line(1)), wrap_angle(x(2) - std::atan(line(1))));
+}
+
 void TractionBasePlant::channels(sim::Log& log) const {
   log.add({{"pose", 3}, {"body_velocity", 3}, {"omega", 4}, {"slip", 4}, {"mu_scale", 4}, {"fx", 4}, {"fz", 4},
-           {"tau", 4}});
+           {"tau", 4}, {"track_offset", 2}});
 }
 
 void TractionBasePlant::record(sim::LogRow& row, const State& x, const Input& u, double t) const noexcept {
   const Contact c = contact(x, u, t);
   row.put(Eigen::Vector3d(x.head<3>()), Eigen::Vector3d(x.segment<3>(3)), Wheels(x.tail<4>()), c.slip, c.scale, c.fx,
-          c.fz, Wheels(u.head<4>()));
+          c.fz, Wheels(u.head<4>()), track_offset(x));
 }
 
 }  // namespace mobman

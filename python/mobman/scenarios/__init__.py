@@ -19,7 +19,7 @@ from pathlib import Path
 from mobman._core.sim import SimulationOptions
 from mobman.config import Domain, load, modes
 
-_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold", "whole_body"]
+_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold", "whole_body", "traction"]
 
 
 @dataclass

@@ -40,6 +40,7 @@ class RoadMap {
   // Validates (ModelError naming where.<key>).
   RoadMap(const RoadMapOptions& options, const TrackOptions& track, const std::string& where = "road");
   const RoadMapOptions& options() const noexcept { return opt_; }
+  const Track& track() const noexcept { return track_; }
   // s at the world point (x, y) at time t.
   double scale(double x, double y, double t) const noexcept;
   // Whether (x, y) at t is in the left region.

@@ -16,7 +16,8 @@
 // (data/rmp400.toml), at body (x, y) = (-a, c), (b, c), (b, -c), (-a, -c).
 // State [X, Y, psi, u, v, r, omega_1..4]; input [tau_1..4, dF_z,1..4].
 // Channels: pose (3), body_velocity (3), omega (4), slip (4), mu_scale (4),
-// fx (4), fz (4), tau (4).
+// fx (4), fz (4), tau (4), track_offset (2: the distance left of the track's centre
+// line [m] and the heading against its tangent [rad], at the pose's x).
 #include <Eigen/Core>
 #include <string>
 
@@ -67,6 +68,7 @@ class TractionBasePlant {
   State rolling(double x, double y, double psi, double u) const noexcept;
 
   Contact contact(const State& x, const Input& u, double t) const noexcept;
+  Eigen::Vector2d track_offset(const State& x) const noexcept;
   State derivative(const State& x, const Input& u, double t) const noexcept;
   Measurement measure(const State& x) const noexcept { return x; }
 
