@@ -115,5 +115,7 @@ def test_split_mu_adaptive_keeps_the_track(tmp_path):
 
 
 def test_mu_step_slip_tracking(tmp_path):
-    m = _metrics(tmp_path, "mu-step")
-    assert m["mrac"]["slip_rmse"] < m["frozen"]["slip_rmse"]
+    # On dry road T_max = 500 N m cannot reach kappa_ref = 0.1 (that takes ~1500 N m); after the drop to
+    # mu = 0.3 the slip is held near kappa_ref, without spinning.
+    m = _metrics(tmp_path, "mu-step")["mrac"]
+    assert m["slip_rmse_after_drop"] < 0.03 and m["peak_slip"] < 0.2

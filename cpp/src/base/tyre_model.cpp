@@ -126,12 +126,13 @@ Eigen::Vector2d TyreModel::forces(double kappa, double alpha, double fz, double 
   if (opt_.kind == TyreKind::kUniTire) {
     const UniTireParams& p = *opt_.unitire;
     const double mu_s = unitire_mu(p, sliding_speed);
-    const double px = p.kx * kappa / mu_s, py = p.ky * sy / mu_s, phi = std::hypot(px, py);
+    // sqrt, not hypot (3x slower): |kappa| <= 2 and |tan alpha| < 1e17 keep the squares in range.
+    const double px = p.kx * kappa / mu_s, py = p.ky * sy / mu_s, phi = std::sqrt(px * px + py * py);
     // F / phi -> mu F_z as phi -> 0: the linear range, F = F_z (k_x kappa, k_y tan alpha).
     const double per_phi = phi > 1e-9 ? mu_s * unitire_shape(phi, p.ey) / phi : mu_s * (1.0 + (p.ey - 0.5) * phi);
     return fz * per_phi * Eigen::Vector2d(px, py);
   }
-  const double s = std::hypot(kappa, sy);
+  const double s = std::sqrt(kappa * kappa + sy * sy);
   if (s == 0.0) return Eigen::Vector2d::Zero();
   return fz * (resultant_mu(s) / s) * Eigen::Vector2d(kappa, sy);
 }

@@ -185,4 +185,5 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     if name not in CASES:
         raise ValueError(f"case.name: must be one of {list(CASES)}, got {name!r}")
     result = {"single-wheel": _single_wheel, "split-mu": _split_mu, "mu-step": _mu_step}[name](config, out)
+    result.name = NAME if mode is None else f"{NAME}-{mode}"  # as the output directory is named
     return result

@@ -30,7 +30,8 @@ inline double slip_angle(double v_x, double v_y, double v_floor) noexcept {
 // The speed of the contact patch sliding over the road [m/s] (UniTire's
 // sliding speed, which lowers its friction coefficient).
 inline double sliding_speed(double rolling_speed, double v_x, double v_y) noexcept {
-  return std::hypot(rolling_speed - v_x, v_y);
+  const double dx = rolling_speed - v_x;
+  return std::sqrt(dx * dx + v_y * v_y);
 }
 
 }  // namespace mobman
