@@ -148,6 +148,7 @@ def context() -> SimpleNamespace:
     c.mu_step_tyre = _core.plants.TyreOptions.from_dict(step["plant"]["wheel"]["tyre"], "tyre")
     c.unitire = _core.plants.TyreOptions.from_dict({"kind": "unitire", "unitire": tr["tyre_curves"]["unitire"]}, "")
     c.tyre = _core.TyreModel.burckhardt("dry_asphalt")
+    c.magic_formula_params, c.unitire_params = c.mu_step_tyre.magic_formula, c.unitire.unitire
     c.dh = c.arm.dh
     c.joints = [dict(name=n, link=l, mass=li["mass"], com=li["com"], inertia=li["inertia"])
                 for n, l, li in zip(c.arm.joint_names, c.arm.link_names, c.arm.link_inertials)]
@@ -642,6 +643,8 @@ def sweep_options(name, o, problems) -> int:
             continue
         if isinstance(v, bool) or not (isinstance(v, float) or isinstance(v, np.ndarray) and v.dtype == np.float64):
             continue
+        if isinstance(v, float) and not np.isfinite(v):
+            v = 1.0  # a key that may be +-inf (an unbounded road region): its variants around a finite value
         attribute = key if hasattr(o, key) else key + "_"
         ways = [("from_dict", lambda x: cls.from_dict(dict(d, **{key: x})))]
         if hasattr(o, attribute):  # (a key of an inline table is the nested object's property)
