@@ -274,3 +274,26 @@ TEST(SplitMu, AdaptiveKeepsTheTrackWithoutTractionControlItIsLost) {
 
 }  // namespace
 }  // namespace mobman
+
+#include "alloc_counter.hpp"
+
+namespace mobman {
+namespace {
+
+// The hot path (docs/design.md): the four-wheel loop runs without allocating.
+TEST(SplitMu, LoopDoesNotAllocate) {
+  SplitMuOptions o = split_mu(TractionControlKind::kMrac);
+  const TractionBasePlant plant(rmp400(), o.plant, o.track);
+  TractionBaseController controller(rmp400(), o.controller, o.plant.wheel.slip_floor, 1e-3);
+  const Track track(o.track);
+  sim::LoopSettings loop;
+  loop.dt = 1e-3;
+  loop.steps = 2000;
+  loop.substeps = 4;
+  TractionBasePlant::State x = plant.rolling(0.0, 0.0, 0.0, 1.0);
+  test::expect_loop_does_not_allocate(plant, controller, track, x, loop,
+                                      [](auto&&...) noexcept {});
+}
+
+}  // namespace
+}  // namespace mobman
