@@ -643,11 +643,18 @@ def whole_body_figures(mm, log: dict, out: Path, title: str) -> list[Path]:
             whole_body_animation(mm, log, out / "whole_body.gif", title)]
 
 
+def _thin(log: dict, points: int = 4000) -> dict:
+    """Every k-th sample of a long log, for figures (100 s at 1 kHz is 100 000 points per line)."""
+    step = max(1, len(log["t"]) // points)
+    return {k: v[::step] if isinstance(v, np.ndarray) and v.shape[:1] == log["t"].shape else v for k, v in log.items()}
+
+
 def _traction_time(logs: dict, channel: str, path: Path, title: str, ylabel: str, ref: str | None = None,
                    level: float | None = None) -> Path:
     """One channel of each controller's run against time (and its reference channel, or a level)."""
     fig, ax = plt.subplots(figsize=(9, 4))
     for kind, log in logs.items():
+        log = _thin(log)
         line, = ax.plot(log["t"], log[channel], lw=1, label=kind)
         if ref is not None:
             ax.plot(log["t"], log[ref], lw=0.8, ls="--", color=line.get_color(), label=f"{kind}: {ref}")
@@ -671,6 +678,7 @@ def traction_wheel_torque(logs: dict, path: Path, title: str = "") -> Path:
 def traction_path(logs: dict, left_time: float, path: Path, title: str = "") -> Path:
     """Each controller's path and the track, the region left of the track shaded from left_time on."""
     fig, ax = plt.subplots(figsize=(10, 4))
+    logs = {kind: _thin(log) for kind, log in logs.items()}
     first = next(iter(logs.values()))
     track = first["pose_d"]
     ax.plot(track[:, 0], track[:, 1], "k--", lw=1, label="track")
@@ -688,7 +696,7 @@ def traction_base_wheels(logs: dict, channel: str, ylabel: str, path: Path) -> P
     """A per-wheel channel of each controller's run: one panel per controller, one line per wheel."""
     fig, axes = plt.subplots(len(logs), 1, figsize=(9, 2.6 * len(logs)), sharex=True, squeeze=False)
     names = ["1 rear-left", "2 front-left", "3 front-right", "4 rear-right"]
-    for ax, (kind, log) in zip(axes[:, 0], logs.items()):
+    for ax, (kind, log) in zip(axes[:, 0], ((k, _thin(v)) for k, v in logs.items())):
         for i in range(4):
             ax.plot(log["t"], log[channel][:, i], lw=0.9, label=names[i])
         if channel == "omega":
