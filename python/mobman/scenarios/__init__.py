@@ -23,7 +23,8 @@ from mobman import plots
 from mobman._core.sim import SimulationOptions
 from mobman.config import Domain, load, modes
 
-_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold", "whole_body", "mobile_manipulation"]
+_MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold", "whole_body", "mobile_manipulation",
+            "traction"]
 
 
 @dataclass
