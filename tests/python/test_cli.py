@@ -56,7 +56,8 @@ def test_demo_runs_every_scenario(tmp_path):
         for key in runs:  # one directory per scenario (and mode)
             assert key in proc.stdout
             assert _strict_json(tmp_path / key / "metrics.json") == combined[key]
-            if combined[key].get("sim_time_s"):  # a simulated run: its 3-D replay beside its figures
+            # a simulated run: its 3-D replay beside its figures (one wheel on a road has no robot to draw)
+            if combined[key].get("sim_time_s") and key not in ("traction-single-wheel", "traction-mu-step"):
                 assert (tmp_path / key / "replay.html").stat().st_size == combined[key]["replay_bytes"], key
     for study in cli.DEMO_STUDIES:  # and the shipped robustness studies (docs/sweeps.md)
         assert f"sweep {study}:" in proc.stdout and f"study {study}:" in proc.stdout

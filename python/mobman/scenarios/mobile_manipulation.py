@@ -131,7 +131,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     headline = (f"{mode}: EE rms {metrics['rms_ee_position_error_m']:.3f} m, base rms "
                 f"{metrics['rms_base_tracking_error_m']:.3f} m, m err {metrics['rms_m_error_pct']:.1f} %, "
                 f"I err {metrics['rms_I_error_pct']:.1f} %")
-    result = Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline)
+    result = Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline, replay=(mm, log))
     if mode == "adaptive":
         rows = {mode: dict(metrics)}
         for other in MODES[1:]:

@@ -147,7 +147,9 @@ def _split_mu(config: dict, out: Path) -> Result:
                 f" ({first} {'within' if within else 'BEYOND'} the bound {own['deviation_bound']} m)")
     return Result(NAME, {"case": "split-mu", "controllers": metrics, "deviation_bound_m": own["deviation_bound"],
                          "within_bound": bool(within), "sim_time_s": logs[first]["t_end"]},
-                  [str(f) for f in figures], headline)
+                  [str(f) for f in figures], headline,
+                  replay=(vehicle, {"t": logs[first]["t"], "pose": logs[first]["pose"],
+                                    "reference_pose": logs[first]["pose_d"]}))
 
 
 def _mu_step(config: dict, out: Path) -> Result:
