@@ -121,19 +121,19 @@ def comparison_table(rows: dict) -> str:
 
 
 def run(config: dict, out: Path, mode: str | None) -> Result:
-    mode = mode or config["controller"]["parameters"]
+    parameters = config["controller"]["parameters"]  # the mode's, or a sweep's draw
     mm = robot_of(config)
     options = options_of(config)
     log, wall = simulate(mm, options)
-    metrics = dict(mode=mode, simulation_wall_time_s=wall, **metrics_of(log, mm, config))
-    title = f"{mode}: {options.controller.resolver_kind} on the {options.task.kind} task, payload at the flange"
-    figures = plots.mobile_manipulation_figures(mm, log, config, out, title, animation=mode == "adaptive")
-    headline = (f"{mode}: EE rms {metrics['rms_ee_position_error_m']:.3f} m, base rms "
+    metrics = dict(mode=parameters, simulation_wall_time_s=wall, **metrics_of(log, mm, config))
+    title = f"{parameters}: {options.controller.resolver_kind} on the {options.task.kind} task, payload at the flange"
+    figures = plots.mobile_manipulation_figures(mm, log, config, out, title, animation=parameters == "adaptive")
+    headline = (f"{parameters}: EE rms {metrics['rms_ee_position_error_m']:.3f} m, base rms "
                 f"{metrics['rms_base_tracking_error_m']:.3f} m, m err {metrics['rms_m_error_pct']:.1f} %, "
                 f"I err {metrics['rms_I_error_pct']:.1f} %")
-    result = Result(f"{NAME}-{mode}", metrics, [str(f) for f in figures], headline, replay=(mm, log))
-    if mode == "adaptive":
-        rows = {mode: dict(metrics)}
+    result = Result(f"{NAME}-{parameters}", metrics, [str(f) for f in figures], headline, replay=(mm, log))
+    if mode == "adaptive" and parameters == "adaptive":  # `mobman run/demo`'s adaptive mode: the three side by side
+        rows = {parameters: dict(metrics)}
         for other in MODES[1:]:
             other_log, _ = simulate(mm, options_of(dict(config, controller=dict(config["controller"],
                                                                                  parameters=other))))
