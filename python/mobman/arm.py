@@ -13,6 +13,7 @@ from importlib import resources
 import numpy as np
 
 from mobman import _core
+from mobman.toml_file import read_toml
 
 DATA = resources.files("mobman") / "data"
 
@@ -30,6 +31,12 @@ class Arm(_core.Arm):
         """The Schunk LWA3 of the seed (data/lwa3.toml: Tables 2.2-2.8, 3.1)."""
         with (DATA / "lwa3.toml").open("rb") as f:
             return cls.from_dh_config(tomllib.load(f))
+
+    @classmethod
+    def from_toml(cls, path: str | os.PathLike) -> "Arm":
+        """Model from a TOML file laid out as data/lwa3.toml (e.g. one written by mobman.identification);
+        a file that cannot be read or parsed raises ValueError naming it."""
+        return cls.from_dh_config(read_toml(path, "arm"))
 
     @classmethod
     def from_dh_config(cls, cfg: dict) -> "Arm":
@@ -86,7 +93,7 @@ class Arm(_core.Arm):
 
 
 _JOINT_KEYS = {"name", "link", "module", "d", "a", "alpha_deg", "theta_offset_deg", "motor_mass",
-               "connector_mass", "com", "torque_nominal", "torque_peak", "lower", "upper"}
+               "connector_mass", "com", "inertia", "torque_nominal", "torque_peak", "lower", "upper"}
 _MODULE_KEYS = {"diameter", "velocity_deg", "acceleration_deg"}
 _TOP_KEYS = {"name", "base_link", "tip_link", "shape", "modules", "joints", "friction"}
 # [friction] key -> joint dict key (one list entry per joint)
@@ -126,6 +133,21 @@ def _friction_columns(table: dict, n: int) -> dict:
     return out
 
 
+def _inertia(joint: dict, where: str, mass: float, diameter: float) -> np.ndarray:
+    """The link's inertia about its CoM, link axes [kg m^2]: the joint's `inertia` (3 x 3, e.g. identified) if
+    given (checked in C++: symmetric, positive definite, triangle inequalities), else the shape's: a solid
+    cylinder, length = diameter, axis along the joint axis (z)."""
+    if "inertia" not in joint:
+        return _core.solid_cylinder_inertia(mass, diameter, diameter)
+    try:
+        inertia = np.array(joint["inertia"], dtype=float)
+    except (TypeError, ValueError):
+        inertia = None
+    if inertia is None or inertia.shape != (3, 3) or not np.isfinite(inertia).all():
+        raise ValueError(f"{where}.inertia: expected 3 rows of 3 finite numbers [kg m^2], got {joint['inertia']!r}")
+    return inertia
+
+
 def _dh_model_from_config(cfg: dict) -> _core.Arm:
     _unknown(cfg, _TOP_KEYS, "arm")
     shape = cfg.get("shape", "solid_cylinder_length_equals_diameter")
@@ -149,8 +171,7 @@ def _dh_model_from_config(cfg: dict) -> _core.Arm:
         com = np.asarray(_require(j, "com", where), dtype=float)
         if com.shape != (3,):
             raise ValueError(f"{where}.com: expected 3 numbers, got {j['com']!r}")
-        # Solid cylinder, length = diameter, axis along the joint axis (z).
-        inertia = _core.solid_cylinder_inertia(mass, diameter, diameter)
+        inertia = _inertia(j, where, mass, diameter)
         dh.append([_number(j, "d", where), _number(j, "a", where, 0.0),
                    np.radians(_number(j, "alpha_deg", where)), np.radians(_number(j, "theta_offset_deg", where, 0.0))])
         joints.append(dict(

@@ -871,3 +871,69 @@ def tyre_curves(models: dict, path: Path) -> Path:
         s_peak, mu_peak = model.peak()
         ax.plot([s_peak], [mu_peak], "o", color=line.get_color(), ms=4)
     return _save_single(fig, ax, path, "mu-slip curves of the tyre models (peaks marked)", "slip ratio [-]", "mu [-]")
+
+
+# ---- Identification of the arm's dynamic parameters (docs/identification.md) -------------------------------
+@_skippable
+def identification_trajectory(trajectory, arm, path: Path, samples: int = 1000) -> Path:
+    """The exciting trajectory over one period: per joint q, qd and qdd as fractions of their limits (the
+    position about the middle of its range, over half the range), the limits at +-1."""
+    t = np.linspace(0.0, trajectory.period, samples)
+    q, qd, qdd = trajectory.sample(t)
+    lower, upper = arm.joint_limits
+    rows = [((q - (upper + lower) / 2) / ((upper - lower) / 2), "position (q - mid) / half range"),
+            (qd / arm.velocity_limits, "velocity qd / limit"), (qdd / arm.acceleration_limits, "acceleration qdd / limit")]
+    fig, axes = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
+    for ax, (x, label) in zip(axes, rows):
+        for j in range(x.shape[1]):
+            ax.plot(t, x[:, j], lw=1.0, label=f"joint {j + 1}")
+        for level in (-1.0, 1.0):
+            ax.axhline(level, color="tab:red", ls=":", lw=1.0)
+        ax.set_ylabel(label, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0].legend(ncol=7, fontsize=7, loc="upper center")
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(f"Exciting trajectory (Fourier, {trajectory.harmonics} harmonics, period {trajectory.period:g} s); "
+                 "limits dotted")
+    return _save(fig, path)
+
+
+@_skippable
+def identification_heldout_torque(t, measured, predicted, path: Path) -> Path:
+    """Measured (filtered) and predicted joint torques on the held-out trajectory, one panel per joint."""
+    fig, axes = _joint_panels()
+    for i in range(measured.shape[1]):
+        ax = axes[i]
+        ax.plot(t, measured[:, i], color="k", lw=1.5, label="measured")
+        ax.plot(t, predicted[:, i], color="tab:orange", lw=1.0, ls="--", label="predicted")
+        err = np.sqrt(np.mean((predicted[:, i] - measured[:, i]) ** 2) / np.mean(measured[:, i] ** 2))
+        ax.set_ylabel(f"τ{i + 1} [N m]")
+        ax.text(0.99, 0.95, f"rel. RMS error {100 * err:.2f} %", transform=ax.transAxes, ha="right", va="top",
+                fontsize=8)
+    _finish_joint_panels(fig, axes, "Held-out trajectory: measured vs predicted torque", "", "lower left")
+    return _save(fig, path)
+
+
+@_skippable
+def identification_parameters(names, estimate, half_width, truth, path: Path) -> Path:
+    """Each base parameter's estimate with its confidence interval against the truth (symmetric log scale)."""
+    fig, ax = plt.subplots(figsize=(13, 5))
+    x = np.arange(len(names))
+    ax.errorbar(x, estimate, yerr=half_width, fmt="o", ms=3, color="tab:blue", ecolor="tab:blue", capsize=2,
+                label="estimate ± confidence interval")
+    ax.plot(x, truth, "x", color="tab:red", ms=5, label="truth")
+    ax.set_yscale("symlog", linthresh=1e-3)
+    ax.set_xticks(x)
+    ax.set_xticklabels(names, rotation=90, fontsize=6)
+    return _save_single(fig, ax, path, "Base parameters: physically consistent estimate vs truth", "",
+                        "value [SI]")
+
+
+@_skippable
+def identification_singular_values(values: dict, path: Path) -> Path:
+    """Singular values of the base regressor along trajectories (name -> descending values)."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for name, s in values.items():
+        ax.semilogy(np.arange(1, len(s) + 1), s, "o-", ms=3, lw=1.0, label=f"{name}: cond {s[0] / s[-1]:.3g}")
+    return _save_single(fig, ax, path, "Singular values of the base regressor Y_b", "index", "singular value",
+                        grid="both")

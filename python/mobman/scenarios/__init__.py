@@ -24,7 +24,7 @@ from mobman._core.sim import SimulationOptions
 from mobman.config import Domain, load, modes
 
 _MODULES = ["kinematics", "base_tracking", "mrac", "arm_tracking", "arm_hold", "whole_body", "mobile_manipulation",
-            "traction"]
+            "traction", "identification"]
 
 
 @dataclass
