@@ -20,6 +20,7 @@ Frames: every position is in the arm's base frame; joint quantities per joint, i
 """
 from __future__ import annotations
 
+import functools
 import math
 import os
 from dataclasses import dataclass, field, replace
@@ -44,6 +45,16 @@ def parameter_names(arm: Arm) -> list[str]:
     """Names of the 13 n entries of arm.dynamic_parameters(): 'link_3.Izz', 'joint_2.coulomb', ..."""
     inertial = [f"{link}.{p}" for link in arm.link_names for p in INERTIAL_NAMES]
     return inertial + [f"{joint}.{p}" for joint in arm.joint_names for p in FRICTION_NAMES]
+
+
+def _one_blas_thread(function):
+    """function run with BLAS on one thread: its matrices are small (at most 7 x 1000 rows by 91 columns), and a
+    second thread spinning for a shared core made the pipeline five times slower on a loaded machine (measured)."""
+    @functools.wraps(function)
+    def limited(*args, **kwargs):
+        with threadpoolctl.threadpool_limits(1, user_api="blas"):
+            return function(*args, **kwargs)
+    return limited
 
 
 def _rows(Y: np.ndarray) -> np.ndarray:
@@ -308,6 +319,7 @@ def _joint_constraints(arm: Arm, traj: FourierTrajectory, t: np.ndarray, fractio
     return np.vstack(A), np.concatenate(b)
 
 
+@_one_blas_thread
 def optimise_excitation(arm: Arm, basis: BaseParameters, options: ExcitationOptions, workspace: Workspace,
                         seed: int) -> tuple[FourierTrajectory, FourierTrajectory, dict]:
     """(initial, optimised, report): the random_trajectory of `seed`, then its coefficients optimised by SLSQP
@@ -602,6 +614,7 @@ def physically_consistent(pi: np.ndarray, dof: int) -> bool:
     return bool(np.all(d[:, 0] > 0) and np.all(d[:, 2] <= d[:, 0] + d[:, 1]))
 
 
+@_one_blas_thread
 def consistent_estimate(prior: Arm, basis: BaseParameters, Y: np.ndarray, tau: np.ndarray, joint_std: np.ndarray,
                         prior_weight: float = 1e-3, confidence: float = 0.95, max_evaluations: int = 300) -> Estimate:
     """The physically consistent estimate of all 13 n parameters: per link the log-Cholesky theta (always
@@ -747,17 +760,11 @@ def measure(truth: Arm, model: Arm, trajectory: FourierTrajectory, workspace: Wo
     return process(recorded, sensors, trajectory.period)
 
 
+@_one_blas_thread
 def identify(truth: Arm, prior: Arm, settings: dict) -> ArmIdentification:
     """The whole arm pipeline of this module on the simulated `truth`, the `prior` (nominal) model being what the
     engineer starts from (its friction velocities, the controller of the runs, the consistent estimate's start).
-    settings: the [arm] table of data/identification.toml. BLAS runs on one thread: the matrices are small
-    (at most 7 x 1000 rows by 91 columns), and a second thread that spins waiting for a shared core made the
-    run five times slower on a loaded machine (measured)."""
-    with threadpoolctl.threadpool_limits(1, user_api="blas"):
-        return _identify(truth, prior, settings)
-
-
-def _identify(truth: Arm, prior: Arm, settings: dict) -> ArmIdentification:
+    settings: the [arm] table of data/identification.toml."""
     timings, clock = {}, __import__("time").perf_counter
     start = clock()
     bp = settings["base_parameters"]
