@@ -386,6 +386,7 @@ E.update({
     # the Python classes
     "mobman.Arm.lwa3": lambda c: (mobman.Arm.lwa3, [], {}),
     "mobman.Arm.from_dh_config": lambda c: (mobman.Arm.from_dh_config, [config.defaults("lwa3.toml")], {}),
+    "mobman.Arm.from_toml": lambda c: (mobman.Arm.from_toml, [mobman.arm.DATA / "lwa3.toml"], {}),
     "mobman.Arm.from_urdf": lambda c: (mobman.Arm.from_urdf, [mobman.arm.DATA / "lwa3.urdf", "base_link",
                                                               "flange"], {}),
     "mobman.Arm.from_urdf_string": lambda c: (mobman.Arm.from_urdf_string, [c.arm.to_urdf(), c.arm.base_link,
