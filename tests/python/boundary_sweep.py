@@ -19,6 +19,7 @@ import numpy as np
 
 import mobman
 from mobman import _core, config
+from mobman.identification import arm as ida
 from mobman.scenarios import mobile_manipulation, mrac, whole_body
 
 SUBMODULES = ["control", "plants", "references", "sim", "experiments"]
@@ -29,6 +30,12 @@ NON_FINITE_OK = {"SkidSteer._icr", "mobman.SkidSteer.icr", "turning_radius", "mo
                  # the tip-over margin is -inf when nothing presses the wheels on the ground
                  "mobman.MobileManipulator.support", "mobman.MobileManipulator.tip_over_margin",
                  "plants.WholeBodyPlant.forces"}
+
+
+# The functions of mobman.identification that take numbers (floats, float arrays) directly; the others take
+# its objects, configuration tables or run simulations of many seconds (tests/python/test_identification.py).
+IDENTIFICATION = ["base_parameters", "check_trajectory", "process", "least_squares", "weighted_least_squares",
+                  "excitation", "torque_rel_rms", "link_inertials", "physically_consistent"]
 
 
 # Wrappers whose numbers go into an options table: the options' conversion (python/bindings/options.hpp) refuses
@@ -61,6 +68,7 @@ def callables() -> list[str]:
                 found += [f"{prefix}{name}.{m}" for m in _class_callables(obj)]
             elif callable(obj):
                 found.append(f"{prefix}{name}")
+    found += [f"mobman.identification.{name}" for name in IDENTIFICATION]
     for cls in (mobman.Arm, mobman.SkidSteer, mobman.MobileManipulator):
         found += [f"mobman.{cls.__name__}.{m}" for m in _class_callables(cls) if not m.startswith("_") and m != "__init__"]
     return sorted(set(found))
@@ -78,9 +86,25 @@ def _class_callables(cls) -> list[str]:
 
 
 # ---- example calls: (callable, args, kwargs) whose numeric arguments the sweep varies --------------------------
+def _identification_context(c) -> None:
+    """Small inputs of mobman.identification's functions (fast: 20 states, 50 samples)."""
+    c.basis = ida.base_parameters(c.arm, 40, 0, 1e-8)
+    q, qd, qdd = ida.random_states(c.arm, 40, 1)
+    c.Y_b = c.basis.regressor(c.arm.regressor(q, qd, qdd, smooth=True))
+    c.tau_b = c.Y_b @ c.basis.of(c.arm.dynamic_parameters()) + np.sin(np.arange(280.0)).reshape(40, 7) * 1e-3
+    c.fourier = ida.FourierTrajectory(2.0, np.array([0.0, 0.6, 0.0, 1.2, 0.0, 0.8, 0.0]), np.full((7, 1), 0.05),
+                                      np.zeros((7, 1)))
+    c.workspace = ida.Workspace(0.1, 0.2)
+    t = np.arange(200) * 0.01
+    c.recorded = {"t": t, "q": np.sin(t)[:, None] * np.ones(7), "tau": np.cos(t)[:, None] * np.ones(7)}
+    c.sensors = ida.Sensors(encoder_resolution=1e-5, torque_noise_std=(0.0,) * 7, filter_order=2, cutoff_hz=5.0,
+                            decimation=2)
+
+
 def context() -> SimpleNamespace:
     c = SimpleNamespace()
     c.arm = mobman.Arm.lwa3()
+    _identification_context(c)
     c.mm = mobman.MobileManipulator.lwa3_rmp400()
     c.q_mm = np.concatenate([[0.5, -0.2, 0.3], np.linspace(-0.5, 0.5, 7)])
     c.eta = np.linspace(-0.4, 0.4, 9)
@@ -383,6 +407,20 @@ E.update({
     "TyreModel.friction_bound": lambda c: (c.tyre.friction_bound, [2.0], {}),
     "experiments.run_single_wheel": lambda c: (_core.experiments.run_single_wheel, [c.single_wheel], {}),
     "experiments.run_split_mu": lambda c: (_core.experiments.run_split_mu, [c.base, c.split_mu], {}),
+    # mobman.identification (docs/identification.md)
+    "mobman.identification.base_parameters": lambda c: (ida.base_parameters, [c.arm, 20, 0, 1e-8], {}),
+    "mobman.identification.check_trajectory": lambda c: (ida.check_trajectory, [c.arm, c.fourier, c.workspace, 0.05],
+                                                         {}),
+    "mobman.identification.process": lambda c: (ida.process, [c.recorded, c.sensors, 1.0], {}),
+    "mobman.identification.least_squares": lambda c: (ida.least_squares, [c.Y_b, c.tau_b],
+                                                      {"joint_std": np.linspace(0.5, 1.0, 7), "confidence": 0.9}),
+    "mobman.identification.weighted_least_squares": lambda c: (ida.weighted_least_squares, [c.Y_b, c.tau_b],
+                                                               {"confidence": 0.9}),
+    "mobman.identification.excitation": lambda c: (ida.excitation, [c.basis, c.Y_b, 1e-7], {}),
+    "mobman.identification.torque_rel_rms": lambda c: (ida.torque_rel_rms, [c.tau_b * 1.01 + 0.1, c.tau_b], {}),
+    "mobman.identification.link_inertials": lambda c: (ida.link_inertials, [c.arm.dynamic_parameters(), 7], {}),
+    "mobman.identification.physically_consistent": lambda c: (ida.physically_consistent,
+                                                              [c.arm.dynamic_parameters(), 7], {}),
     # the Python classes
     "mobman.Arm.lwa3": lambda c: (mobman.Arm.lwa3, [], {}),
     "mobman.Arm.from_dh_config": lambda c: (mobman.Arm.from_dh_config, [config.defaults("lwa3.toml")], {}),

@@ -57,6 +57,20 @@ def _one_blas_thread(function):
     return limited
 
 
+def _positive(value, name: str) -> float:
+    """A finite number > 0 through the boundary's conversion (TypeError / ValueError naming `name`)."""
+    x = _core._real_array(value, name)
+    if x.ndim != 0 or not x > 0:
+        raise ValueError(f"{name}: expected one finite number > 0, got {value!r}")
+    return float(x)
+
+
+def _finite_result(name: str, *arrays) -> None:
+    """Refuses a result that overflowed (inputs finite but too large for the arithmetic)."""
+    if not all(np.isfinite(a).all() for a in arrays):
+        raise ValueError(f"{name}: the result is not finite (the input's magnitudes overflow)")
+
+
 def _rows(Y: np.ndarray) -> np.ndarray:
     """A regressor batch (..., n, p) stacked into rows (N n, p)."""
     return Y.reshape(-1, Y.shape[-1])
@@ -133,7 +147,7 @@ def base_parameters(arm: Arm, samples: int = 200, seed: int = 0, tolerance: floa
     """The base parameters of `arm` (Gautier 1991): QR with column pivoting (scipy.linalg.qr) of the regressor
     (smooth friction, as simulated) stacked at `samples` random states (random_states); a column whose |R_ii|
     is at most tolerance |R_00| is a combination of the pivots before it. tolerance in (0, 1)."""
-    if not (isinstance(tolerance, (int, float)) and 0.0 < tolerance < 1.0):
+    if not _positive(tolerance, "tolerance") < 1.0:
         raise ValueError(f"tolerance: expected a number in (0, 1), got {tolerance!r}")
     W = _rows(arm.regressor(*random_states(arm, samples, seed), smooth=True))
     if W.shape[0] < W.shape[1]:
@@ -221,6 +235,9 @@ def check_trajectory(arm: Arm, trajectory: FourierTrajectory, workspace: Workspa
     velocity or acceleration limits of the model or the workspace, sampled every dt over one period."""
     if trajectory.offset.size != arm.dof:
         raise ValueError(f"trajectory: {trajectory.offset.size} joints, the arm has {arm.dof}")
+    dt = _positive(dt, "dt")
+    if trajectory.period / dt > 1e7:
+        raise ValueError(f"dt: {dt:g} s gives more than 1e7 samples of the {trajectory.period:g} s period")
     t = np.arange(0.0, trajectory.period, dt)
     q, qd, qdd = trajectory.sample(t)
     lower, upper = arm.joint_limits
@@ -451,6 +468,9 @@ def process(recorded: dict, sensors: Sensors, period: float) -> Measurement:
     if len(t) < 2 or not np.allclose(np.diff(t), t[1] - t[0], rtol=1e-6, atol=0):
         raise ValueError("measurement: t must have at least 2 samples at a constant period")
     dt = float(t[1] - t[0])
+    period = _positive(period, "period")
+    if period / dt > len(t):
+        raise ValueError(f"period: {period:g} s is longer than the {len(t)} samples of {dt:g} s")
     per = int(round(period / dt))
     if per < 2 or len(t) % per:
         raise ValueError(f"period: {len(t)} samples of {dt:g} s are not a whole number of periods of {period} s")
@@ -479,8 +499,13 @@ def excitation(basis: BaseParameters, Y_b: np.ndarray, tolerance: float = 1e-7) 
     """Singular values of the column-equilibrated base regressor (each column over its norm), relative to the
     largest. Raises RankDeficientError if one is at most `tolerance` (or a column is zero): those directions of
     pi_b do not change the torques along the trajectory, so no estimate of them is returned."""
+    tolerance = _positive(tolerance, "tolerance")
+    Y_b = _core._real_array(Y_b, "Y_b")
+    if Y_b.ndim < 2 or Y_b.shape[-1] != basis.count or Y_b.size < basis.count ** 2:
+        raise ValueError(f"Y_b: expected (..., n, {basis.count}) with at least {basis.count} rows, got {Y_b.shape}")
     A = _rows(Y_b)
     norms = np.linalg.norm(A, axis=0)
+    _finite_result("Y_b", norms)
     scale = np.where(norms > 0, norms, 1.0)
     _, s, Vt = np.linalg.svd(A / scale, full_matrices=False)
     s = s / s[0]
@@ -528,17 +553,25 @@ def least_squares(Y_b: np.ndarray, tau: np.ndarray, joint_std: np.ndarray | None
                   confidence: float = 0.95) -> Estimate:
     """Ordinary (joint_std None) or weighted least squares of tau (N, n) = Y_b (N, n, n_b) pi_b, each joint's rows
     divided by its noise std joint_std (n,) (Gautier 1997)."""
-    if not 0.0 < confidence < 1.0:
+    confidence = _positive(confidence, "confidence")
+    if not confidence < 1.0:
         raise ValueError(f"confidence: expected a number in (0, 1), got {confidence!r}")
+    Y_b, tau = _core._real_array(Y_b, "Y_b"), _core._real_array(tau, "tau")
+    if Y_b.ndim != 3 or tau.shape != Y_b.shape[:2] or Y_b.shape[0] * Y_b.shape[1] <= Y_b.shape[2]:
+        raise ValueError(f"Y_b, tau: expected (N, n, n_b) and (N, n) with N n > n_b, got {Y_b.shape} and {tau.shape}")
     N, n, _ = Y_b.shape
-    w = np.ones(n) if joint_std is None else np.asarray(joint_std, dtype=float)
-    if not (w.shape == (n,) and np.all(w > 0) and np.all(np.isfinite(w))):
+    w = np.ones(n) if joint_std is None else _core._real_array(joint_std, "joint_std")
+    if not (w.shape == (n,) and np.all(w > 0)):
         raise ValueError(f"joint_std: expected {n} finite numbers > 0, got {joint_std!r}")
     row_joint = np.tile(np.arange(n), N)
     A = _rows(Y_b) / w[row_joint, None]
     b = tau.ravel() / w[row_joint]
     x = np.linalg.lstsq(A, b, rcond=None)[0]
-    return _covariance_estimate("OLS" if joint_std is None else "WLS", A, b, x, row_joint, n, confidence, w)
+    estimate = _covariance_estimate("OLS" if joint_std is None else "WLS", A, b, x, row_joint, n, confidence, w)
+    _finite_result("least squares", estimate.base, estimate.half_width, estimate.residual_std)
+    if not np.all(estimate.residual_std > 0):
+        raise ValueError("least squares: a joint's residual is zero (fewer rows than parameters reach it)")
+    return estimate
 
 
 def weighted_least_squares(Y_b: np.ndarray, tau: np.ndarray, confidence: float = 0.95) -> tuple[Estimate, Estimate]:
@@ -594,22 +627,35 @@ def _link_to_theta(pi: np.ndarray) -> np.ndarray:
 def link_inertials(pi: np.ndarray, dof: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(mass (n,), com (n, 3) [m], inertia about the CoM (n, 3, 3)) of a parameter vector pi (13 n or 10 n),
     link-frame axes."""
-    links = np.asarray(pi, dtype=float)[:_I10 * dof].reshape(dof, _I10)
-    J = _pseudo_inertia(links)
+    links = _links(pi, dof)
     m = links[:, 0]
+    if not np.all(m > 0):
+        raise ValueError(f"pi: link {int(np.argmax(~(m > 0))) + 1}'s mass must be > 0, got {m.tolist()}")
+    J = _pseudo_inertia(links)
     com = links[:, 1:4] / m[:, None]
     origin = np.trace(J[:, :3, :3], axis1=1, axis2=2)[:, None, None] * np.eye(3) - J[:, :3, :3]
     shift = m[:, None, None] * (np.einsum("ni,ni->n", com, com)[:, None, None] * np.eye(3)
                                 - com[:, :, None] * com[:, None, :])
-    return m, com, origin - shift
+    inertia = origin - shift
+    _finite_result("pi", com, inertia)
+    return m, com, inertia
+
+
+def _links(pi, dof: int) -> np.ndarray:
+    """(dof, 10) link parameters of pi (13 dof or 10 dof entries)."""
+    pi = _core._real_array(pi, "pi")
+    if isinstance(dof, bool) or not isinstance(dof, (int, np.integer)) or dof < 1 or pi.shape not in (
+            (_I10 * dof,), (13 * dof,)):
+        raise ValueError(f"pi, dof: expected 10 dof or 13 dof parameters for dof >= 1, got {pi.shape} for {dof!r}")
+    return pi[:_I10 * dof].reshape(dof, _I10)
 
 
 def physically_consistent(pi: np.ndarray, dof: int) -> bool:
     """Every link: m > 0, inertia about its CoM positive definite with principal moments obeying the triangle
     inequalities (each at most the sum of the others)."""
-    m, _, inertia = link_inertials(pi, dof)
-    if not np.all(m > 0):
+    if not np.all(_links(pi, dof)[:, 0] > 0):
         return False
+    _, _, inertia = link_inertials(pi, dof)
     d = np.linalg.eigvalsh(inertia)  # ascending
     return bool(np.all(d[:, 0] > 0) and np.all(d[:, 2] <= d[:, 0] + d[:, 1]))
 
@@ -672,7 +718,17 @@ def consistent_estimate(prior: Arm, basis: BaseParameters, Y: np.ndarray, tau: n
 # ---- 5. validation and write-back ---------------------------------------------------------------------------
 def torque_rel_rms(predicted: np.ndarray, measured: np.ndarray) -> np.ndarray:
     """Per joint RMS(predicted - measured) / RMS(measured), over the samples (N, n)."""
-    return np.sqrt(np.mean((predicted - measured) ** 2, axis=0) / np.mean(measured ** 2, axis=0))
+    p, m = _core._real_array(predicted, "predicted"), _core._real_array(measured, "measured")
+    if p.ndim != 2 or p.shape != m.shape or len(p) == 0:
+        raise ValueError(f"predicted, measured: expected two (N, n) arrays, N >= 1, got {p.shape} and {m.shape}")
+    scale = max(np.abs(p).max(), np.abs(m).max())  # a ratio: computed on scaled values, which cannot overflow
+    p, m = p / scale if scale > 0 else p, m / scale if scale > 0 else m
+    reference = np.mean(m ** 2, axis=0)
+    if not np.all(reference > 0):
+        raise ValueError(f"measured: joint {int(np.argmax(~(reference > 0))) + 1}'s torque is zero throughout")
+    ratio = np.sqrt(np.mean((p - m) ** 2, axis=0) / reference)
+    _finite_result("torque_rel_rms", ratio)
+    return ratio
 
 
 def parameter_errors(basis: BaseParameters, estimate: Estimate, truth: np.ndarray,
