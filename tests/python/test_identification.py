@@ -82,7 +82,8 @@ def test_consistent_estimate_is_physically_consistent_and_fits_noise_free_data(p
     q, qd, qdd = ida.random_states(prior, 300, seed=4)
     Y = prior.regressor(q, qd, qdd, smooth=True)
     tau = Y @ truth.dynamic_parameters()
-    est = ida.consistent_estimate(prior, basis, Y, tau, np.ones(7), prior_weight=1e-8, max_evaluations=300)
+    est = ida.consistent_estimate(prior, basis, Y, tau, np.ones(7), prior_weight=1e-8, confidence=0.95,
+                                   max_evaluations=300)
     mass, com, inertia = ida.link_inertials(est.parameters, 7)
     assert all(_consistent_links(m, c, i) for m, c, i in zip(mass, com, inertia))
     np.testing.assert_allclose(Y @ est.parameters, tau, rtol=0, atol=1e-3)
@@ -136,11 +137,12 @@ def test_a_trajectory_that_does_not_move_a_joint_is_reported_with_its_unidentifi
     t = np.linspace(0, traj.period, 500, endpoint=False)
     Y_b = basis.regressor(prior.regressor(*still.sample(t), smooth=True))
     with pytest.raises(ida.RankDeficientError, match="unidentifiable") as info:
-        ida.excitation(basis, Y_b)
+        ida.excitation(basis, Y_b, SETTINGS["estimation"]["rank_tolerance"])
     named = set().union(*(d["combination"] for d in info.value.directions))
     assert {"joint_7.viscous", "joint_7.coulomb", "joint_7.static"} <= named
     assert "joint_7.viscous" in str(info.value)
-    ida.excitation(basis, basis.regressor(prior.regressor(*traj.sample(t), smooth=True)))  # moving: no error
+    moving = basis.regressor(prior.regressor(*traj.sample(t), smooth=True))
+    ida.excitation(basis, moving, SETTINGS["estimation"]["rank_tolerance"])  # moving: no error
 
 
 def test_inertia_key_of_the_toml_layout_is_checked():

@@ -23,6 +23,7 @@ from __future__ import annotations
 import functools
 import math
 import os
+import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -143,7 +144,7 @@ def random_states(arm: Arm, samples: int, seed: int) -> tuple[np.ndarray, np.nda
     return q, rng.uniform(-1, 1, shape) * arm.velocity_limits, rng.uniform(-1, 1, shape) * arm.acceleration_limits
 
 
-def base_parameters(arm: Arm, samples: int = 200, seed: int = 0, tolerance: float = 1e-8) -> BaseParameters:
+def base_parameters(arm: Arm, samples: int, seed: int, tolerance: float) -> BaseParameters:
     """The base parameters of `arm` (Gautier 1991): QR with column pivoting (scipy.linalg.qr) of the regressor
     (smooth friction, as simulated) stacked at `samples` random states (random_states); a column whose |R_ii|
     is at most tolerance |R_00| is a combination of the pivots before it. tolerance in (0, 1)."""
@@ -276,12 +277,13 @@ def condition_number(arm: Arm, basis: BaseParameters, trajectory: FourierTraject
 
 @dataclass(frozen=True)
 class ExcitationOptions:
-    period: float = 10.0        # [s] fundamental period
-    harmonics: int = 5          # L
-    samples: int = 100          # instants per period of the criterion and of the constraints
-    limit_fraction: float = 0.9  # the optimiser keeps |qd|, |qdd| and the position range within this of the limits
-    maxiter: int = 60            # SLSQP iterations
-    home: tuple = ()             # q_0 of the initial guess [rad]
+    """[arm.excitation] of data/identification.toml."""
+    period: float           # [s] fundamental period
+    harmonics: int          # L
+    samples: int            # instants per period of the criterion and of the constraints
+    limit_fraction: float   # the optimiser keeps |qd|, |qdd| and the position range within this of the limits
+    maxiter: int            # SLSQP iterations
+    home: tuple             # q_0 of the initial guess [rad]
 
     def __post_init__(self):
         if not (0.0 < self.limit_fraction <= 1.0):
@@ -495,7 +497,7 @@ class RankDeficientError(ValueError):
         self.directions = directions
 
 
-def excitation(basis: BaseParameters, Y_b: np.ndarray, tolerance: float = 1e-7) -> np.ndarray:
+def excitation(basis: BaseParameters, Y_b: np.ndarray, tolerance: float) -> np.ndarray:
     """Singular values of the column-equilibrated base regressor (each column over its norm), relative to the
     largest. Raises RankDeficientError if one is at most `tolerance` (or a column is zero): those directions of
     pi_b do not change the torques along the trajectory, so no estimate of them is returned."""
@@ -549,8 +551,7 @@ def _covariance_estimate(method, A, b, x, row_joint, n, confidence, weights_std,
     return Estimate(method, x, z * std, std, residual, confidence, **extra)
 
 
-def least_squares(Y_b: np.ndarray, tau: np.ndarray, joint_std: np.ndarray | None = None,
-                  confidence: float = 0.95) -> Estimate:
+def least_squares(Y_b: np.ndarray, tau: np.ndarray, joint_std: np.ndarray | None, confidence: float) -> Estimate:
     """Ordinary (joint_std None) or weighted least squares of tau (N, n) = Y_b (N, n, n_b) pi_b, each joint's rows
     divided by its noise std joint_std (n,) (Gautier 1997)."""
     confidence = _positive(confidence, "confidence")
@@ -574,7 +575,7 @@ def least_squares(Y_b: np.ndarray, tau: np.ndarray, joint_std: np.ndarray | None
     return estimate
 
 
-def weighted_least_squares(Y_b: np.ndarray, tau: np.ndarray, confidence: float = 0.95) -> tuple[Estimate, Estimate]:
+def weighted_least_squares(Y_b: np.ndarray, tau: np.ndarray, confidence: float) -> tuple[Estimate, Estimate]:
     """(OLS, WLS): the weights of the WLS are the per-joint residual std of the OLS (the noise of each joint)."""
     ols = least_squares(Y_b, tau, None, confidence)
     return ols, least_squares(Y_b, tau, ols.residual_std, confidence)
@@ -662,7 +663,7 @@ def physically_consistent(pi: np.ndarray, dof: int) -> bool:
 
 @_one_blas_thread
 def consistent_estimate(prior: Arm, basis: BaseParameters, Y: np.ndarray, tau: np.ndarray, joint_std: np.ndarray,
-                        prior_weight: float = 1e-3, confidence: float = 0.95, max_evaluations: int = 300) -> Estimate:
+                        prior_weight: float, confidence: float, max_evaluations: int) -> Estimate:
     """The physically consistent estimate of all 13 n parameters: per link the log-Cholesky theta (always
     consistent), per joint the friction coefficients (>= 0, bounds), minimising the weighted torque residual
     |(Y pi(theta) - tau) / joint_std|^2 + prior_weight |theta - theta_prior|^2 with
@@ -821,7 +822,7 @@ def identify(truth: Arm, prior: Arm, settings: dict) -> ArmIdentification:
     """The whole arm pipeline of this module on the simulated `truth`, the `prior` (nominal) model being what the
     engineer starts from (its friction velocities, the controller of the runs, the consistent estimate's start).
     settings: the [arm] table of data/identification.toml."""
-    timings, clock = {}, __import__("time").perf_counter
+    timings, clock = {}, time.perf_counter
     start = clock()
     bp = settings["base_parameters"]
     basis = base_parameters(prior, bp["samples"], settings["seed"], bp["tolerance"])
@@ -845,7 +846,7 @@ def identify(truth: Arm, prior: Arm, settings: dict) -> ArmIdentification:
     singular_values = excitation(basis, Y_b, est["rank_tolerance"])
     ols, wls = weighted_least_squares(Y_b, measurement.tau, est["confidence"])
     consistent = consistent_estimate(prior, basis, Y, measurement.tau, wls.residual_std, est["prior_weight"],
-                                     est["confidence"])
+                                     est["confidence"], est["max_evaluations"])
     timings["estimation_s"] = clock() - start
     estimates = {e.method: e for e in (ols, wls, consistent)}
     Y_h = basis.regressor(prior.regressor(heldout.q, heldout.qd, heldout.qdd, smooth=True))
