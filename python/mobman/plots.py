@@ -871,3 +871,78 @@ def tyre_curves(models: dict, path: Path) -> Path:
         s_peak, mu_peak = model.peak()
         ax.plot([s_peak], [mu_peak], "o", color=line.get_color(), ms=4)
     return _save_single(fig, ax, path, "mu-slip curves of the tyre models (peaks marked)", "slip ratio [-]", "mu [-]")
+
+
+# ---- identification of the base's parameters (mobman.identification.base, docs/identification-base.md) ----------
+@_skippable
+def identification_base_heldout(held_out: dict, path: Path) -> Path:
+    """Held-out run: the measured side torques (3.70, filtered currents) against those the identified model, the
+    MRAC's final estimates and the true parameters predict along the same measured motion."""
+    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    t = held_out["t"]
+    for i, (ax, side) in enumerate(zip(axes, ("left", "right"))):
+        ax.plot(t, held_out["measured"][:, i], color="0.3", lw=1.6, label="measured")
+        ax.plot(t, held_out["identified"][:, i], color="tab:blue", lw=1.0, label="identified model")
+        ax.plot(t, held_out["mrac"][:, i], color="tab:orange", lw=0.9, ls="--", label="MRAC's final m̂, Ĵ")
+        ax.plot(t, held_out["truth"][:, i], color="k", lw=0.7, ls=":", label="true parameters")
+        ax.set_ylabel(f"τ_{side} [N m]")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8, ncol=2)
+    axes[-1].set_xlabel("t [s]")
+    axes[0].set_title("Held-out run: measured and predicted side torques")
+    return _save(fig, path)
+
+
+@_skippable
+def identification_base_estimates(estimates: dict, ci: dict, truth: dict, confidence: float, path: Path) -> Path:
+    """Each estimate with its confidence interval against the truth: m, I and the friction coefficients as
+    estimate / truth, x_ICR in metres (its truth is near zero)."""
+    ratios = [k for k in ("m", "I", "mu_longitudinal", "mu_lateral")]
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [4, 1]})
+    y = [estimates[k] / truth[k] for k in ratios]
+    ax.errorbar(range(len(ratios)), y, yerr=[ci[k] / abs(truth[k]) for k in ratios], fmt="o", capsize=5,
+                color="tab:blue", label=f"estimate, {confidence:.0%} interval")
+    ax.axhline(1.0, color="k", ls="--", lw=1, label="truth")
+    ax.set_xticks(range(len(ratios)), ["m", "I", "μ_longitudinal", "μ_lateral"])
+    ax.set_ylabel("estimate / truth")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    bx.errorbar([0], [estimates["x_icr"] * 1e3], yerr=[ci["x_icr"] * 1e3], fmt="o", capsize=5, color="tab:blue")
+    bx.axhline(truth["x_icr"] * 1e3, color="k", ls="--", lw=1)
+    bx.set_xticks([0], ["x_ICR"])
+    bx.set_ylabel("x_ICR [mm]")
+    bx.grid(alpha=0.3)
+    ax.set_title("Batch estimates against the truth")
+    return _save(fig, path)
+
+
+@_skippable
+def identification_base_history(history: dict, mrac: dict, truth: dict, path: Path) -> Path:
+    """The MRAC's online m̂, Î against the batch estimate on the data up to t (with its interval; absent while
+    the data do not identify it)."""
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    t = mrac["t"]
+    step = max(1, len(t) // 4000)
+    for ax, key, online, unit in ((axes[0], "m", "m_hat", "kg"), (axes[1], "I", "I_hat", "kg m²")):
+        ax.plot(t[::step], mrac[online][::step], color="tab:orange", lw=1.2, label="MRAC (online)")
+        ax.errorbar(history["t_end"], history[key], yerr=history[f"{key}_ci"], fmt="o", ms=4, capsize=3,
+                    color="tab:blue", label="batch least squares on [0, t]")
+        ax.axhline(truth[key], color="k", ls="--", lw=1, label="truth")
+        ax.set_ylabel(f"{key} [{unit}]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    axes[-1].set_xlabel("t [s]")
+    axes[0].set_title("Online (MRAC) and batch estimates on the identification run")
+    return _save(fig, path)
+
+
+def identification_base_figures(result, out_dir: Path) -> list[str]:
+    """The base identification's figures (a mobman.identification.base.BaseIdentification) in out_dir."""
+    m = result.metrics
+    out_dir = Path(out_dir)
+    paths = [identification_base_heldout(result.held_out, out_dir / "identification_base_heldout.png"),
+             identification_base_estimates(m["estimates"], m["ci"], m["truth"], m["confidence"],
+                                           out_dir / "identification_base_estimates.png"),
+              identification_base_history(result.history, result.mrac, m["truth"],
+                                         out_dir / "identification_base_history.png")]
+    return [str(p) for p in paths if p is not None]

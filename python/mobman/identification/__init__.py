@@ -1,0 +1,1 @@
+"""Identification of the arm's and the base's dynamic parameters from (simulated) measurements."""
