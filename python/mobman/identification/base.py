@@ -55,6 +55,9 @@ _IDENTIFIABILITY = {"rank_tolerance": number(Domain(0.0, 1.0, lower_open=True, u
                     "max_x_icr_std": number(Domain.positive()),
                     "confidence": number(Domain(0.0, 1.0, lower_open=True, upper_open=True))}
 _RUN = {"seed": integer(Domain.non_negative())}
+_X_ICR = number(Domain.between(-1e3, 1e3))  # [m] the model's length domain (model/model_domain.hpp)
+_PARAMETERS = {"m": number(Domain.between(1e-6, 1e6)), "I": number(Domain.between(1e-12, 1e12)),
+               "mu_longitudinal": number(Domain.non_negative()), "mu_lateral": number(Domain.non_negative())}
 _HISTORY = {"every": number(Domain.positive())}
 _TABLES = {"plant", "mrac", "runs", "sensors", "filter", "identifiability", "history"}
 _RUNS = ("identification", "held_out")
@@ -141,24 +144,30 @@ class BaseIdentification:
     held_out: dict        # t, measured and predicted side torques (identified, MRAC's, true parameters)
     history: dict         # t_end, the batch estimates of m and I on [0, t_end] (NaN while unidentifiable), m_ci, I_ci
     mrac: dict            # t, m_hat, I_hat (= J_hat - m_hat x_ICR^2, its nominal x_ICR) of the MRAC on the same run
-    runs: dict = field(default_factory=dict)  # the logs of the runs
+    measured: dict = field(default_factory=dict)  # each run's sensor readings (identify's arguments by name)
+    logs: dict = field(default_factory=dict)      # each run's log (the plant's true signals)
 
 
 # ---- the pipeline on measured arrays ---------------------------------------------------------------------------
 def _measured(value, name: str, columns: int | None, t: np.ndarray | None) -> np.ndarray:
-    """value as float64 (the core's conversion), of shape (N,) or (N, columns), every sample finite."""
-    a = np.asarray(_core._real_array(value, name) if not isinstance(value, np.ndarray) or value.dtype != np.float64
-                   else value)
+    """value as float64 of shape (N,) or (N, columns), every sample finite (else a ValueError naming the first
+    sample that is not). Floating arrays are checked before the conversion, so that the message names the sample;
+    anything else goes through the core's conversion (a TypeError for what is not real numbers)."""
+    a = np.asarray(value) if isinstance(value, (list, tuple)) else value
+    if not (isinstance(a, np.ndarray) and a.dtype.kind == "f"):
+        a = _core._real_array(a, name)
     n = len(t) if t is not None else None
-    expected = (n,) if columns is None else (n, columns)
-    if a.ndim != len(expected) or (n is not None and a.shape[0] != n) or (columns and a.shape[1] != columns):
+    if a.ndim != (1 if columns is None else 2) or (n is not None and a.shape[0] != n) or (
+            columns is not None and a.shape[1] != columns):
         want = "(N,)" if columns is None else f"(N, {columns})"
-        raise ValueError(f"{name}: expected shape {want} with N = {n} samples, got {a.shape}")
+        raise ValueError(f"{name}: expected shape {want}" + (f" with N = {n} samples" if n else "") + f", got {a.shape}")
+    with np.errstate(over="ignore"):
+        a = a.astype(np.float64, copy=False)
     bad = ~np.isfinite(a.reshape(len(a), -1)).all(axis=1)
     if bad.any():
         k = int(np.argmax(bad))
         at = f" (t = {t[k]:.6g} s)" if t is not None else ""
-        raise ValueError(f"{name}: sample {k}{at} is not finite ({a[k]}); {int(bad.sum())} such samples")
+        raise ValueError(f"{name}: sample {k}{at} is not finite in float64 ({a[k]}); {int(bad.sum())} such samples")
     return a
 
 
@@ -249,7 +258,9 @@ def _unit_resistance(sig: Signals, vehicle: SkidSteer) -> np.ndarray:
 
 
 def regressor(sig: Signals, x_icr: float, vehicle: SkidSteer) -> np.ndarray:
-    """Y (K, 2, 4) of (3.121) with the measured skid: Y theta = [F_v, M_omega], theta = LINEAR."""
+    """Y (N, 2, 4) of (3.121) with the measured skid at the signals' samples: Y theta = [F_v, M_omega], theta =
+    LINEAR, for the constant ICR abscissa x_icr [m] (body x; any value: the rows are exact for each)."""
+    x_icr = _X_ICR.read(x_icr, "x_icr")
     phi_s, phi_l, psi_s, psi_l = _unit_resistance(sig, vehicle).T
     delta_dot = sig.v_y_dot + x_icr * sig.omega_dot
     zero = np.zeros_like(sig.v)
@@ -258,20 +269,20 @@ def regressor(sig: Signals, x_icr: float, vehicle: SkidSteer) -> np.ndarray:
     return np.stack([rows_v, rows_w], axis=1)
 
 
-def linear_parameters(parameters: Mapping, x_icr: float) -> np.ndarray:
+def _linear_parameters(parameters: Mapping, x_icr: float) -> np.ndarray:
     """theta = [m, J = I + m x_ICR^2, m mu_s, m mu_l] of physical parameters (PARAMETERS)."""
     m = parameters["m"]
     return np.array([m, parameters["I"] + m * x_icr ** 2, m * parameters["mu_longitudinal"],
                      m * parameters["mu_lateral"]])
 
 
-def regression(sig: Signals, x_icr: float, vehicle: SkidSteer, s: Settings) -> tuple[np.ndarray, np.ndarray]:
+def _regression(sig: Signals, x_icr: float, vehicle: SkidSteer, s: Settings) -> tuple[np.ndarray, np.ndarray]:
     """The regression's samples: Y (K, 2, 4) and [F_v, M_omega] (K, 2), both through _regression_samples."""
     return (_regression_samples(regressor(sig, x_icr, vehicle), sig.dt, s),
             _regression_samples(sig.force, sig.dt, s))
 
 
-def side_torques(force: np.ndarray, vehicle: SkidSteer) -> np.ndarray:
+def _side_torques(force: np.ndarray, vehicle: SkidSteer) -> np.ndarray:
     """(K, 2) side torques [N m] of generalised forces [F_v, M_omega] (K, 2): Bbar^-1 (3.125)."""
     p = vehicle.params
     f_v, m_w = force[:, 0], force[:, 1] / p["half_track"]
@@ -279,11 +290,12 @@ def side_torques(force: np.ndarray, vehicle: SkidSteer) -> np.ndarray:
 
 
 def predict_side_torques(sig: Signals, parameters: Mapping, x_icr: float, vehicle: SkidSteer,
-                         s: Settings) -> tuple[np.ndarray, np.ndarray]:
-    """The side torques [N m] the model with `parameters` needs along the signals, and the measured ones, at the
-    regression's samples (both (K, 2), through the same filter)."""
-    Y, force = regression(sig, x_icr, vehicle, s)
-    return side_torques(Y @ linear_parameters(parameters, x_icr), vehicle), side_torques(force, vehicle)
+                         s: Settings) -> np.ndarray:
+    """(K, 2) side torques [N m] the model with `parameters` (PARAMETERS) and x_icr needs along the signals, at the
+    regression's samples (through its filter, as the measured _side_torques(_regression(...)[1]))."""
+    parameters = settings(parameters, _PARAMETERS, "parameters")
+    Y = _regression_samples(regressor(sig, x_icr, vehicle), sig.dt, s)
+    return _side_torques(Y @ _linear_parameters(parameters, x_icr), vehicle)
 
 
 def _x_icr(sig: Signals, s: Settings) -> tuple[float, float, str]:
@@ -359,10 +371,10 @@ def identify(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, vehi
     x, x_std, x_why = _x_icr(sig, s)
     p = vehicle.params
     x_used = x if not x_why else p["x_icr"]
-    Y, force = regression(sig, x_used, vehicle, s)
+    Y, force = _regression(sig, x_used, vehicle, s)
     theta, cov, rms, w = _weighted_fit(Y, force)
     A = (Y * w[None, :, None]).reshape(2 * len(Y), -1)
-    nominal = np.abs(linear_parameters({"m": p["mass"], "I": p["yaw_inertia"], "mu_longitudinal": p[
+    nominal = np.abs(_linear_parameters({"m": p["mass"], "I": p["yaw_inertia"], "mu_longitudinal": p[
         "mu_longitudinal"], "mu_lateral": p["mu_lateral"]}, x_used))
     weak, why, ratio = _unidentifiable_linear(A, theta, cov, nominal, s)
     if x_why or weak:
@@ -382,8 +394,9 @@ def identify(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, vehi
 # ---- the simulated runs and sensors ----------------------------------------------------------------------------
 def _mrac_options(mrac: Mapping, where: str):
     """The MRAC's run options of [base.mrac] (as mrac.toml's consistent design with the slalom's gains)."""
-    estimator = _core.control.GradientEstimatorOptions.from_dict(dict(mrac["estimator"], gamma=mrac["gamma"]),
-                                                                 f"{where}.estimator")
+    with renamed({f"{where}.estimator.gamma": f"{where}.gamma"}):
+        estimator = _core.control.GradientEstimatorOptions.from_dict(dict(mrac["estimator"], gamma=mrac["gamma"]),
+                                                                     f"{where}.estimator")
     with renamed({f"{where}.controller.estimator": f"{where}.estimator"}):
         controller = _core.control.VelocityMracOptions.from_dict(dict(mrac["controller"], estimator=estimator),
                                                                  f"{where}.controller")
@@ -470,7 +483,8 @@ def identify_base(config: Mapping) -> BaseIdentification:
         seed = settings(table, _RUN, f"{where}.runs.{run}")["seed"]
         logs[run] = _simulate(truth_vehicle, table["reference"], options, f"{where}.runs.{run}.reference")
         measured[run] = _measure(logs[run], truth_vehicle, sensors, seed)
-    est = _identify(measured["identification"], nominal, s)
+    with renamed({"filter": f"{where}.filter"}):  # a cut-off above the samples' Nyquist frequency
+        est = _identify(measured["identification"], nominal, s)
     tp = truth_vehicle.params
     keep = np.searchsorted(logs["identification"]["t"], est.t)
     truth = {"m": tp["mass"], "I": tp["yaw_inertia"], "mu_longitudinal": tp["mu_longitudinal"],
@@ -478,19 +492,17 @@ def identify_base(config: Mapping) -> BaseIdentification:
     # held out: the same filter on the other run, the torques each model needs against the measured ones
     ho = measured["held_out"]
     sig = signals(*(ho[key] for key in _CHANNELS), nominal, s)
-    t_ho = sig.t[_keep(len(sig.t), sig.dt, s)]
     mrac_log = logs["identification"]
     m_hat, J_hat = mrac_log["estimates"][-1]
     mrac_parameters = {"m": m_hat, "I": J_hat - m_hat * tp["x_icr"] ** 2, "mu_longitudinal": tp["mu_longitudinal"],
                        "mu_lateral": tp["mu_lateral"]}  # the MRAC knows the friction and x_ICR (docs/mrac.md)
-    predicted = {"identified": predict_side_torques(sig, est.parameters, est.parameters["x_icr"], nominal, s),
-                 "mrac": predict_side_torques(sig, mrac_parameters, tp["x_icr"], nominal, s),
-                 "truth": predict_side_torques(sig, truth, truth["x_icr"], nominal, s)}
-    measured_torque = predicted["truth"][1]
-    predicted = {k: v[0] for k, v in predicted.items()}
-    held_out = {"t": t_ho, "measured": measured_torque, **predicted}
+    models = {"identified": (est.parameters, est.parameters["x_icr"]), "mrac": (mrac_parameters, tp["x_icr"]),
+              "truth": (truth, truth["x_icr"])}
+    predicted = {k: predict_side_torques(sig, p, x, nominal, s) for k, (p, x) in models.items()}
+    measured_torque = _side_torques(_regression_samples(sig.force, sig.dt, s), nominal)
+    held_out = {"t": sig.t[_keep(len(sig.t), sig.dt, s)], "measured": measured_torque, **predicted}
     history = _history(measured["identification"], nominal, s, every)
-    J_true = truth["I"] + truth["m"] * tp["x_icr"] ** 2
+    J_true = truth["I"] + truth["m"] * tp["x_icr"] ** 2  # the MRAC's J, at its nominal x_ICR
     err = {k: (est.parameters[k] - truth[k]) / truth[k] * 100 for k in PARAMETERS}
     metrics = {
         "m_error_pct": abs(err["m"]), "I_error_pct": abs(err["I"]),
@@ -500,7 +512,7 @@ def identify_base(config: Mapping) -> BaseIdentification:
         "estimates": est.parameters, "ci": est.ci, "confidence": s.confidence, "truth": truth,
         "within_ci": {k: bool(abs(est.parameters[k] - truth[k]) <= est.ci[k]) for k in truth},
         "x_icr_nominal_m": tp["x_icr"],
-        "mrac_m_hat": float(m_hat), "mrac_J_hat": float(J_hat), "J_true": J_true,
+        "mrac_m_hat": float(m_hat), "mrac_J_hat": float(J_hat), "mrac_J_true": J_true,
         "mrac_m_error_pct": float(abs(m_hat - truth["m"]) / truth["m"] * 100),
         "mrac_I_error_pct": float(abs(J_hat - J_true) / J_true * 100),
         "heldout_torque_rel_rms": _rel_rms(measured_torque, predicted["identified"]),
@@ -512,13 +524,12 @@ def identify_base(config: Mapping) -> BaseIdentification:
                                           "regression_cutoff_hz": s.regression_cutoff, "order": s.order,
                                           "rate_hz": s.rate},
         "saturation_fraction": {run: float(np.mean(logs[run]["saturated"])) for run in _RUNS},
-        "rms_yaw_rate_rad_s": float(np.sqrt(np.mean(est.signals.omega[_keep(len(est.t), 1.0, s)] ** 2)))
-        if False else float(np.sqrt(np.mean(est.signals.omega ** 2))),
+        "rms_yaw_rate_rad_s": float(np.sqrt(np.mean(est.signals.omega ** 2))),
         "wall_time_s": time.perf_counter() - start,
     }
     est_m, est_J = mrac_log["estimates"].T
     mrac = {"t": mrac_log["t"], "m_hat": est_m, "I_hat": est_J - est_m * tp["x_icr"] ** 2}
-    return BaseIdentification(metrics, truth, est, held_out, history, mrac, logs)
+    return BaseIdentification(metrics, truth, est, held_out, history, mrac, measured, logs)
 
 
 def _history(m: Mapping, vehicle: SkidSteer, s: Settings, every: float) -> dict:
