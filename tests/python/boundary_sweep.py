@@ -19,6 +19,7 @@ import numpy as np
 
 import mobman
 from mobman import _core, config
+from mobman.identification import base as identification_base
 from mobman.scenarios import mobile_manipulation, mrac, whole_body
 
 SUBMODULES = ["control", "plants", "references", "sim", "experiments"]
@@ -63,6 +64,15 @@ def callables() -> list[str]:
                 found.append(f"{prefix}{name}")
     for cls in (mobman.Arm, mobman.SkidSteer, mobman.MobileManipulator):
         found += [f"mobman.{cls.__name__}.{m}" for m in _class_callables(cls) if not m.startswith("_") and m != "__init__"]
+    for module in (identification_base,):  # the Python pipelines: their public functions and constructors
+        for name, obj in vars(module).items():
+            if name.startswith("_") or getattr(obj, "__module__", "") != module.__name__:
+                continue
+            if inspect.isfunction(obj):
+                found.append(f"{module.__name__}.{name}")
+            elif isinstance(obj, type):
+                found += [f"{module.__name__}.{name}.{m}" for m, f in vars(obj).items()
+                          if isinstance(f, classmethod) and not m.startswith("_")]
     return sorted(set(found))
 
 
@@ -152,6 +162,15 @@ def context() -> SimpleNamespace:
     c.unitire = _core.plants.TyreOptions.from_dict({"kind": "unitire", "unitire": tr["tyre_curves"]["unitire"]}, "")
     c.tyre = _core.TyreModel.burckhardt("dry_asphalt")
     c.magic_formula_params, c.unitire_params = c.mu_step_tyre.magic_formula, c.unitire.unitire
+    base = config.defaults("identification_base.toml")["base"]
+    c.identification_config = base
+    exact = dict(base, sensors=dict(base["sensors"], current_noise=0.0, gyro_noise=0.0, accelerometer_noise=0.0,
+                                    pose_noise=[0.0, 0.0, 0.0]))
+    run = identification_base.identify_base(exact).measured["identification"]
+    c.identification_settings = identification_base.Settings.from_config(base)
+    # the noise-free run at 100 Hz (the pipeline's filters fit below its Nyquist frequency): 6000 samples
+    c.measured = [np.ascontiguousarray(run[k][::10]) for k in identification_base._CHANNELS]
+    c.signals = identification_base.signals(*c.measured, c.base, c.identification_settings)
     c.dh = c.arm.dh
     c.joints = [dict(name=n, link=l, mass=li["mass"], com=li["com"], inertia=li["inertia"])
                 for n, l, li in zip(c.arm.joint_names, c.arm.link_names, c.arm.link_inertials)]
@@ -403,6 +422,19 @@ E.update({
     "mobman.SkidSteer.reference": lambda c: (c.base.reference, [c.line, np.array([0.0, 1.0])], {}),
     "mobman.SkidSteer.trajectory": lambda c: (c.base.trajectory, [c.line], {}),
     "mobman.SkidSteer.simulate": lambda c: (c.base.simulate, [c.line, 0.01, 1e-3], {}),
+    # identification of the base (mobman.identification.base)
+    **{f"mobman.identification.base.{f}": (lambda f: lambda c: (
+        getattr(identification_base, f), [*c.measured, c.base, c.identification_settings], {}))(f)
+       for f in ("identify", "signals")},
+    "mobman.identification.base.regressor": lambda c: (identification_base.regressor, [c.signals, 0.1, c.base], {}),
+    "mobman.identification.base.predict_side_torques": lambda c: (
+        identification_base.predict_side_torques,
+        [c.signals, {"m": 150.0, "I": 4.25, "mu_longitudinal": 0.05, "mu_lateral": 0.5}, 0.1, c.base,
+         c.identification_settings], {}),
+    "mobman.identification.base.identify_base": lambda c: (identification_base.identify_base,
+                                                           [c.identification_config], {}),
+    "mobman.identification.base.Settings.from_config": lambda c: (identification_base.Settings.from_config,
+                                                                  [c.identification_config], {}),
 })
 EXAMPLES = E
 

@@ -171,6 +171,14 @@ def _measured(value, name: str, columns: int | None, t: np.ndarray | None) -> np
     return a
 
 
+def _scalar(value, name: str, declared) -> float:
+    """A number of any real type (the core's conversion), 0-d, checked against its declaration (config.Key)."""
+    a = _core._real_array(value, name)
+    if a.ndim:
+        raise ValueError(f"{name}: expected a number, got shape {a.shape}")
+    return declared.read(float(a), name)
+
+
 def _times(t) -> tuple[np.ndarray, float]:
     """t [s], uniformly sampled, strictly increasing; its period."""
     t = _measured(t, "t", None, None)
@@ -260,7 +268,7 @@ def _unit_resistance(sig: Signals, vehicle: SkidSteer) -> np.ndarray:
 def regressor(sig: Signals, x_icr: float, vehicle: SkidSteer) -> np.ndarray:
     """Y (N, 2, 4) of (3.121) with the measured skid at the signals' samples: Y theta = [F_v, M_omega], theta =
     LINEAR, for the constant ICR abscissa x_icr [m] (body x; any value: the rows are exact for each)."""
-    x_icr = _X_ICR.read(x_icr, "x_icr")
+    x_icr = _scalar(x_icr, "x_icr", _X_ICR)
     phi_s, phi_l, psi_s, psi_l = _unit_resistance(sig, vehicle).T
     delta_dot = sig.v_y_dot + x_icr * sig.omega_dot
     zero = np.zeros_like(sig.v)
@@ -294,6 +302,7 @@ def predict_side_torques(sig: Signals, parameters: Mapping, x_icr: float, vehicl
     """(K, 2) side torques [N m] the model with `parameters` (PARAMETERS) and x_icr needs along the signals, at the
     regression's samples (through its filter, as the measured _side_torques(_regression(...)[1]))."""
     parameters = settings(parameters, _PARAMETERS, "parameters")
+    x_icr = _scalar(x_icr, "x_icr", _X_ICR)
     Y = _regression_samples(regressor(sig, x_icr, vehicle), sig.dt, s)
     return _side_torques(Y @ _linear_parameters(parameters, x_icr), vehicle)
 
