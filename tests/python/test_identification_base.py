@@ -81,7 +81,7 @@ def test_the_rows_are_the_plants_dynamics():
     a_x, a_y = c * acc[:, 0] + s * acc[:, 1], -s * acc[:, 0] + c * acc[:, 1]  # body frame
     tau = 2 * p["gear_ratio"] * p["torque_constant"] * current  # (3.70)
     force = np.column_stack([tau.sum(1), p["half_track"] * (tau[:, 1] - tau[:, 0])]) / p["wheel_radius"]
-    sig = ib.Signals(np.arange(n) * 1e-3, 1e-3, v, a_x + w * v_y, v_y, a_y - w * v, w, acc[:, 2], tau, force)
+    sig = ib.Signals(np.arange(n) * 1e-3, 1e-3, v, a_x + w * v_y, v_y, a_y - w * v, w, acc[:, 2], force)
     for x in (0.0, 0.12, -0.25):
         theta_x = np.array([150.0, 4.25 + 150.0 * x * x, 150.0 * 0.05, 150.0 * 0.5])
         np.testing.assert_allclose(ib.regressor(sig, x, truth) @ theta_x, force, rtol=1e-9, atol=1e-9)

@@ -3,11 +3,12 @@
 The base (RMP400, data/rmp400.toml) is driven along a slalom by the seed's adaptive velocity controller (the
 MRAC of docs/mrac.md, consistent design) on the free-body plant (plants/free_body_plant.hpp: friction from
 each wheel's contact velocity, no kinematic constraint). The sensors are the armature currents, the wheel
-encoders (quantised angles), an IMU yaw rate and a pose, each with noise (data/identification_base.toml). From
-them, with the geometry, the drive constants and the friction's structure known:
+encoders (quantised angles), an IMU (yaw rate, lateral acceleration) and a pose, each with noise
+(data/identification_base.toml). The signals are low-passed at zero phase and differentiated; the lateral
+velocity v_y (body frame) comes from a complementary filter of the pose (slow) and the integrated lateral
+acceleration (fast). From them, with the geometry, the drive constants and the friction's structure known:
 
-- x_ICR from the kinematics: the lateral velocity v_y = -x_ICR omega (3.87), least squares of the measured
-  v_y (body frame, from the pose) on omega;
+- x_ICR from the kinematics: least squares of v_y = -x_ICR omega (3.87);
 - theta = [m, J, m mu_longitudinal, m mu_lateral], J = I + m x_ICR^2, by weighted linear least squares on the
   reduced dynamics (3.121) in the form with the measured skid (docs/mrac.md, "Lateral skid"), which is exact
   for the free body at any v_y:
@@ -16,6 +17,7 @@ them, with the geometry, the drive constants and the friction's structure known:
   delta = v_y + x omega; F_v, M_omega = Bbar tau (3.125), tau = 2 n k_t i (3.70); phi, psi the resistance per
   unit mass and coefficient (3.94)-(3.108), computed by the plant's own resistance (SkidSteer.free_body_derivative
   at zero current: the resistance is linear in each coefficient);
+  both sides of which go through one more zero-phase low-pass before decimation (the parallel filter);
 - [m, I, mu_longitudinal, mu_lateral] = [theta_0, theta_1 - theta_0 x^2, theta_2/theta_0, theta_3/theta_0], their
   covariance by the delta method from the residual covariance.
 
@@ -42,7 +44,6 @@ from mobman.scenarios import require_ok
 
 PARAMETERS = ("m", "I", "mu_longitudinal", "mu_lateral")       # the physical parameters identified (with x_ICR)
 LINEAR = ("m", "J", "m mu_longitudinal", "m mu_lateral")       # theta, the linear parameters of (3.121)
-UNITS = {"m": "kg", "I": "kg m^2", "mu_longitudinal": "-", "mu_lateral": "-", "x_icr": "m"}
 
 _SENSORS = {"current_noise": number(Domain.non_negative()), "encoder_counts": integer(Domain.between(1, 1e9)),
             "gyro_noise": number(Domain.non_negative()), "accelerometer_noise": number(Domain.non_negative()),
@@ -102,7 +103,7 @@ class Settings:
 @dataclass
 class Signals:
     """The filtered and differentiated signals of a run at its sample rate: body-frame v, v_y, omega and their
-    rates, the side torques (3.70) [N m] and the generalised forces [F_v, M_omega] = Bbar tau (3.125)."""
+    rates, and the generalised forces [F_v, M_omega] = Bbar tau (3.125) of the side torques (3.70)."""
 
     t: np.ndarray
     dt: float
@@ -112,7 +113,6 @@ class Signals:
     v_y_dot: np.ndarray
     omega: np.ndarray
     omega_dot: np.ndarray
-    side_torque: np.ndarray
     force: np.ndarray
 
 
@@ -160,7 +160,8 @@ def _measured(value, name: str, columns: int | None, t: np.ndarray | None) -> np
     if a.ndim != (1 if columns is None else 2) or (n is not None and a.shape[0] != n) or (
             columns is not None and a.shape[1] != columns):
         want = "(N,)" if columns is None else f"(N, {columns})"
-        raise ValueError(f"{name}: expected shape {want}" + (f" with N = {n} samples" if n else "") + f", got {a.shape}")
+        samples = f" with N = {n} samples" if n else ""
+        raise ValueError(f"{name}: expected shape {want}{samples}, got {a.shape}")
     with np.errstate(over="ignore"):
         a = a.astype(np.float64, copy=False)
     bad = ~np.isfinite(a.reshape(len(a), -1)).all(axis=1)
@@ -226,7 +227,7 @@ def signals(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, vehic
     v_y = slow(v_y_pose) + v_y_imu - slow(v_y_imu)
     tau = 2 * p["gear_ratio"] * p["torque_constant"] * f[:, 7:9]  # (3.70)
     force = np.column_stack([tau.sum(axis=1), p["half_track"] * (tau[:, 1] - tau[:, 0])]) / p["wheel_radius"]
-    return Signals(t, dt, v, d(v), v_y, d(v_y), omega, d(omega), tau, force)
+    return Signals(t, dt, v, d(v), v_y, d(v_y), omega, d(omega), force)
 
 
 def _keep(n: int, dt: float, s: Settings) -> slice:
@@ -301,7 +302,7 @@ def predict_side_torques(sig: Signals, parameters: Mapping, x_icr: float, vehicl
                          s: Settings) -> np.ndarray:
     """(K, 2) side torques [N m] the model with `parameters` (PARAMETERS) and x_icr needs along the signals, at the
     regression's samples (through its filter, as the measured _side_torques(_regression(...)[1]))."""
-    parameters = settings(parameters, _PARAMETERS, "parameters")
+    parameters = settings(dict(parameters), _PARAMETERS, "parameters")
     x_icr = _scalar(x_icr, "x_icr", _X_ICR)
     Y = _regression_samples(regressor(sig, x_icr, vehicle), sig.dt, s)
     return _side_torques(Y @ _linear_parameters(parameters, x_icr), vehicle)
@@ -445,7 +446,8 @@ def _measure(log: Mapping, vehicle: SkidSteer, sensors: Mapping, seed: int) -> d
 
 def _identify(m: Mapping, vehicle: SkidSteer, s: Settings, upto: int | None = None) -> BaseEstimate:
     k = slice(None, upto)
-    return identify(*(m[key][k] for key in _CHANNELS), vehicle, s)
+    t, pose, wheel_angle, yaw_rate, lateral_acceleration, current = (m[key][k] for key in _CHANNELS)
+    return identify(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, vehicle, s)
 
 
 def _check_tables(base: Mapping, where: str) -> None:
@@ -500,7 +502,8 @@ def identify_base(config: Mapping) -> BaseIdentification:
              "mu_lateral": tp["mu_lateral"], "x_icr": _truth_x_icr(logs["identification"], keep)}
     # held out: the same filter on the other run, the torques each model needs against the measured ones
     ho = measured["held_out"]
-    sig = signals(*(ho[key] for key in _CHANNELS), nominal, s)
+    t, pose, wheel_angle, yaw_rate, lateral_acceleration, current = (ho[key] for key in _CHANNELS)
+    sig = signals(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, nominal, s)
     mrac_log = logs["identification"]
     m_hat, J_hat = mrac_log["estimates"][-1]
     mrac_parameters = {"m": m_hat, "I": J_hat - m_hat * tp["x_icr"] ** 2, "mu_longitudinal": tp["mu_longitudinal"],
