@@ -329,15 +329,14 @@ def _weighted_fit(Y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray,
     weights."""
     K = len(Y)
     theta = scipy.linalg.lstsq(Y.reshape(2 * K, -1), z.reshape(-1))[0]
-    dof = max(K - Y.shape[2] / 2, 1)
-    rms = np.sqrt(np.sum((z - Y @ theta) ** 2, axis=0) / dof)
-    w = 1.0 / np.maximum(rms, 1e-12 * np.abs(z).max(axis=0) + np.finfo(float).tiny)
+    rms = np.sqrt(np.mean((z - Y @ theta) ** 2, axis=0))
+    w = 1.0 / np.maximum(rms, 1e-12 * np.abs(z).max(axis=0) + np.finfo(float).tiny)  # a noise-free row: no 1/0
     A, b = (Y * w[None, :, None]).reshape(2 * K, -1), (z * w).reshape(-1)
     theta = scipy.linalg.lstsq(A, b)[0]
     r = b - A @ theta
     sigma2 = float(r @ r) / max(2 * K - len(theta), 1)
     cov = sigma2 * scipy.linalg.pinvh(A.T @ A)
-    return theta, cov, np.sqrt(np.sum((z - Y @ theta) ** 2, axis=0) / dof), w
+    return theta, cov, np.sqrt(np.mean((z - Y @ theta) ** 2, axis=0)), w
 
 
 def _physical(theta: np.ndarray, cov: np.ndarray, x: float) -> tuple[dict, dict]:
@@ -359,14 +358,13 @@ def _unidentifiable_linear(A: np.ndarray, theta: np.ndarray, cov: np.ndarray, no
     scaled = A * nominal[None, :]
     _, sv, vt = scipy.linalg.svd(scaled, full_matrices=False)
     ratio = float(sv[-1] / sv[0]) if sv[0] > 0 else 0.0
-    physical = ("m", "I", "mu_longitudinal", "mu_lateral")
     if ratio < s.rank_tolerance:
-        weak = [physical[j] for j in np.nonzero(np.abs(vt[-1]) > 0.3)[0]]
+        weak = [PARAMETERS[j] for j in np.nonzero(np.abs(vt[-1]) > 0.3)[0]]
         return weak, (f"the regressor's smallest singular value is {ratio:.3g} of its largest "
                       f"(< identifiability.rank_tolerance = {s.rank_tolerance:g}) along "
                       + ", ".join(f"{v:+.2f} {n}" for v, n in zip(vt[-1], LINEAR))), ratio
     rel = np.sqrt(np.diag(cov)) / np.maximum(np.abs(theta), np.finfo(float).tiny)
-    weak = [physical[j] for j in np.nonzero(rel > s.max_relative_std)[0]]
+    weak = [PARAMETERS[j] for j in np.nonzero(rel > s.max_relative_std)[0]]
     return weak, (", ".join(f"{LINEAR[j]}'s relative standard error {rel[j]:.3g}" for j in np.nonzero(
         rel > s.max_relative_std)[0]) + f" > identifiability.max_relative_std = {s.max_relative_std:g}"), ratio
 
@@ -388,8 +386,8 @@ def identify(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, vehi
         "mu_longitudinal"], "mu_lateral": p["mu_lateral"]}, x_used))
     weak, why, ratio = _unidentifiable_linear(A, theta, cov, nominal, s)
     if x_why or weak:
-        names = weak + (["x_icr"] if x_why else [])
-        raise Unidentifiable(names, "; ".join(w for w in (why if weak else "", x_why) if w))
+        raise Unidentifiable(weak + (["x_icr"] if x_why else []), "; ".join(([why] if weak else []) +
+                                                                          ([x_why] if x_why else [])))
     values, std = _physical(theta, cov, x)
     values["x_icr"], std["x_icr"] = x, x_std
     z = float(scipy.stats.norm.ppf(0.5 + 0.5 * s.confidence))
