@@ -896,8 +896,8 @@ def identification_base_heldout(held_out: dict, path: Path) -> Path:
 @_skippable
 def identification_base_estimates(estimates: dict, ci: dict, truth: dict, confidence: float, path: Path) -> Path:
     """Each estimate with its confidence interval against the truth: m, I and the friction coefficients as
-    estimate / truth, x_ICR in metres (its truth is near zero)."""
-    ratios = [k for k in ("m", "I", "mu_longitudinal", "mu_lateral")]
+    estimate / truth, x_ICR in millimetres."""
+    ratios = ("m", "I", "mu_longitudinal", "mu_lateral")
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={"width_ratios": [4, 1]})
     y = [estimates[k] / truth[k] for k in ratios]
     ax.errorbar(range(len(ratios)), y, yerr=[ci[k] / abs(truth[k]) for k in ratios], fmt="o", capsize=5,
@@ -943,6 +943,6 @@ def identification_base_figures(result, out_dir: Path) -> list[str]:
     paths = [identification_base_heldout(result.held_out, out_dir / "identification_base_heldout.png"),
              identification_base_estimates(m["estimates"], m["ci"], m["truth"], m["confidence"],
                                            out_dir / "identification_base_estimates.png"),
-              identification_base_history(result.history, result.mrac, m["truth"],
+             identification_base_history(result.history, result.mrac, m["truth"],
                                          out_dir / "identification_base_history.png")]
     return [str(p) for p in paths if p is not None]
