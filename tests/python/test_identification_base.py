@@ -169,6 +169,11 @@ def test_config_tables():
         ib.identify_base(base)
 
 
+def test_headline(study):
+    assert study.headline() == ("base: m 0.04 %, I 0.85 %, mu 0.06 %, x_ICR 0.38 mm; held-out torque 0.16 % rms; "
+                                "MRAC online m 0.00 %, I 0.55 %")
+
+
 def test_figures(study, tmp_path):
     paths = plots.identification_base_figures(study, tmp_path)
     assert [p.rsplit("/", 1)[-1] for p in paths] == ["identification_base_heldout.png",

@@ -147,6 +147,13 @@ class BaseIdentification:
     measured: dict = field(default_factory=dict)  # each run's sensor readings (identify's arguments by name)
     logs: dict = field(default_factory=dict)      # each run's log (the plant's true signals)
 
+    def headline(self) -> str:
+        """One line for a scenario's summary: the errors, the held-out fit and the MRAC's."""
+        m = self.metrics
+        return (f"base: m {m['m_error_pct']:.2f} %, I {m['I_error_pct']:.2f} %, mu {m['mu_error_pct']:.2f} %, "
+                f"x_ICR {m['x_icr_error_m'] * 1e3:.2f} mm; held-out torque {max(m['heldout_torque_rel_rms']) * 100:.2f} "
+                f"% rms; MRAC online m {m['mrac_m_error_pct']:.2f} %, I {m['mrac_I_error_pct']:.2f} %")
+
 
 # ---- the pipeline on measured arrays ---------------------------------------------------------------------------
 def _measured(value, name: str, columns: int | None, t: np.ndarray | None) -> np.ndarray:
