@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 import mobman
-from mobman.scenarios import arm_tracking, base_tracking, mrac
+from mobman import metrics
+from mobman.scenarios import arm_tracking, base_tracking, mrac, traction
 
 T = np.arange(0.0, 10.0, 0.5)  # 20 samples, 0 .. 9.5 s
 
@@ -19,29 +20,55 @@ def test_convergence_time_is_the_time_from_which_it_stays_in_the_band():
     est = np.full(T.size, 100.5)  # inside the 1 % band ...
     est[T < 1.0] = 50.0           # ... from 1 s,
     est[(T >= 3.0) & (T < 4.5)] = 102.0  # out again 3 - 4 s,
-    assert mrac.convergence_time(T, est, truth) == 4.5  # in for good from 4.5 s (not 1 s, the first entry)
-    assert mrac.convergence_time(T, est, truth, tol=0.03) == 1.0  # a 3 % band holds 102 from 1 s
+    assert metrics.convergence_time(T, est, truth) == 4.5  # in for good from 4.5 s (not 1 s, the first entry)
+    assert metrics.convergence_time(T, est, truth, tol=0.03) == 1.0  # a 3 % band holds 102 from 1 s
 
 
 def test_convergence_time_edges():
     truth = np.full(T.size, -2.0)  # the band is relative to |truth|
-    assert mrac.convergence_time(T, np.full(T.size, -2.01), truth) == 0.0  # inside from the first sample
-    assert mrac.convergence_time(T, np.full(T.size, -2.5), truth, tol=0.25) == 0.0  # on the band's edge: inside
+    assert metrics.convergence_time(T, np.full(T.size, -2.01), truth) == 0.0  # inside from the first sample
+    assert metrics.convergence_time(T, np.full(T.size, -2.5), truth, tol=0.25) == 0.0  # on the band's edge: inside
     est = np.full(T.size, -2.0)
     est[-1] = -2.1
-    assert math.isnan(mrac.convergence_time(T, est, truth))  # out at the end: never
+    assert math.isnan(metrics.convergence_time(T, est, truth))  # out at the end: never
     est = np.full(T.size, -2.0)
     est[:-1] = 0.0
-    assert mrac.convergence_time(T, est, truth) == 9.5  # the last sample only
-    assert mrac.convergence_time(T + 7.0, np.full(T.size, -2.0), truth) == 7.0  # t[0], not 0
+    assert metrics.convergence_time(T, est, truth) == 9.5  # the last sample only
+    assert metrics.convergence_time(T + 7.0, np.full(T.size, -2.0), truth) == 7.0  # t[0], not 0
 
 
 def test_reconvergence_counts_from_the_payload_time():
     truth = np.where(T < 5.0, 100.0, 130.0)
     est = np.where(T < 5.0, 100.0, 110.0)
     est[T >= 7.5] = 130.0
-    assert mrac._reconvergence(T, est, truth, 5.0) == pytest.approx(2.5)
-    assert mrac._reconvergence(T, np.where(T < 5.0, 100.0, 130.0), truth, 5.0) == 0.0
+    assert metrics.reconvergence_time(T, est, truth, 5.0) == pytest.approx(2.5)
+    assert metrics.reconvergence_time(T, np.where(T < 5.0, 100.0, 130.0), truth, 5.0) == 0.0
+
+
+def test_reconvergence_within_a_window():
+    truth = np.full(T.size, 100.0)
+    est = np.full(T.size, 100.0)
+    est[(T >= 2.0) & (T < 3.5)] = 90.0  # out 2 - 3.5 s: back from 3.5 s
+    est[T >= 8.0] = 90.0                # out again from 8 s, after the window
+    assert metrics.reconvergence_time(T, est, truth, 2.0, until=8.0) == pytest.approx(1.5)
+    assert math.isnan(metrics.reconvergence_time(T, est, truth, 2.0))  # no end: out at the last sample
+    assert math.isnan(metrics.reconvergence_time(T, est, truth, 2.0, until=3.0))  # not back by 3 s
+
+
+def test_traction_phase_metrics():
+    t = np.arange(0.0, 10.0, 0.5)
+    e = np.zeros(t.size)
+    e[(t >= 5.0) & (t < 6.5)] = 0.5   # the second phase (from 5 s): out of the 0.1 rad/s band until 6.5 s
+    e[t >= 9.5] = 0.2                 # and out at its end
+    e[(t >= 1.0) & (t < 2.0)] = 0.05  # the first: inside the band all along
+    log = {"t": t, "omega": e, "omega_m": np.zeros(t.size), "slip": np.where(t < 5.0, 0.1, -0.3), "t_end": 10.0}
+    m = traction.phase_metrics(log, [0.0, 5.0], settle=2.0)
+    assert m["recovery_time_s"][0] == 0.0 and math.isnan(m["recovery_time_s"][1])
+    log["omega"] = np.where(t >= 9.5, 0.0, e)
+    m = traction.phase_metrics(log, [0.0, 5.0], settle=2.0)
+    assert m["recovery_time_s"] == [0.0, 1.5]
+    assert m["speed_error_rms"][1] == pytest.approx(math.sqrt(3 * 0.25 / 10))  # 3 of 10 samples at 0.5
+    assert m["speed_error_final"][1] == 0.0 and m["peak_slip"] == 0.3  # from 7 s on; |slip| at most
 
 
 def test_step_metrics_settling_and_overshoot():
@@ -54,6 +81,7 @@ def test_step_metrics_settling_and_overshoot():
     assert m["step_settling_time_s"] == pytest.approx(0.4)
     assert m["step_overshoot_pct"] == pytest.approx(10.0)
     assert mrac.step_metrics(t, np.ones(t.size), 1.0) == {"step_settling_time_s": 0.0, "step_overshoot_pct": 0.0}
+    assert mrac.step_metrics(t + 3.0, y, 1.0)["step_settling_time_s"] == pytest.approx(0.4)  # from the step's start
     late = mrac.step_metrics(t, np.minimum(y, 0.5), 1.0)  # never reaches the band
     assert math.isnan(late["step_settling_time_s"]) and late["step_overshoot_pct"] == 0.0
 

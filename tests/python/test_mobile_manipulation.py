@@ -69,7 +69,7 @@ def test_the_mass_estimate_follows_the_payload(runs):
         assert abs(m_hat[k] - m[k]) < 0.01 * m[k], (end, m_hat[k], m[k])
     assert all(np.isfinite(metrics["reconverge_time_s"])) and max(metrics["reconverge_time_s"]) < 8.0
     assert metrics["rms_m_error_pct"] < 0.2 * runs["nominal"][1]["rms_m_error_pct"]
-    assert runs["nominal"][1]["reconverge_time_s"] == [np.inf, np.inf]
+    assert np.isnan(runs["nominal"][1]["reconverge_time_s"]).all()  # never: null in metrics.json
 
 
 def test_the_oracle_is_given_the_plants_mass(runs):

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from mobman import _core, plots
+from mobman.metrics import reconvergence_time, rms
 from mobman.config import DATA, Domain, Key, settings
 from mobman.mobile_manipulator import MobileManipulator
 from mobman.scenarios import Result, require_ok, settle_time
@@ -54,20 +55,6 @@ def simulate(mm: MobileManipulator, options) -> tuple[dict, float]:
     return log, wall
 
 
-def _rms(x: np.ndarray) -> float:
-    return float(np.sqrt(np.mean(x ** 2))) if x.size else float("nan")
-
-
-def reconverge_time(t: np.ndarray, relative_error: np.ndarray, since: float, until: float, band: float) -> float:
-    """Time from `since` until |relative_error| stays within band up to `until` [s] (inf if it never does)."""
-    window = (t >= since) & (t < until)
-    outside = np.flatnonzero(window & (np.abs(relative_error) > band))
-    if outside.size == 0:
-        return 0.0
-    last = outside[-1]
-    return float(t[last + 1] - since) if last + 1 < len(t) and t[last + 1] < until else float("inf")
-
-
 def metrics_of(log: dict, mm: MobileManipulator, config: dict) -> dict:
     t = log["t"]
     late = t >= settle_time(config)
@@ -87,14 +74,14 @@ def metrics_of(log: dict, mm: MobileManipulator, config: dict) -> dict:
     return {
         "sim_time_s": float(log["t_end"]),
         "max_ee_position_error_m": float(ee[late].max()),
-        "rms_ee_position_error_m": _rms(ee[late]),
-        "rms_base_tracking_error_m": _rms(base[late]),
-        "rms_arm_joint_error_rad": _rms(q[late, 3:] - q_d[late, 3:]),
-        "rms_ee_position_error_after_events_m": [_rms(ee[(t >= a) & (t < b)]) for a, b in zip(events, ends)],
-        "rms_base_tracking_error_after_events_m": [_rms(base[(t >= a) & (t < b)]) for a, b in zip(events, ends)],
-        "rms_m_error_pct": 100.0 * _rms(m_rel),
-        "rms_I_error_pct": 100.0 * _rms(I_rel),
-        "reconverge_time_s": [reconverge_time(t, m_rel, a, b, band) for a, b in zip(events, ends)],
+        "rms_ee_position_error_m": rms(ee[late]),
+        "rms_base_tracking_error_m": rms(base[late]),
+        "rms_arm_joint_error_rad": rms(q[late, 3:] - q_d[late, 3:]),
+        "rms_ee_position_error_after_events_m": [rms(ee[(t >= a) & (t < b)]) for a, b in zip(events, ends)],
+        "rms_base_tracking_error_after_events_m": [rms(base[(t >= a) & (t < b)]) for a, b in zip(events, ends)],
+        "rms_m_error_pct": 100.0 * rms(m_rel),
+        "rms_I_error_pct": 100.0 * rms(I_rel),
+        "reconverge_time_s": [reconvergence_time(t, m_hat, m, a, b, band) for a, b in zip(events, ends)],
         "payload_events_s": events,
         "m_range_kg": [float(m.min()), float(m.max())],
         "I_range_kg_m2": [float(I.min()), float(I.max())],

@@ -40,6 +40,7 @@ import numpy as np
 
 from mobman import _core, plots
 from mobman.config import Domain, number, refuse_override, renamed
+from mobman.metrics import convergence_time, reconvergence_time, time_in_band
 from mobman.scenarios import Result, require_ok, run_length
 
 NAME = "mrac"
@@ -79,15 +80,6 @@ def planar_run(config: dict):
     return _experiments.PlanarRunOptions.from_dict(config["simulation"], "simulation")
 
 
-def convergence_time(t: np.ndarray, estimate: np.ndarray, truth: np.ndarray, tol: float = 0.01) -> float:
-    """First time after which |estimate - truth| <= tol |truth| for good (nan if never: null in metrics.json)."""
-    outside = np.abs(estimate - truth) > tol * np.abs(truth)
-    if outside[-1]:
-        return float("nan")
-    idx = np.nonzero(outside)[0]
-    return float(t[0]) if idx.size == 0 else float(t[idx[-1] + 1])
-
-
 def _at(t: float) -> str:
     """A convergence time for a headline: "at 0.23 s", or "never" (nan)."""
     return "never" if np.isnan(t) else f"at {t:.2f} s"
@@ -95,9 +87,7 @@ def _at(t: float) -> str:
 
 def step_metrics(t: np.ndarray, y: np.ndarray, size: float, band: float = 0.02) -> dict:
     """Settling time (last exit from the +-2 % band) and percent overshoot of a step response."""
-    err = np.abs(y - size) > band * abs(size)
-    settle = float(t[np.nonzero(err)[0][-1] + 1]) if err.any() and not err[-1] else (
-        float("nan") if err.any() else 0.0)
+    settle = time_in_band(t, np.abs(y - size) <= band * abs(size)) - t[0]
     return {"step_settling_time_s": settle,
             "step_overshoot_pct": float(max(0.0, (np.max(y * np.sign(size)) - abs(size)) / abs(size) * 100.0))}
 
@@ -183,10 +173,9 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     metrics.update(step_metrics(step_log["t"], step_log["pose"][:, 0], step["size"]))
     if payload:
         t_p = config["payload"]["time"]
-        after = t >= t_p
         metrics["payload_time_s"] = t_p
-        metrics["t_reconverge_1pct_m_s"] = convergence_time(t[after], m_hat[after], truth[after, 0]) - t_p
-        metrics["t_reconverge_1pct_I_s"] = convergence_time(t[after], I_hat[after], truth[after, 1]) - t_p
+        metrics["t_reconverge_1pct_m_s"] = reconvergence_time(t, m_hat, truth[:, 0], t_p)
+        metrics["t_reconverge_1pct_I_s"] = reconvergence_time(t, I_hat, truth[:, 1], t_p)
         metrics["mass_estimation"] = controller["mass_estimation"]
         seed_avg = simulate(dict(controller, mass_estimation="average"))
         metrics["m_hat_final_seed_average"] = float(seed_avg["estimates"][-1, 0])
@@ -330,11 +319,6 @@ def _saturation_study(config: dict, vehicle) -> dict:
     return out
 
 
-def _reconvergence(t, est, truth, t_p, tol: float = 0.01) -> float:
-    after = t >= t_p
-    return convergence_time(t[after], est[after], truth[after], tol) - t_p
-
-
 def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     start = time.perf_counter()
     c = config["consistent"]
@@ -413,10 +397,10 @@ def _run_consistent(config: dict, out: Path, mode: str) -> Result:
     if payload:
         t_p = payload["time"]
         metrics["payload_time_s"] = t_p
-        metrics["t_reconverge_1pct_m_s"] = _reconvergence(t, m_hat, m_true, t_p)
-        metrics["t_reconverge_1pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p)
-        metrics["t_reconverge_10pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p, 0.10)
-        metrics["t_reconverge_2pct_I_s"] = _reconvergence(t, J_hat, J_true, t_p, 0.02)
+        metrics["t_reconverge_1pct_m_s"] = reconvergence_time(t, m_hat, m_true, t_p)
+        metrics["t_reconverge_1pct_I_s"] = reconvergence_time(t, J_hat, J_true, t_p)
+        metrics["t_reconverge_10pct_I_s"] = reconvergence_time(t, J_hat, J_true, t_p, tol=0.10)
+        metrics["t_reconverge_2pct_I_s"] = reconvergence_time(t, J_hat, J_true, t_p, tol=0.02)
         late = t >= t_p + 10.0
         metrics["rms_tracking_error_after_payload_10s"] = {
             k: float(np.sqrt(np.mean(err[late, i] ** 2))) for i, k in enumerate(["x", "y", "theta"])}

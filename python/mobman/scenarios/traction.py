@@ -19,6 +19,7 @@ from mobman import experiments, plants, plots
 from mobman._core import TyreModel
 from mobman.base import SkidSteer
 from mobman.config import Domain, number, settings
+from mobman.metrics import time_in_band
 from mobman.scenarios import Result, require_ok
 
 NAME = "traction"
@@ -81,7 +82,7 @@ def _runs(config: dict, key: str, case_name: str, options_class, runner) -> dict
 
 def phase_metrics(log: dict, phase_times: list[float], settle: float) -> dict:
     """Per road phase: the speed error's RMS, its RMS from `settle` after the change (final), and the time the
-    error takes to stay within RECOVERY_BAND."""
+    error takes to stay within RECOVERY_BAND from the change (nan if it is not by the phase's end)."""
     t, e = log["t"], log["omega"] - log["omega_m"]
     ends = list(phase_times[1:]) + [log["t_end"]]
     rms, final, recover = [], [], []
@@ -90,8 +91,7 @@ def phase_metrics(log: dict, phase_times: list[float], settle: float) -> dict:
         late = phase & (t >= start + settle)
         rms.append(float(np.sqrt(np.mean(e[phase] ** 2))))
         final.append(float(np.sqrt(np.mean(e[late] ** 2))) if late.any() else float("nan"))
-        outside = np.nonzero(phase & (np.abs(e) > RECOVERY_BAND))[0]
-        recover.append(float(t[outside[-1]] - start) if outside.size else 0.0)
+        recover.append(time_in_band(t[phase], np.abs(e[phase]) <= RECOVERY_BAND) - start)
     return {"speed_error_rms": rms, "speed_error_final": final, "recovery_time_s": recover,
             "peak_slip": float(np.max(np.abs(log["slip"])))}
 
