@@ -248,9 +248,9 @@ def _keep(n: int, dt: float, s: Settings) -> slice:
 
 def _regression_samples(x: np.ndarray, dt: float, s: Settings) -> np.ndarray:
     """x (N, ...) through the regression's zero-phase low-pass (s.regression_cutoff), at the samples of _keep.
-    Both sides of the regression go through it (Gautier's parallel filter and decimation): the equation is linear
-    in theta, so it stays exact, while the torque noise and the friction's nonlinearity at noisy velocities are
-    averaged."""
+    Both sides of the regression go through it (the parallel filtering and decimation of Hollerbach, Khalil &
+    Gautier, "Model identification", Springer Handbook of Robotics, ch. 6): the equation is linear in theta, so
+    it stays exact, while the torque noise and the friction's nonlinearity at noisy velocities are averaged."""
     keep = _keep(len(x), dt, s)
     y = _low_pass(x.reshape(len(x), -1), dt, s.regression_cutoff, "regression_cutoff", s.order)
     return y.reshape(x.shape)[keep]
