@@ -333,16 +333,19 @@ def _x_icr(sig: Signals, s: Settings) -> tuple[float, float, str]:
 def _weighted_fit(Y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Two-step weighted least squares over the two rows (their noise differs: N and N m): ordinary least squares,
     each row's residual rms, then least squares weighted by its inverse. theta, its covariance, the rows' rms, the
-    weights."""
+    weights. The covariance is heteroscedasticity-robust (White 1980, with the n/(n - p) correction "HC1"; the two
+    rows of a sample as one cluster): the residual is largest where omega changes sign and the friction flips,
+    which the plain sigma^2 (A^T A)^-1 would average away."""
     K = len(Y)
     theta = scipy.linalg.lstsq(Y.reshape(2 * K, -1), z.reshape(-1))[0]
     rms = np.sqrt(np.mean((z - Y @ theta) ** 2, axis=0))
     w = 1.0 / np.maximum(rms, 1e-12 * np.abs(z).max(axis=0) + np.finfo(float).tiny)  # a noise-free row: no 1/0
-    A, b = (Y * w[None, :, None]).reshape(2 * K, -1), (z * w).reshape(-1)
-    theta = scipy.linalg.lstsq(A, b)[0]
-    r = b - A @ theta
-    sigma2 = float(r @ r) / max(2 * K - len(theta), 1)
-    cov = sigma2 * scipy.linalg.pinvh(A.T @ A)
+    Yw, zw = Y * w[None, :, None], z * w
+    A = Yw.reshape(2 * K, -1)
+    theta = scipy.linalg.lstsq(A, zw.reshape(-1))[0]
+    score = np.einsum("kjp,kj->kp", Yw, zw - Yw @ theta)  # each sample's a_k r_k
+    H = scipy.linalg.pinvh(A.T @ A)
+    cov = H @ (score.T @ score) @ H * (2 * K / max(2 * K - len(theta), 1))
     return theta, cov, np.sqrt(np.mean((z - Y @ theta) ** 2, axis=0)), w
 
 
