@@ -39,8 +39,8 @@ def test_truth_is_the_mrac_plant(study):
 
 
 def test_noisy_estimates_within_bounds(study):
-    """With the sensors' noise (data/identification_base.toml): measured m 0.04 %, I 0.85 %, mu 0.06 %,
-    x_ICR 0.4 mm (seed 1; over 8 seeds at most 0.7 %, 3.5 %, 0.7 %, 0.6 mm): the bounds hold for every seed."""
+    """With the sensors' noise (data/identification_base.toml), seed 1: measured m 0.04 %, I 0.85 %, mu 0.06 %,
+    x_ICR 0.4 mm (the spread over seeds: test_intervals_over_noise_seeds)."""
     m = study.metrics
     assert m["m_error_pct"] < 1.0
     assert m["I_error_pct"] < 5.0
@@ -50,6 +50,31 @@ def test_noisy_estimates_within_bounds(study):
     # a 170 N m friction moment)
     assert m["ci"]["I"] / m["truth"]["I"] < 0.12
     assert m["ci"]["m"] / m["truth"]["m"] < 0.01
+
+
+def test_intervals_over_noise_seeds(study):
+    """The same run read with 20 other noise seeds (the MRAC's loop sees the plant's exact state, so the run does
+    not depend on the sensors' seed). Measured over 100 seeds: the truth inside the 95 % interval for 80 % (m),
+    82 % (mu), 95 % (I), 100 % (x_ICR) of them (m's and mu's are optimistic: the residuals are correlated); I's
+    error has a median of 2.6 %, a 95th percentile of 6.0 % and one outlier of 12.0 % (seed 218, among these);
+    m's, mu's and x_ICR's at most 0.93 %, 0.95 % and 0.7 mm."""
+    base = _defaults()
+    s = ib.Settings.from_config(base)
+    truth, vehicle = study.metrics["truth"], SkidSteer.rmp400()
+    plant = vehicle.with_params(mass=truth["m"], yaw_inertia=truth["I"])
+    inside = dict.fromkeys(truth, 0)
+    errors = {k: [] for k in truth}
+    for seed in range(200, 220):
+        e = ib._identify(ib._measure(study.logs["identification"], plant, base["sensors"], seed), vehicle, s)
+        for k in truth:
+            inside[k] += abs(e.parameters[k] - truth[k]) <= e.ci[k]
+            errors[k].append(abs(e.parameters[k] - truth[k]) / (abs(truth[k]) if k != "x_icr" else 1.0))
+    # at least the 1 % binomial quantile of 20 draws at the rates measured over 100 seeds (80 %, 95 %, 100 %)
+    assert min(inside["m"], inside["mu_longitudinal"], inside["mu_lateral"]) >= 11, inside
+    assert inside["I"] >= 16 and inside["x_icr"] >= 19, inside
+    assert np.median(errors["I"]) < 0.04 and max(errors["I"]) < 0.13
+    assert max(errors["m"] + errors["mu_longitudinal"] + errors["mu_lateral"]) < 0.012
+    assert max(errors["x_icr"]) < 1e-3
 
 
 def test_noise_free_is_exact_to_the_filter(noise_free):
