@@ -876,17 +876,23 @@ def tyre_curves(models: dict, path: Path) -> Path:
 # ---- identification of the base's parameters (mobman.identification.base, docs/identification-base.md) ----------
 @_skippable
 def identification_base_heldout(held_out: dict, path: Path) -> Path:
-    """Held-out run: the measured side torques (3.70, filtered currents) against those the identified model, the
-    MRAC's final estimates and the true parameters predict along the same measured motion."""
-    fig, axes = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    """Held-out run: the measured side torques (3.70, filtered currents) and those the identified model, the MRAC's
+    final estimates and the true parameters predict along the same measured motion; below, each prediction's
+    error (they overlap at the scale of the torques)."""
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True, gridspec_kw={"height_ratios": [2, 2, 1.5]})
     t = held_out["t"]
-    for i, (ax, side) in enumerate(zip(axes, ("left", "right"))):
+    models = (("identified", "identified model", "tab:blue", "-"), ("mrac", "MRAC's final m̂, Ĵ", "tab:orange", "--"),
+              ("truth", "true parameters", "k", ":"))
+    for i, (ax, side) in enumerate(zip(axes[:2], ("left", "right"))):
         ax.plot(t, held_out["measured"][:, i], color="0.3", lw=1.6, label="measured")
-        ax.plot(t, held_out["identified"][:, i], color="tab:blue", lw=1.0, label="identified model")
-        ax.plot(t, held_out["mrac"][:, i], color="tab:orange", lw=0.9, ls="--", label="MRAC's final m̂, Ĵ")
-        ax.plot(t, held_out["truth"][:, i], color="k", lw=0.7, ls=":", label="true parameters")
+        for key, label, color, ls in models:
+            ax.plot(t, held_out[key][:, i], color=color, lw=0.9, ls=ls, label=label)
         ax.set_ylabel(f"τ_{side} [N m]")
         ax.grid(alpha=0.3)
+    for key, label, color, ls in models:
+        axes[2].plot(t, held_out[key][:, 0] - held_out["measured"][:, 0], color=color, lw=0.9, ls=ls, label=label)
+    axes[2].set_ylabel("predicted − measured,\nleft [N m]")
+    axes[2].grid(alpha=0.3)
     axes[0].legend(fontsize=8, ncol=2)
     axes[-1].set_xlabel("t [s]")
     axes[0].set_title("Held-out run: measured and predicted side torques")
