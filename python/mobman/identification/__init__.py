@@ -1,11 +1,13 @@
-"""Identification of the robot's dynamic parameters from (simulated) measurements (docs/identification.md).
+"""Identification of the arm's and the base's dynamic parameters from (simulated) measurements.
 
 The seed claims a "full model identification" of the LWA3 and of the RMP400 (§1, §3.2.1) and shows neither
-a method nor a result. mobman.identification.arm identifies the arm: the base parameters (QR with column
-pivoting), an exciting trajectory (Fourier series optimised for the condition number), measurements of the
-simulated arm (quantised encoders, noisy torques, zero-phase filtering), ordinary, weighted and physically
-consistent (log-Cholesky) least squares with friction and confidence intervals, held-out validation, and the
-identified model written back as TOML and URDF. `mobman run identification --mode arm` runs it.
+a method nor a result. mobman.identification.arm identifies the arm (docs/identification.md): the base
+parameters (QR with column pivoting), an exciting trajectory (Fourier series optimised for the condition
+number), measurements of the simulated arm (quantised encoders, noisy torques, zero-phase filtering),
+ordinary, weighted and physically consistent (log-Cholesky) least squares with friction and confidence
+intervals, held-out validation, and the identified model written back as TOML and URDF; the arm's API is
+re-exported here. mobman.identification.base identifies the base (docs/identification-base.md).
+`mobman run identification --mode arm` runs the arm's pipeline.
 """
 from mobman.identification.arm import (ArmIdentification, BaseParameters, Estimate, ExcitationOptions,
                                        FourierTrajectory, Measurement, RankDeficientError, Sensors, Workspace,
