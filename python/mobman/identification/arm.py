@@ -567,6 +567,7 @@ def least_squares(Y_b: np.ndarray, tau: np.ndarray, joint_std: np.ndarray | None
     row_joint = np.tile(np.arange(n), N)
     A = _rows(Y_b) / w[row_joint, None]
     b = tau.ravel() / w[row_joint]
+    _finite_result("least squares", A.T @ A, A.T @ b)  # LAPACK is not given what overflows
     x = np.linalg.lstsq(A, b, rcond=None)[0]
     estimate = _covariance_estimate("OLS" if joint_std is None else "WLS", A, b, x, row_joint, n, confidence, w)
     _finite_result("least squares", estimate.base, estimate.half_width, estimate.residual_std)
