@@ -108,7 +108,7 @@ def _identification_context(c) -> None:
     t = np.arange(200) * 0.01
     c.recorded = {"t": t, "q": np.sin(t)[:, None] * np.ones(7), "tau": np.cos(t)[:, None] * np.ones(7)}
     c.sensors = ida.Sensors(encoder_resolution=1e-5, torque_noise_std=(0.0,) * 7, filter_order=2, cutoff_hz=5.0,
-                            decimation=2)
+                            decimation=2, seed=0)
 
 
 def context() -> SimpleNamespace:

@@ -112,7 +112,7 @@ def test_a_trajectory_beyond_the_limits_is_refused_before_it_is_run(prior):
     fast = ida.FourierTrajectory(traj.period, traj.offset, a, b)
     with pytest.raises(ValueError, match=r"trajectory: joint_3 velocity -?[\d.]+ rad/s exceeds its limit 0.4189 rad/s"):
         ida.measure(prior, prior, fast, workspace, dict(SETTINGS["run"], periods=50), ida.sensors_of(
-            prior, SETTINGS["sensors"]))  # 50 periods would take a minute: refused at once
+            prior, SETTINGS["sensors"], 0))  # 50 periods would take a minute: refused at once
     for q0, what in (([0.0, 1.9, 0.0, 0.0, 0.0, 0.0, 0.0], "height"),  # leaning forward, stretched: below the deck
                      ([0.0] * 7, "distance from the base axis")):     # upright: above the first module
         still = ida.FourierTrajectory(traj.period, np.array(q0), traj.a * 0, traj.b * 0)
@@ -121,7 +121,7 @@ def test_a_trajectory_beyond_the_limits_is_refused_before_it_is_run(prior):
 
 
 def test_a_non_finite_measurement_is_refused_naming_the_sample(prior):
-    sensors = ida.sensors_of(prior, SETTINGS["sensors"])
+    sensors = ida.sensors_of(prior, SETTINGS["sensors"], 0)
     t = np.arange(2000) * 1e-3
     recorded = {"t": t, "q": np.zeros((2000, 7)), "tau": np.zeros((2000, 7))}
     recorded["tau"][1234, 2] = np.nan

@@ -381,7 +381,7 @@ class Sensors:
     filter_order: int             # Butterworth low-pass order (applied forwards and backwards: zero phase)
     cutoff_hz: float              # [Hz]
     decimation: int               # keep every decimation-th filtered sample
-    seed: int = 0                 # of the torque noise
+    seed: int                     # of the torque noise
 
     def __post_init__(self):
         for key in ("encoder_resolution", "cutoff_hz"):
@@ -410,8 +410,8 @@ def simulate(truth: Arm, model: Arm, trajectory: FourierTrajectory, duration: fl
              natural_frequency, damping) -> dict:
     """The true arm (mobman._core.plants.ArmPlant: smooth friction, RK4 at dt) following `trajectory` from its
     initial state under computed torque (3.60)-(3.61), K_P = w^2, K_D = 2 zeta w, on `model`, the torque held
-    over each period (the law evaluated at mid-period, as the C++ ComputedTorque with hold_interval = dt). Returns t (T,), q, qd, tau (T, n): the true state and the applied torque at each sample.
-    A demanded torque beyond the peak (the plant would saturate it) is refused: the trajectory is too fast."""
+    over each period (the law evaluated at mid-period, as the C++ ComputedTorque with hold_interval = dt).
+    Returns t (T,), q, qd, tau (T, n): the true state and the applied torque at each sample. A demanded torque beyond the peak (the plant would saturate it) is refused: the trajectory is too fast."""
     plant = _core.plants.ArmPlant(truth)
     steps = int(round(duration / dt))
     t = np.arange(steps) * dt
@@ -797,13 +797,13 @@ class ArmIdentification:
     timings: dict = field(default_factory=dict)
 
 
-def sensors_of(arm: Arm, table: dict) -> Sensors:
+def sensors_of(arm: Arm, table: dict, seed: int) -> Sensors:
     """Sensors from a [sensors] table: the torque noise as torque_noise_fraction of each joint's nominal torque."""
     table = dict(table)
     fraction = table.pop("torque_noise_fraction")
     if isinstance(fraction, bool) or not isinstance(fraction, (int, float)) or not (0 <= fraction < 1):
         raise ValueError(f"sensors.torque_noise_fraction: expected a number in [0, 1), got {fraction!r}")
-    return Sensors(torque_noise_std=tuple(fraction * arm.nominal_torque_limits), **table)
+    return Sensors(torque_noise_std=tuple(fraction * arm.nominal_torque_limits), seed=seed, **table)
 
 
 def measure(truth: Arm, model: Arm, trajectory: FourierTrajectory, workspace: Workspace, run: dict,
@@ -835,7 +835,7 @@ def identify(truth: Arm, prior: Arm, settings: dict) -> ArmIdentification:
     timings["excitation_s"] = clock() - start
     start = clock()
     run = settings["run"]
-    sensors = sensors_of(prior, settings["sensors"])
+    sensors = sensors_of(prior, settings["sensors"], settings["seed"])
     measurement = measure(truth, prior, trajectory, workspace, run, sensors)
     heldout_trajectory = random_trajectory(prior, excitation_options, workspace, settings["validation"]["seed"])
     heldout = measure(truth, prior, heldout_trajectory, workspace, run, replace(sensors, seed=sensors.seed + 1))
