@@ -33,6 +33,7 @@ import scipy.optimize
 import scipy.signal
 import scipy.stats
 import threadpoolctl
+import tomli_w
 
 from mobman import _core
 from mobman.arm import Arm
@@ -769,8 +770,6 @@ def identified_config(nominal: dict, pi: np.ndarray, name: str) -> dict:
 
 def write_toml(config: dict, path: str | os.PathLike, header: str) -> Path:
     """config as a TOML file (tomli_w) below the comment lines of `header`; Arm.from_toml reads it back."""
-    import tomli_w
-
     path = Path(path)
     comment = "".join(f"# {line}\n".replace("# \n", "#\n") for line in header.splitlines())
     path.write_text(comment + tomli_w.dumps(config))
