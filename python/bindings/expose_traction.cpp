@@ -3,8 +3,11 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <array>
+
 #include "expose.hpp"
 #include "mobman/base/tyre_model.hpp"
+#include "mobman/control/traction/mu_slip_estimator.hpp"
 #include "mobman/experiments/traction.hpp"
 #include "options.hpp"
 
@@ -62,6 +65,37 @@ Array mu(const TyreModel& t, py::handle slip) {
   return out;
 }
 
+// Each series of the batch from rest at its first wheel speed, one update per sample: (..., T) in, the
+// estimate after each sample out.
+py::dict run_estimator(MuSlipEstimator& e, py::handle omega, py::handle tau, py::handle fz, py::handle slip) {
+  const Batch w = as_batch(omega, "omega", {}), t = as_batch(tau, "tau", {}), f = as_batch(fz, "fz", {}),
+              k = as_batch(slip, "slip", {});
+  if (w.batch_shape.empty()) throw py::value_error("omega: expected a series (..., T), got a scalar");
+  const std::vector<py::ssize_t> shape = common_shape({&w, &t, &f, &k}, {"omega", "tau", "fz", "slip"});
+  const py::ssize_t steps = shape.back(), rows = w.count / steps;
+  const char* names[5] = {"mu", "slip", "peak_slip", "peak_mu", "slip_limit"};
+  std::array<Array, 5> out;
+  std::array<double*, 5> o;
+  for (int c = 0; c < 5; ++c) out[c] = new_output(shape, {}), o[c] = out[c].mutable_data();
+  {
+    const ReleaseGilFor unlocked(w.count);
+    for (py::ssize_t r = 0; r < rows; ++r) {
+      e.reset(w.array.data()[r * steps]);
+      for (py::ssize_t i = r * steps; i < (r + 1) * steps; ++i) {
+        const MuSlipEstimate& x = e.update(w.array.data()[i], at(t, i), at(f, i), at(k, i));
+        const double v[5] = {x.mu, x.slip, x.peak_slip, x.peak_mu, x.slip_limit};
+        for (int c = 0; c < 5; ++c) o[c][i] = v[c];
+      }
+    }
+  }
+  py::dict d;
+  for (int c = 0; c < 5; ++c) {
+    check_finite_output(out[c], "omega, tau, fz, slip", kTyreDomain);
+    d[names[c]] = out[c];
+  }
+  return d;
+}
+
 }  // namespace
 
 void expose_traction(py::module_& m, py::module_& control, py::module_& plants, py::module_& references,
@@ -78,6 +112,8 @@ void expose_traction(py::module_& m, py::module_& control, py::module_& plants, 
   bind_options<WheelSpeedMracOptions>(control, "WheelSpeedMracOptions",
                                       "The direct MRAC of a wheel's speed (control/traction/wheel_speed_mrac.hpp).");
   bind_options<WheelPiOptions>(control, "WheelPiOptions", "The PI baseline of a wheel's speed.");
+  bind_options<MuSlipEstimatorOptions>(control, "MuSlipEstimatorOptions",
+                                       "The online mu-slip curve and peak estimate (control/traction/mu_slip_estimator.hpp).");
   bind_options<WheelControlOptions>(control, "WheelControlOptions", "One wheel's traction controller.");
   bind_options<SingleWheelOptions>(experiments, "SingleWheelOptions", "The single-wheel experiment.");
   bind_options<TractionBaseOptions>(plants, "TractionBaseOptions",
@@ -117,6 +153,23 @@ void expose_traction(py::module_& m, py::module_& control, py::module_& plants, 
       .def(
           "friction_bound", [](const TyreModel& t, const RealArg& v) { return t.friction_bound(real(v, "sliding_speed")); },
           py::arg("sliding_speed") = 0.0, "The bound |F| <= bound F_z.");
+
+  py::class_<MuSlipEstimator>(control, "MuSlipEstimator",
+                              "Online estimate of a wheel's mu-slip curve and its peak: the force from the wheel "
+                              "dynamics, a bank of recursive least squares on Burckhardt's curve "
+                              "(control/traction/mu_slip_estimator.hpp, docs/traction.md).")
+      .def(py::init([](const MuSlipEstimatorOptions& o, const RealArg& j, const RealArg& b, const RealArg& r,
+                       const RealArg& dt) {
+             return MuSlipEstimator(o, {real(j, "wheel_inertia"), real(b, "wheel_damping"), real(r, "wheel_radius")},
+                                    real(dt, "dt"));
+           }),
+           py::arg("options"), py::arg("wheel_inertia"), py::arg("wheel_damping"), py::arg("wheel_radius"),
+           py::arg("dt"))
+      .def("run", &run_estimator, py::arg("omega"), py::arg("tau"), py::arg("fz"), py::arg("slip"),
+           "Series (..., T) of the wheel speed [rad/s], the torque held over the period ending at each sample "
+           "[N m], the load [N] and the slip [-] (a scalar broadcasts); each series from the prior, at rest at "
+           "its first speed. Returns the estimate after each sample: mu (F_x / F_z from the wheel dynamics), "
+           "slip (filtered), peak_slip, peak_mu, slip_limit, each (..., T).");
 
   experiments.def("run_single_wheel", &run_single_wheel, py::arg("options"),
                   py::call_guard<py::gil_scoped_release>(), "One wheel on a changing road (experiments/traction.hpp).");

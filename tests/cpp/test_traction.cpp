@@ -284,7 +284,7 @@ namespace {
 TEST(SplitMu, LoopDoesNotAllocate) {
   SplitMuOptions o = split_mu(TractionControlKind::kMrac);
   const TractionBasePlant plant(rmp400(), o.plant, o.track);
-  TractionBaseController controller(rmp400(), o.controller, o.plant.wheel.slip_floor, 1e-3);
+  TractionBaseController controller(rmp400(), o.controller, o.plant.wheel, 1e-3);
   const Track track(o.track);
   sim::LoopSettings loop;
   loop.dt = 1e-3;

@@ -152,6 +152,8 @@ def context() -> SimpleNamespace:
     c.unitire = _core.plants.TyreOptions.from_dict({"kind": "unitire", "unitire": tr["tyre_curves"]["unitire"]}, "")
     c.tyre = _core.TyreModel.burckhardt("dry_asphalt")
     c.magic_formula_params, c.unitire_params = c.mu_step_tyre.magic_formula, c.unitire.unitire
+    c.mu_slip_options = c.split_mu.controller.peak_seeking
+    c.mu_slip = _core.control.MuSlipEstimator(c.mu_slip_options, 0.3, 0.05, 0.265, 1e-3)
     c.dh = c.arm.dh
     c.joints = [dict(name=n, link=l, mass=li["mass"], com=li["com"], inertia=li["inertia"])
                 for n, l, li in zip(c.arm.joint_names, c.arm.link_names, c.arm.link_inertials)]
@@ -381,6 +383,11 @@ E.update({
     "TyreModel.peak": lambda c: (c.tyre.peak, [], {}),
     "TyreModel.stiffness": lambda c: (c.tyre.stiffness, [], {}),
     "TyreModel.friction_bound": lambda c: (c.tyre.friction_bound, [2.0], {}),
+    "control.MuSlipEstimator.__init__": lambda c: (_core.control.MuSlipEstimator,
+                                                   [c.mu_slip_options, 0.3, 0.05, 0.265, 1e-3], {}),
+    "control.MuSlipEstimator.run": lambda c: (c.mu_slip.run, [np.array([[10.0, 10.5, 11.0], [5.0, 5.2, 5.4]]),
+                                                              np.array([[30.0, 40.0, 50.0], [20.0, 20.0, 20.0]]), 245.0,
+                                                              np.array([[0.0, 0.03, 0.06], [0.0, 0.02, 0.04]])], {}),
     "experiments.run_single_wheel": lambda c: (_core.experiments.run_single_wheel, [c.single_wheel], {}),
     "experiments.run_split_mu": lambda c: (_core.experiments.run_split_mu, [c.base, c.split_mu], {}),
     # the Python classes

@@ -119,3 +119,64 @@ def test_mu_step_slip_tracking(tmp_path):
     # mu = 0.3 the slip is held near kappa_ref, without spinning.
     m = _metrics(tmp_path, "mu-step")["mrac"]
     assert m["slip_rmse_after_drop"] < 0.03 and m["peak_slip"] < 0.2
+
+
+def _slip_sweep(road, dt=1e-3, duration=8.0, peak=0.4, period=4.0):
+    """A wheel at 5 m/s whose slip sweeps 0 -> peak -> 0 every period on a Burckhardt road: omega, the torque
+    from the wheel equation J_w omega' = tau - R F_z mu - b omega (held over each period: its midpoint), the slip."""
+    v, r, j, b, fz = 5.0, 0.3, 1.0, 0.05, 3000.0
+    tyre = TyreModel.burckhardt(road)
+    t = np.arange(int(round(duration / dt)) + 1) * dt
+
+    def kappa(t):
+        ph = np.mod(t, period) / period
+        return peak * np.where(ph < 0.5, 2 * ph, 2 - 2 * ph)
+
+    def torque(t):
+        k = kappa(t)
+        rate = 2 * peak / period * np.where(np.mod(t, period) < 0.5 * period, 1.0, -1.0)
+        return j * v * rate / (r * (1 - k) ** 2) + r * fz * tyre.mu(k) + b * v / (r * (1 - k))
+    return v / (r * (1 - kappa(t))), torque(t - 0.5 * dt), fz, kappa(t), tyre
+
+
+def test_mu_slip_estimator_batch_finds_each_roads_peak():
+    opts = config.load(traction.DEFAULTS)["split_mu"]["controller"]["peak_seeking"]
+    est = mobman.control.MuSlipEstimator(mobman.control.MuSlipEstimatorOptions.from_dict(opts, "peak_seeking"),
+                                         1.0, 0.05, 0.3, 1e-3)
+    roads = ["dry_asphalt", "wet_asphalt", "snow"]
+    series = [_slip_sweep(r) for r in roads]
+    omega, tau, kappa = (np.stack([s[i] for s in series]) for i in (0, 1, 3))
+    out = est.run(omega, tau, 3000.0, kappa)
+    assert out["peak_slip"].shape == omega.shape
+    for i, (road, s) in enumerate(zip(roads, series)):
+        s_peak, mu_peak = s[4].peak()
+        # The stated tolerance (docs/traction.md): peak slip within 0.01, peak mu within 3 %.
+        assert out["peak_slip"][i, -1] == pytest.approx(s_peak, abs=0.01), road
+        assert out["peak_mu"][i, -1] == pytest.approx(mu_peak, rel=0.03), road
+        assert out["slip_limit"][i, -1] == pytest.approx(opts["limit_fraction"] * out["peak_slip"][i, -1])
+        # Each series of the batch starts from the prior: the same as its own run.
+        alone = est.run(omega[i], tau[i], 3000.0, kappa[i])
+        assert np.array_equal(alone["peak_slip"], out["peak_slip"][i])
+
+
+def test_mu_slip_estimator_bad_input_names_the_key():
+    opts = dict(config.load(traction.DEFAULTS)["split_mu"]["controller"]["peak_seeking"], forgetting=1.5)
+    with pytest.raises(ValueError, match="peak_seeking.forgetting"):
+        mobman.control.MuSlipEstimatorOptions.from_dict(opts, "peak_seeking")
+    good = mobman.control.MuSlipEstimatorOptions.from_dict(dict(opts, forgetting=0.999), "peak_seeking")
+    with pytest.raises(ValueError, match="wheel_inertia"):
+        mobman.control.MuSlipEstimator(good, 0.0, 0.05, 0.3, 1e-3)
+    est = mobman.control.MuSlipEstimator(good, 1.0, 0.05, 0.3, 1e-3)
+    with pytest.raises(ValueError, match="omega"):
+        est.run(5.0, 1.0, 3000.0, 0.0)
+    with pytest.raises(ValueError, match="slip"):
+        est.run(np.ones(4), np.ones(4), 3000.0, np.zeros(3))
+
+
+def test_split_mu_with_estimated_slip_limits(tmp_path):
+    # The mode split-mu-estimated: each wheel's kappa_lim from its estimated peak. The left wheels' estimated
+    # peak mu after the drop is the ice's (0.05 within 0.015), and the adaptive controller stays within the bound.
+    run("traction", out=tmp_path, mode="split-mu-estimated")
+    m = json.loads((tmp_path / "traction-split-mu-estimated" / "metrics.json").read_text())["controllers"]
+    assert m["mrac"]["max_lateral_deviation_m"] < 0.6 and m["none"]["max_lateral_deviation_m"] > 5.0
+    assert m["mrac"]["estimated_peak_mu_left_end"] == pytest.approx(0.05, abs=0.015)

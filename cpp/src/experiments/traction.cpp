@@ -15,7 +15,7 @@ sim::RunResult run_split_mu(const BaseParams& vehicle, const SplitMuOptions& o) 
   validate(o, "");
   const sim::LoopSettings loop = o.simulation.loop("simulation");
   const TractionBasePlant plant(vehicle, o.plant, o.track);
-  TractionBaseController controller(vehicle, o.controller, o.plant.wheel.slip_floor, loop.dt);
+  TractionBaseController controller(vehicle, o.controller, o.plant.wheel, loop.dt);
   const Track track(o.track);
   return sim::run(plant, controller, track, plant.rolling(0.0, 0.0, 0.0, o.track.speed), loop);
 }

@@ -123,7 +123,9 @@ def split_metrics(log: dict, slip_limit: float) -> dict:
             "time_above_slip_limit_s": float(np.count_nonzero((slip > slip_limit).any(axis=1)) * dt),
             "distance_lost_m": float(log["pose_d"][-1, 0] - log["pose"][-1, 0]),
             "max_torque_nm": np.abs(log["tau"]).max(axis=0).tolist(),
-            "rms_torque_nm": np.sqrt(np.mean(log["tau"] ** 2, axis=0)).tolist()}
+            "rms_torque_nm": np.sqrt(np.mean(log["tau"] ** 2, axis=0)).tolist(),
+            # The left wheels' (1, 2) estimated peak mu at the end (0 with the fixed slip limit).
+            "estimated_peak_mu_left_end": float(np.mean(log["peak_mu"][-1, :2]))}
 
 
 def _split_mu(config: dict, out: Path) -> Result:

@@ -5,6 +5,7 @@
 
 #include "mobman/base/slip.hpp"
 #include "mobman/math/angles.hpp"
+#include "mobman/model/model_error.hpp"
 
 namespace mobman {
 namespace {
@@ -19,18 +20,30 @@ WheelPiOptions body_loop(double inertia, double bandwidth) { return WheelPiOptio
 
 }  // namespace
 
+void TractionBaseControlOptions::check(const std::string& where) const {
+  if (slip_limit_kind == SlipLimitKind::kEstimated && !peak_seeking)
+    throw ModelError(options::join(where, "peak_seeking") + ": needed by slip_limit_kind = 'estimated'");
+}
+
 TractionBaseController::TractionBaseController(const BaseParams& vehicle, const TractionBaseControlOptions& options,
-                                               double slip_floor, double dt)
+                                               const WheelOptions& wheel, double dt)
     : vehicle_(vehicle),
       opt_(validated(options)),
-      floor_(slip_floor),
+      floor_(wheel.slip_floor),
       dt_(dt),
       mrac_{WheelSpeedMrac(opt_.mrac, dt, "controller.mrac"), WheelSpeedMrac(opt_.mrac, dt, "controller.mrac"),
             WheelSpeedMrac(opt_.mrac, dt, "controller.mrac"), WheelSpeedMrac(opt_.mrac, dt, "controller.mrac")},
       pi_{WheelPi(opt_.pi, dt, "controller.pi"), WheelPi(opt_.pi, dt, "controller.pi"),
           WheelPi(opt_.pi, dt, "controller.pi"), WheelPi(opt_.pi, dt, "controller.pi")},
       speed_loop_(body_loop(vehicle.mass, opt_.body_bandwidth), dt, "controller"),
-      yaw_loop_(body_loop(vehicle.yaw_inertia, opt_.body_bandwidth), dt, "controller") {}
+      yaw_loop_(body_loop(vehicle.yaw_inertia, opt_.body_bandwidth), dt, "controller"),
+      fz0_(vehicle.rear_wheel_load(), vehicle.front_wheel_load(), vehicle.front_wheel_load(),
+           vehicle.rear_wheel_load()) {
+  last_limit_.setConstant(opt_.slip_limit);
+  if (opt_.slip_limit_kind != SlipLimitKind::kEstimated) return;
+  const WheelDynamics dynamics{wheel.wheel_inertia, wheel.wheel_damping, vehicle.wheel_radius};
+  for (auto& p : peak_) p.emplace(*opt_.peak_seeking, dynamics, dt, "controller.peak_seeking");
+}
 
 Eigen::Vector2d TractionBaseController::command(const TractionBasePlant::Measurement& x,
                                                 const TrackSample& r) const noexcept {
@@ -50,12 +63,23 @@ TractionBaseController::Wheels TractionBaseController::references(const Traction
   if (opt_.kind != TractionControlKind::kMrac) return ref;
   const double u = x(3), r = x(5);
   const double side_y[4] = {c, c, -c, -c};
-  double worst = 0.0;
-  for (int i = 0; i < 4; ++i) worst = std::max(worst, std::abs(longitudinal_slip(R * x(6 + i), u - r * side_y[i], floor_)));
-  last_cut_ = std::clamp(last_cut_ + dt_ * opt_.cut_rate * (worst - opt_.slip_limit), 0.0, std::max(cmd(0), 0.0) / R);
+  Wheels slip;
+  for (int i = 0; i < 4; ++i) slip(i) = longitudinal_slip(R * x(6 + i), u - r * side_y[i], floor_);
+  update_limits(x, slip);
+  const double excess = (slip.cwiseAbs() - last_limit_).maxCoeff();
+  last_cut_ = std::clamp(last_cut_ + dt_ * opt_.cut_rate * excess, 0.0, std::max(cmd(0), 0.0) / R);
   // The other side follows: the same cut on all four keeps omega_R - omega_L (at most the
   // common speed: the cut never reverses the vehicle).
   return ref.array() - last_cut_;
+}
+
+void TractionBaseController::update_limits(const TractionBasePlant::Measurement& x, const Wheels& slip) noexcept {
+  if (!peak_[0]) return;
+  for (int i = 0; i < 4; ++i) {
+    const MuSlipEstimate& e = peak_[i]->update(x(6 + i), last_tau_(i), fz0_(i), slip(i));
+    last_limit_(i) = e.slip_limit;
+    last_peak_(i) = e.peak_mu;
+  }
 }
 
 TractionBaseController::Wheels TractionBaseController::body_torques(const TractionBasePlant::Measurement& x,
@@ -71,7 +95,10 @@ TractionBaseController::Wheels TractionBaseController::body_torques(const Tracti
 TractionBasePlant::Input TractionBaseController::step(const TractionBasePlant::Measurement& x, const TrackSample& r,
                                                       double) noexcept {
   if (!started_)
-    for (int i = 0; i < 4; ++i) mrac_[i].reset(x(6 + i));
+    for (int i = 0; i < 4; ++i) {
+      mrac_[i].reset(x(6 + i));
+      if (peak_[i]) peak_[i]->reset(x(6 + i));
+    }
   started_ = true;
   const Eigen::Vector2d cmd = command(x, r);
   const Wheels ref = references(x, cmd);
