@@ -293,6 +293,14 @@ TEST(SplitMu, LoopDoesNotAllocate) {
   TractionBasePlant::State x = plant.rolling(0.0, 0.0, 0.0, 1.0);
   test::expect_loop_does_not_allocate(plant, controller, track, x, loop,
                                       [](auto&&...) noexcept {});
+  // With each wheel's mu-slip estimator (slip_limit_kind = estimated).
+  MuSlipEstimatorOptions& e = o.controller.peak_seeking.emplace();
+  e = {0.02, 0.999, 1.0, 10.0, ParameterVector::LinSpaced(8, 20.0, 320.0), ParameterVector(2), 0.05, 0.03, 0.25, 0.6};
+  e.prior << 1.2801, 0.52;
+  o.controller.slip_limit_kind = SlipLimitKind::kEstimated;
+  TractionBaseController estimated(rmp400(), o.controller, o.plant.wheel, 1e-3);
+  x = plant.rolling(0.0, 0.0, 0.0, 1.0);
+  test::expect_loop_does_not_allocate(plant, estimated, track, x, loop, [](auto&&...) noexcept {});
 }
 
 }  // namespace

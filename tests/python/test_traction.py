@@ -115,10 +115,21 @@ def test_split_mu_adaptive_keeps_the_track(tmp_path):
 
 
 def test_mu_step_slip_tracking(tmp_path):
-    # On dry road T_max = 500 N m cannot reach kappa_ref = 0.1 (that takes ~1500 N m); after the drop to
-    # mu = 0.3 the slip is held near kappa_ref, without spinning.
-    m = _metrics(tmp_path, "mu-step")["mrac"]
-    assert m["slip_rmse_after_drop"] < 0.03 and m["peak_slip"] < 0.2
+    # The PVDC surfaces mu_x = 0.3 -> 0.15 -> 0.6: T_max = 500 N m holds kappa_ref = 0.1 on the first two
+    # (~445 and ~223 N m), not on the third (~890 N m), where every controller sits at the limit alike.
+    run("traction", out=tmp_path, mode="mu-step")
+    d = json.loads((tmp_path / "traction-mu-step" / "metrics.json").read_text())
+    assert d["reachable"] == [True, True, False]
+    m = d["controllers"]
+    third = [v["slip_rmse_per_phase"][2] for v in m.values()]
+    assert max(third) - min(third) < 1e-3
+    # Where it is reachable, the MRAC tracks its reference model far better than the baselines ...
+    for phase in (0, 1):
+        own = {k: v["speed_error_rms_per_phase"][phase] for k, v in m.items()}
+        assert own["mrac"] < 0.5 * own["frozen"] and own["mrac"] < 0.2 * own["pi"], phase
+    # ... and after the drop holds the slip near kappa_ref, better than the PI.
+    after = {k: v["slip_rmse_per_phase"][1] for k, v in m.items()}
+    assert after["mrac"] < 0.03 and after["mrac"] < 0.9 * after["pi"]
 
 
 def _slip_sweep(road, dt=1e-3, duration=8.0, peak=0.4, period=4.0):

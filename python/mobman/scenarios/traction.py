@@ -6,8 +6,8 @@ single-wheel  one wheel tracks a speed reference while its road goes dry -> wet 
 split-mu      the seed's 4WD case: the base on the track (a straight, then the sine), the left
               side's friction dropping to ice at 50 s, under the MRAC with the coordinated cut,
               per-wheel PIs and no traction control;
-mu-step       the slip-control literature's quarter vehicle (Magic Formula tyre, kappa_ref = 0.1,
-              mu's peak dropping to 0.3), each controller's slip-tracking RMSE.
+mu-step       the slip-control literature's quarter vehicle (Magic Formula tyre, kappa_ref = 0.1, the
+              PVDC script's surfaces mu_x = 0.3 -> 0.15 -> 0.6), each controller's slip-tracking RMSE.
 """
 from __future__ import annotations
 
@@ -154,23 +154,41 @@ def _split_mu(config: dict, out: Path) -> Result:
                                     "reference_pose": logs[first]["pose_d"]}))
 
 
+def reachable(config: dict) -> list[bool]:
+    """Per road phase of the mu-step case: whether T_max can hold kappa_ref, R m g s mu(kappa_ref) < T_max (the
+    torque of the steady slip, without the wheel's acceleration)."""
+    case = config["mu_step"]
+    plant, kappa = case["plant"], case["reference"]["slip"]
+    tyre = TyreModel(plants.TyreOptions.from_dict(tyre_table(plant["wheel"]["tyre"], "mu_step.plant.wheel.tyre"),
+                                                  "mu_step.plant.wheel.tyre"))
+    need = plant["wheel_radius"] * plant["mass"] * plant["gravity"] * float(tyre.mu(kappa))
+    return [s * need < case["controller"]["torque_limit"] for s in plant["road"]["phase_scales"]]
+
+
+def step_metrics(log: dict, kappa: float, phase_times: list[float], reach: list[bool], from_time: float) -> dict:
+    """Slip-tracking RMSE per road phase (the first from `from_time`), over the phases where kappa_ref is
+    reachable, and the controller's own speed error against the reference model, omega - omega_m."""
+    t, err, own = log["t"], log["slip"] - kappa, log["omega"] - log["omega_m"]
+    ends = list(phase_times[1:]) + [np.inf]
+    phases = [(t >= max(a, from_time)) & (t < b) for a, b in zip(phase_times, ends)]
+    held = np.any([p for p, r in zip(phases, reach) if r], axis=0)
+    rms = lambda x, m: float(np.sqrt(np.mean(x[m] ** 2)))  # noqa: E731
+    return {"slip_rmse": rms(err, held), "slip_rmse_per_phase": [rms(err, p) for p in phases],
+            "speed_error_rms_per_phase": [rms(own, p) for p in phases], "peak_slip": float(np.max(np.abs(log["slip"])))}
+
+
 def _mu_step(config: dict, out: Path) -> Result:
     own = settings(config["mu_step"], STEP, "mu_step")
     logs = _runs(config, "mu_step", "mu-step", experiments.SingleWheelOptions, experiments.run_single_wheel)
     kappa = config["mu_step"]["reference"]["slip"]
-    change = config["mu_step"]["plant"]["road"]["phase_times"][-1]
-    metrics = {}
-    for kind, log in logs.items():
-        t, err = log["t"], log["slip"] - kappa
-        window = t >= own["from_time"]
-        metrics[kind] = {"slip_rmse": float(np.sqrt(np.mean(err[window] ** 2))),
-                         "slip_rmse_after_drop": float(np.sqrt(np.mean(err[t >= change] ** 2))),
-                         "peak_slip": float(np.max(np.abs(log["slip"])))}
+    phases, reach = list(config["mu_step"]["plant"]["road"]["phase_times"]), reachable(config)
+    metrics = {kind: step_metrics(log, kappa, phases, reach, own["from_time"]) for kind, log in logs.items()}
     first = next(iter(logs))
     figures = [plots.traction_wheel_slip(logs, out / "traction_slip.png", f"Slip control, kappa_ref = {kappa}", kappa)]
-    headline = "mu-step: slip RMSE " + ", ".join(f"{k} {m['slip_rmse']:.4f}" for k, m in metrics.items())
-    return Result(NAME, {"case": "mu-step", "controllers": metrics, "sim_time_s": logs[first]["t_end"]},
-                  [str(f) for f in figures], headline)
+    headline = ("mu-step: slip RMSE where kappa_ref is reachable " +
+                ", ".join(f"{k} {m['slip_rmse']:.4f}" for k, m in metrics.items()))
+    return Result(NAME, {"case": "mu-step", "controllers": metrics, "reachable": reach,
+                         "sim_time_s": logs[first]["t_end"]}, [str(f) for f in figures], headline)
 
 
 def _tyre_curves(config: dict, out: Path) -> Path:
