@@ -112,7 +112,9 @@ double TyreModel::resultant_mu(double s) const noexcept {
   }
   const MagicFormulaParams& p = *opt_.magic_formula;
   const double bs = p.b * s;
-  return p.d * std::sin(p.c * std::atan(bs - p.e * (bs - std::atan(bs))));
+  // E = 0 (the mu-step case's tyre): the curvature term vanishes exactly, and with it one atan of three.
+  const double x = p.e == 0.0 ? bs : bs - p.e * (bs - std::atan(bs));
+  return p.d * std::sin(p.c * std::atan(x));
 }
 
 double TyreModel::mu(double kappa) const noexcept {
