@@ -191,3 +191,11 @@ def test_split_mu_with_estimated_slip_limits(tmp_path):
     m = json.loads((tmp_path / "traction-split-mu-estimated" / "metrics.json").read_text())["controllers"]
     assert m["mrac"]["max_lateral_deviation_m"] < 0.6 and m["none"]["max_lateral_deviation_m"] > 5.0
     assert m["mrac"]["estimated_peak_mu_left_end"] == pytest.approx(0.05, abs=0.015)
+
+
+def test_estimated_slip_limit_needs_the_estimator():
+    table = traction._with_tyre(config.load(traction.DEFAULTS)["split_mu"], "split_mu")
+    controller = {k: v for k, v in table["controller"].items() if k != "peak_seeking"}
+    table["controller"] = dict(controller, slip_limit_kind="estimated")
+    with pytest.raises(ValueError, match=r"split_mu\.controller\.peak_seeking"):
+        experiments.run_split_mu(mobman.SkidSteer.rmp400(), experiments.SplitMuOptions.from_dict(table, "split_mu"))
