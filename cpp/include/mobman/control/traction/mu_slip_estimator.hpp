@@ -13,11 +13,12 @@
 // 2. Burckhardt's curve mu(s) = c1 (1 - exp(-c2 s)) - c3 s is linear in
 //    (c1, c3) for a fixed c2 (Burckhardt 1993; Kiencke & Nielsen, Automotive
 //    Control Systems, 2005, 7.1): one recursive least squares with forgetting
-//    factor lambda per c2 of a set (the bank of Gustafsson 1997, "Slip-based
-//    tire-road friction estimation", Automatica 33; Rajamani et al. 2012,
+//    factor lambda (the estimator of Gustafsson 1997, "Slip-based tire-road
+//    friction estimation", Automatica 33, and of Rajamani et al. 2012,
 //    "Algorithms for real-time estimation of individual wheel tire-road
-//    friction coefficients", IEEE/ASME Trans. Mechatronics 17) over the
-//    pairs (|kappa_f|, sgn(kappa_f) mu_hat),
+//    friction coefficients", IEEE/ASME Trans. Mechatronics 17, who fit the
+//    force from the wheel dynamics per wheel) per c2 of a fixed set, which
+//    keeps each fit linear, over the pairs (|kappa_f|, sgn(kappa_f) mu_hat),
 //      y = theta^T phi,  phi = [1 - exp(-c2 s), -s],  theta = [c1, c3],
 //      K = P phi / (lambda + phi^T P phi),  theta += K (y - theta^T phi),
 //      P = (P - K phi^T P) / lambda,
