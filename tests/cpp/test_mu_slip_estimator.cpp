@@ -96,6 +96,23 @@ TEST(MuSlipEstimator, ForceFromTheWheelDynamics) {
   EXPECT_NEAR(est.estimate().slip, sweep.kappa(0.7 - 0.02), 1e-4);  // kappa_f lags by T
 }
 
+TEST(MuSlipEstimator, FilteredDerivativeHasNoLagError) {
+  // An accelerating wheel at a constant slip: omega ramps, the force is constant, and the inertia term
+  // J_w omega' is 2 % of R F_x. The ends' mean keeps omega_f's lag at T as tau_f's, so mu_hat is exact to
+  // 3e-6; the end value alone would make omega'_f 2.5 % (h / 2T) low, an error of 3e-4 in mu_hat.
+  const TyreModel tyre = TyreModel::burckhardt(TyreModel::road("dry_asphalt"));
+  const double kappa = 0.1, accel = 3.0, dt = 1e-3;  // [m/s^2]
+  const auto omega = [&](double t) { return (1.0 + accel * t) / (kR * (1 - kappa)); };
+  MuSlipEstimator est(options(), kWheel, dt);
+  est.reset(omega(0.0));
+  for (int k = 1; k <= 1000; ++k) {
+    const double t = k * dt, tm = t - 0.5 * dt;
+    const double tau = kJ * accel / (kR * (1 - kappa)) + kR * kFz * tyre.mu(kappa) + kB * omega(tm);
+    est.update(omega(t), tau, kFz, kappa);
+  }
+  EXPECT_NEAR(est.estimate().mu, tyre.mu(kappa), 3e-6);
+}
+
 TEST(MuSlipEstimator, NoForgettingConvergesToo) {
   MuSlipEstimatorOptions o = options();
   o.forgetting = 1.0;
