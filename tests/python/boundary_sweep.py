@@ -147,13 +147,13 @@ def context() -> SimpleNamespace:
     c.single_wheel = _core.experiments.SingleWheelOptions.from_dict(single, "single_wheel")
     split = dict(traction._with_tyre(tr["split_mu"], "split_mu"), simulation=short)
     c.split_mu = _core.experiments.SplitMuOptions.from_dict(split, "split_mu")
+    c.mu_slip_options = c.split_mu.controller.peak_seeking
+    c.mu_slip = _core.control.MuSlipEstimator(c.mu_slip_options, 0.3, 0.05, 0.265, 1e-3)
     step = traction._with_tyre(tr["mu_step"], "mu_step")
     c.mu_step_tyre = _core.plants.TyreOptions.from_dict(step["plant"]["wheel"]["tyre"], "tyre")
     c.unitire = _core.plants.TyreOptions.from_dict({"kind": "unitire", "unitire": tr["tyre_curves"]["unitire"]}, "")
     c.tyre = _core.TyreModel.burckhardt("dry_asphalt")
     c.magic_formula_params, c.unitire_params = c.mu_step_tyre.magic_formula, c.unitire.unitire
-    c.mu_slip_options = c.split_mu.controller.peak_seeking
-    c.mu_slip = _core.control.MuSlipEstimator(c.mu_slip_options, 0.3, 0.05, 0.265, 1e-3)
     c.dh = c.arm.dh
     c.joints = [dict(name=n, link=l, mass=li["mass"], com=li["com"], inertia=li["inertia"])
                 for n, l, li in zip(c.arm.joint_names, c.arm.link_names, c.arm.link_inertials)]
