@@ -157,6 +157,8 @@ def context() -> SimpleNamespace:
     c.single_wheel = _core.experiments.SingleWheelOptions.from_dict(single, "single_wheel")
     split = dict(traction._with_tyre(tr["split_mu"], "split_mu"), simulation=short)
     c.split_mu = _core.experiments.SplitMuOptions.from_dict(split, "split_mu")
+    c.mu_slip_options = c.split_mu.controller.peak_seeking
+    c.mu_slip = _core.control.MuSlipEstimator(c.mu_slip_options, 0.3, 0.05, 0.265, 1e-3)
     step = traction._with_tyre(tr["mu_step"], "mu_step")
     c.mu_step_tyre = _core.plants.TyreOptions.from_dict(step["plant"]["wheel"]["tyre"], "tyre")
     c.unitire = _core.plants.TyreOptions.from_dict({"kind": "unitire", "unitire": tr["tyre_curves"]["unitire"]}, "")
@@ -400,6 +402,11 @@ E.update({
     "TyreModel.peak": lambda c: (c.tyre.peak, [], {}),
     "TyreModel.stiffness": lambda c: (c.tyre.stiffness, [], {}),
     "TyreModel.friction_bound": lambda c: (c.tyre.friction_bound, [2.0], {}),
+    "control.MuSlipEstimator.__init__": lambda c: (_core.control.MuSlipEstimator,
+                                                   [c.mu_slip_options, 0.3, 0.05, 0.265, 1e-3], {}),
+    "control.MuSlipEstimator.run": lambda c: (c.mu_slip.run, [np.array([[10.0, 10.5, 11.0], [5.0, 5.2, 5.4]]),
+                                                              np.array([[30.0, 40.0, 50.0], [20.0, 20.0, 20.0]]), 245.0,
+                                                              np.array([[0.0, 0.03, 0.06], [0.0, 0.02, 0.04]])], {}),
     "experiments.run_single_wheel": lambda c: (_core.experiments.run_single_wheel, [c.single_wheel], {}),
     "experiments.run_split_mu": lambda c: (_core.experiments.run_split_mu, [c.base, c.split_mu], {}),
     # the Python classes
