@@ -115,7 +115,87 @@ def test_split_mu_adaptive_keeps_the_track(tmp_path):
 
 
 def test_mu_step_slip_tracking(tmp_path):
-    # On dry road T_max = 500 N m cannot reach kappa_ref = 0.1 (that takes ~1500 N m); after the drop to
-    # mu = 0.3 the slip is held near kappa_ref, without spinning.
-    m = _metrics(tmp_path, "mu-step")["mrac"]
-    assert m["slip_rmse_after_drop"] < 0.03 and m["peak_slip"] < 0.2
+    # The PVDC surfaces mu_x = 0.3 -> 0.15 -> 0.6: T_max = 500 N m holds kappa_ref = 0.1 on the first two
+    # (~445 and ~223 N m), not on the third (~890 N m), where every controller sits at the limit alike.
+    run("traction", out=tmp_path, mode="mu-step")
+    d = json.loads((tmp_path / "traction-mu-step" / "metrics.json").read_text())
+    assert d["reachable"] == [True, True, False]
+    m = d["controllers"]
+    third = [v["slip_rmse_per_phase"][2] for v in m.values()]
+    assert max(third) - min(third) < 1e-3
+    # Where it is reachable, the MRAC tracks its reference model far better than the baselines ...
+    for phase in (0, 1):
+        own = {k: v["speed_error_rms_per_phase"][phase] for k, v in m.items()}
+        assert own["mrac"] < 0.5 * own["frozen"] and own["mrac"] < 0.2 * own["pi"], phase
+    # ... and after the drop holds the slip near kappa_ref, better than the PI.
+    after = {k: v["slip_rmse_per_phase"][1] for k, v in m.items()}
+    assert after["mrac"] < 0.03 and after["mrac"] < 0.9 * after["pi"]
+
+
+def _slip_sweep(road, dt=1e-3, duration=8.0, peak=0.4, period=4.0):
+    """A wheel at 5 m/s whose slip sweeps 0 -> peak -> 0 every period on a Burckhardt road: omega, the torque
+    from the wheel equation J_w omega' = tau - R F_z mu - b omega (held over each period: its midpoint), the slip."""
+    v, r, j, b, fz = 5.0, 0.3, 1.0, 0.05, 3000.0
+    tyre = TyreModel.burckhardt(road)
+    t = np.arange(int(round(duration / dt)) + 1) * dt
+
+    def kappa(t):
+        ph = np.mod(t, period) / period
+        return peak * np.where(ph < 0.5, 2 * ph, 2 - 2 * ph)
+
+    def torque(t):
+        k = kappa(t)
+        rate = 2 * peak / period * np.where(np.mod(t, period) < 0.5 * period, 1.0, -1.0)
+        return j * v * rate / (r * (1 - k) ** 2) + r * fz * tyre.mu(k) + b * v / (r * (1 - k))
+    return v / (r * (1 - kappa(t))), torque(t - 0.5 * dt), fz, kappa(t), tyre
+
+
+def test_mu_slip_estimator_batch_finds_each_roads_peak():
+    opts = config.load(traction.DEFAULTS)["split_mu"]["controller"]["peak_seeking"]
+    est = mobman.control.MuSlipEstimator(mobman.control.MuSlipEstimatorOptions.from_dict(opts, "peak_seeking"),
+                                         1.0, 0.05, 0.3, 1e-3)
+    roads = ["dry_asphalt", "wet_asphalt", "snow"]
+    series = [_slip_sweep(r) for r in roads]
+    omega, tau, kappa = (np.stack([s[i] for s in series]) for i in (0, 1, 3))
+    out = est.run(omega, tau, 3000.0, kappa)
+    assert out["peak_slip"].shape == omega.shape
+    for i, (road, s) in enumerate(zip(roads, series)):
+        s_peak, mu_peak = s[4].peak()
+        # The stated tolerance (docs/traction.md): peak slip within 0.01, peak mu within 3 %.
+        assert out["peak_slip"][i, -1] == pytest.approx(s_peak, abs=0.01), road
+        assert out["peak_mu"][i, -1] == pytest.approx(mu_peak, rel=0.03), road
+        assert out["slip_limit"][i, -1] == pytest.approx(opts["limit_fraction"] * out["peak_slip"][i, -1])
+        # Each series of the batch starts from the prior: the same as its own run.
+        alone = est.run(omega[i], tau[i], 3000.0, kappa[i])
+        assert np.array_equal(alone["peak_slip"], out["peak_slip"][i])
+
+
+def test_mu_slip_estimator_bad_input_names_the_key():
+    opts = dict(config.load(traction.DEFAULTS)["split_mu"]["controller"]["peak_seeking"], forgetting=1.5)
+    with pytest.raises(ValueError, match="peak_seeking.forgetting"):
+        mobman.control.MuSlipEstimatorOptions.from_dict(opts, "peak_seeking")
+    good = mobman.control.MuSlipEstimatorOptions.from_dict(dict(opts, forgetting=0.999), "peak_seeking")
+    with pytest.raises(ValueError, match="wheel_inertia"):
+        mobman.control.MuSlipEstimator(good, 0.0, 0.05, 0.3, 1e-3)
+    est = mobman.control.MuSlipEstimator(good, 1.0, 0.05, 0.3, 1e-3)
+    with pytest.raises(ValueError, match="omega"):
+        est.run(5.0, 1.0, 3000.0, 0.0)
+    with pytest.raises(ValueError, match="slip"):
+        est.run(np.ones(4), np.ones(4), 3000.0, np.zeros(3))
+
+
+def test_split_mu_with_estimated_slip_limits(tmp_path):
+    # The mode split-mu-estimated: each wheel's kappa_lim from its estimated peak. The left wheels' estimated
+    # peak mu after the drop is the ice's (0.05 within 0.015), and the adaptive controller stays within the bound.
+    run("traction", out=tmp_path, mode="split-mu-estimated")
+    m = json.loads((tmp_path / "traction-split-mu-estimated" / "metrics.json").read_text())["controllers"]
+    assert m["mrac"]["max_lateral_deviation_m"] < 0.6 and m["none"]["max_lateral_deviation_m"] > 5.0
+    assert m["mrac"]["estimated_peak_mu_left_end"] == pytest.approx(0.05, abs=0.015)
+
+
+def test_estimated_slip_limit_needs_the_estimator():
+    table = traction._with_tyre(config.load(traction.DEFAULTS)["split_mu"], "split_mu")
+    controller = {k: v for k, v in table["controller"].items() if k != "peak_seeking"}
+    table["controller"] = dict(controller, slip_limit_kind="estimated")
+    with pytest.raises(ValueError, match=r"split_mu\.controller\.peak_seeking"):
+        experiments.run_split_mu(mobman.SkidSteer.rmp400(), experiments.SplitMuOptions.from_dict(table, "split_mu"))
