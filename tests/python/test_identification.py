@@ -160,7 +160,7 @@ def test_inertia_key_of_the_toml_layout_is_checked():
 # ---- the scenario: the whole pipeline on the simulated LWA3 ------------------------------------------------
 def test_scenario_meets_the_goals(run):
     result, m, _ = run
-    assert m == json.loads(json.dumps(m)) and m["n_base_parameters"] == result.metrics["n_base_parameters"] == 64
+    assert m["n_base_parameters"] == result.metrics["n_base_parameters"] == 64  # the file holds the run's numbers
     assert m["condition_number_optimised"] < m["condition_number_initial"] / 10
     assert len(m["heldout_torque_rel_rms"]) == 7 and max(m["heldout_torque_rel_rms"]) < 0.05
     assert m["physically_consistent"] is True

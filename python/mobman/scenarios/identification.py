@@ -35,7 +35,8 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
 
 
 def models(settings: dict) -> tuple[Arm, Arm]:
-    """(truth, prior): the packaged LWA3 with the simulated smooth friction, and the "real" arm it is not."""
+    """(truth, prior): the simulated "real" arm ([arm.truth] scalings of the prior), and the packaged LWA3, both
+    with the simulated smooth friction."""
     prior = Arm.lwa3().with_friction_smoothing(settings["run"]["friction_smoothing_velocity"])
     truth = prior.scaled(_core.ModelScaling.from_dict(settings["truth"], "arm.truth"))
     return truth, prior
