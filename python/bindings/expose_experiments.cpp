@@ -36,6 +36,34 @@ void expose_experiments(py::module_& m) {
       "(report, run): the path's feasibility on the true arm and the run, None when the path has no joint "
       "reference (out of reach).");
   m.def(
+      "run_arm_joint_tracking",
+      [](const ArmModel& truth, const ArmModel& model, py::handle q_d, py::handle qd_d, py::handle qdd_d,
+         const RealArg& t0, const RealArg& dt, const ArmControllerOptions& controller,
+         const sim::SimulationOptions& simulation) {
+        const double start = real(t0, "t0"), period = real(dt, "dt");
+        std::vector<Vector7d> samples[3];
+        const char* names[3] = {"q_d", "qd_d", "qdd_d"};
+        const py::handle given[3] = {q_d, qd_d, qdd_d};
+        for (int j = 0; j < 3; ++j) {
+          const Batch b = as_batch(given[j], names[j], {7});
+          if (b.batch_shape.size() != 1)
+            throw py::value_error(std::string(names[j]) + ": must have shape (samples, 7), got " +
+                                  shape_str(b.array));
+          samples[j].resize(static_cast<size_t>(b.count));
+          for (py::ssize_t k = 0; k < b.count; ++k)
+            samples[j][static_cast<size_t>(k)] = Eigen::Map<const Vector7d>(b.item(k, 7));
+        }
+        py::gil_scoped_release unlocked;
+        const JointReference reference(truth, start, period, std::move(samples[0]), std::move(samples[1]),
+                                       std::move(samples[2]));
+        return run_arm_joint_tracking(truth, model, reference, controller, simulation);
+      },
+      py::arg("truth"), py::arg("model"), py::arg("q_d"), py::arg("qd_d"), py::arg("qdd_d"), py::kw_only(),
+      py::arg("t0"), py::arg("dt"), py::arg("controller"), py::arg("simulation"),
+      "The true arm following the sampled joint reference q_d, qd_d, qdd_d (samples, 7) on the grid t0 + k dt "
+      "under `controller`'s law on `model`, from the first sample (no disturbance, no noise): the run "
+      "(its log: the plant's q, qd, tau, tau_demand, the reference's q_d, ...).");
+  m.def(
       "arm_path_feasibility",
       [](const ArmModel& arm, const ArmPathOptions& path, const RealArg& duration, const RealArg& dt) {
         const double d = real(duration, "duration"), h = real(dt, "dt");

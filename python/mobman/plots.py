@@ -873,7 +873,7 @@ def tyre_curves(models: dict, path: Path) -> Path:
     return _save_single(fig, ax, path, "mu-slip curves of the tyre models (peaks marked)", "slip ratio [-]", "mu [-]")
 
 
-# ---- identification of the base's parameters (mobman.identification.base, docs/identification-base.md) ----------
+# ---- identification of the base's parameters (mobman.identification.base, docs/identification.md, "The base") ----------
 @_skippable
 def identification_base_heldout(held_out: dict, path: Path) -> Path:
     """Held-out run: the measured side torques (3.70, filtered currents) and those the identified model, the MRAC's

@@ -320,5 +320,69 @@ TEST(ArmTracking, BadSettingsRefusedNamingTheField) {
   EXPECT_THROW(check_feasibility(test::lwa3(), bad, grid(1.0)), ModelError);
 }
 
+// The sampled reference (the identification's exciting trajectories) against the path's own: the same
+// samples give the same flange positions (FK of the IK solution: the path), the same limit ratios, and
+// the experiment on it tracks as closely as the loop above on the path's reference.
+TEST(JointReference, SampledEqualsThePathsReference) {
+  const JointReferenceOptions o = grid(2.0);
+  const JointReference path_ref(rigid_model(), feasible_path(), o);
+  ASSERT_TRUE(path_ref.report().complete) << path_ref.report().summary();
+  const JointReference sampled(rigid_model(), o.t0, o.dt, path_ref.q(), path_ref.qd(), path_ref.qdd());
+  EXPECT_EQ(sampled.steps(), path_ref.steps());
+  for (double t : {0.0, 0.7311, 1.999}) {
+    EXPECT_TRUE(sampled.sample(t).q == path_ref.sample(t).q);
+    EXPECT_LT((sampled.sample(t).position - path_ref.sample(t).position).norm(), 1e-9);
+  }
+  EXPECT_LT((sampled.report().max_velocity_ratio - path_ref.report().max_velocity_ratio).norm(), 1e-12);
+  EXPECT_LT((sampled.report().max_torque_ratio - path_ref.report().max_torque_ratio).norm(), 1e-12);
+  EXPECT_EQ(sampled.report().feasible, path_ref.report().feasible);
+}
+
+TEST(JointReference, SampledRefusesBadSamplesNamingThem) {
+  const std::vector<Vector7d> one(3, Vector7d::Zero());
+  std::vector<Vector7d> bad = one;
+  bad[2](4) = std::nan("");
+  const ArmModel arm = rigid_model();
+  auto refused = [&](auto&& make, const std::string& text) {
+    try {
+      make();
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  refused([&] { JointReference(arm, 0.0, 1e-3, one, bad, one); }, "qd_d: sample 2 is not finite");
+  refused([&] { JointReference(arm, 0.0, 1e-3, one, std::vector<Vector7d>(2), one); }, "qd_d: 2 samples, q_d has 3");
+  refused([&] { JointReference(arm, 0.0, 0.0, one, one, one); }, "dt: must be finite and > 0");
+  refused([&] { JointReference(arm, 0.0, 1e-3, {}, {}, {}); }, "q_d: needs at least one sample");
+  Vector7d over = Vector7d::Zero();
+  over(1) = 2 * arm.joint(1).limits.velocity;
+  const JointReference fast(arm, 0.0, 1e-3, one, std::vector<Vector7d>(3, over), one);
+  EXPECT_FALSE(fast.report().feasible);
+  EXPECT_DOUBLE_EQ(fast.report().max_velocity_ratio(1), 2.0);
+}
+
+TEST(ArmJointTracking, TracksTheSampledReferenceAsTheExperimentDoes) {
+  const JointReferenceOptions o = grid(6.0);
+  const JointReference path_ref(rigid_model(), feasible_path(), o);
+  const JointReference ref(rigid_model(), o.t0, o.dt, path_ref.q(), path_ref.qd(), path_ref.qdd());
+  ArmControllerOptions c;
+  c.natural_frequency.setConstant(10.0);
+  c.damping.setConstant(1.0);
+  sim::SimulationOptions s;
+  s.duration = 6.0;
+  s.dt = o.dt;
+  const sim::RunResult exact = run_arm_joint_tracking(rigid_model(), rigid_model(), ref, c, s);
+  EXPECT_LT(max_ee_error(exact.log, 0.0), 1e-6);  // starts on the reference: no transient
+  const sim::RunResult light =
+      run_arm_joint_tracking(rigid_model(), scaled_model(rigid_model(), {0.9, 1.0, 1.0}), ref, c, s);
+  EXPECT_GT(max_ee_error(light.log, 0.0), 100 * max_ee_error(exact.log, 0.0));
+  s.dt = 2e-3;
+  EXPECT_THROW(run_arm_joint_tracking(rigid_model(), rigid_model(), ref, c, s), ModelError);  // not its grid
+  s.dt = o.dt;
+  s.duration = 7.0;
+  EXPECT_THROW(run_arm_joint_tracking(rigid_model(), rigid_model(), ref, c, s), ModelError);  // beyond its end
+}
+
 }  // namespace
 }  // namespace mobman

@@ -188,7 +188,7 @@ def context() -> SimpleNamespace:
     c.unitire = _core.plants.TyreOptions.from_dict({"kind": "unitire", "unitire": tr["tyre_curves"]["unitire"]}, "")
     c.tyre = _core.TyreModel.burckhardt("dry_asphalt")
     c.magic_formula_params, c.unitire_params = c.mu_step_tyre.magic_formula, c.unitire.unitire
-    base = config.defaults("identification_base.toml")["base"]
+    base = config.defaults("identification.toml")["base"]
     c.identification_config = base
     exact = dict(base, sensors=dict(base["sensors"], current_noise=0.0, gyro_noise=0.0, accelerometer_noise=0.0,
                                     pose_noise=[0.0, 0.0, 0.0]))
@@ -332,6 +332,11 @@ E.update({
         c.trajectory, x0, c.loop), [np.zeros(6)], {}),
     # experiments
     "experiments.run_arm_tracking": lambda c: (_core.experiments.run_arm_tracking, [c.arm, c.arm_tracking], {}),
+    "experiments.run_arm_joint_tracking": lambda c: (
+        _core.experiments.run_arm_joint_tracking,
+        [c.arm, c.arm, np.zeros((50, 7)), np.zeros((50, 7)), np.zeros((50, 7))],
+        {"t0": 0.0, "dt": 0.001, "controller": c.arm_tracking.controller,
+         "simulation": _core.sim.SimulationOptions.from_dict({"duration": 0.05, "dt": 0.001}, "")}),
     "experiments.arm_path_feasibility": lambda c: (_core.experiments.arm_path_feasibility, [c.arm, c.path, 0.05, 0.01],
                                                    {}),
     "experiments.run_base_tracking": lambda c: (_core.experiments.run_base_tracking,

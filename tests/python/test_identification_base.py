@@ -1,5 +1,5 @@
 """Identification of the base's m, I, friction coefficients and x_ICR (mobman.identification.base,
-docs/identification-base.md): against the free-body plant's true values, with and without sensor noise, the
+docs/identification.md, "The base"): against the free-body plant's true values, with and without sensor noise, the
 model's rows against the plant's own dynamics, and the refusals."""
 import copy
 
@@ -15,7 +15,7 @@ NOISE_FREE = {"current_noise": 0.0, "gyro_noise": 0.0, "accelerometer_noise": 0.
 
 
 def _defaults() -> dict:
-    return config.defaults("identification_base.toml")["base"]
+    return config.defaults("identification.toml")["base"]
 
 
 @pytest.fixture(scope="module")
@@ -39,7 +39,7 @@ def test_truth_is_the_mrac_plant(study):
 
 
 def test_noisy_estimates_within_bounds(study):
-    """With the sensors' noise (data/identification_base.toml), seed 1: measured m 0.04 %, I 0.85 %, mu 0.06 %,
+    """With the sensors' noise (data/identification.toml), seed 1: measured m 0.04 %, I 0.85 %, mu 0.06 %,
     x_ICR 0.4 mm (the spread over seeds: test_intervals_over_noise_seeds)."""
     m = study.metrics
     assert m["m_error_pct"] < 1.0
@@ -207,3 +207,19 @@ def test_figures(study, tmp_path):
     assert all((tmp_path / p.rsplit("/", 1)[-1]).stat().st_size > 10_000 for p in paths)
     with plots.disabled():
         assert plots.identification_base_figures(study, tmp_path / "none") == []
+
+
+def test_the_scenario_runs_the_study(study, tmp_path):
+    """`mobman run identification --mode base` writes the study's metrics (the issue's keys) and its figures."""
+    import json
+
+    from mobman import scenarios
+
+    result = scenarios.run("identification", out=tmp_path, mode="base")
+    written = json.loads((tmp_path / "identification-base" / "metrics.json").read_text())
+    for key in ("m_error_pct", "I_error_pct", "mu_error_pct", "x_icr_error_m"):
+        assert written[key] == pytest.approx(study.metrics[key], rel=1e-12), key
+    assert written["mode"] == "base" and written["wall_time_s"] > 0
+    assert result.headline == study.headline()
+    assert sorted(p.rsplit("/", 1)[-1] for p in result.figures) == sorted(
+        ["identification_base_heldout.png", "identification_base_estimates.png", "identification_base_history.png"])

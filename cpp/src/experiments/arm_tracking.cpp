@@ -42,6 +42,31 @@ ArmTrackingResult run_arm_tracking(const ArmModel& arm, const ArmTrackingOptions
   return res;
 }
 
+sim::RunResult run_arm_joint_tracking(const ArmModel& truth, const ArmModel& model, const JointReference& reference,
+                                      const ArmControllerOptions& controller,
+                                      const sim::SimulationOptions& simulation) {
+  validate(controller, "controller");
+  validate(simulation, "simulation");
+  sim::LoopSettings loop = simulation.loop("simulation");
+  if (std::abs(loop.dt - reference.dt()) > 1e-12 * reference.dt())
+    throw ModelError("simulation.dt: must be the reference's period " + std::to_string(reference.dt()) + " s, got " +
+                     std::to_string(loop.dt));
+  if (loop.steps > reference.steps())
+    throw ModelError("simulation.duration: the reference has " + std::to_string(reference.steps()) +
+                     " samples, the run needs " + std::to_string(loop.steps));
+  loop.t0 = reference.t0();
+  const ArmPlant plant(truth);
+  const ArmReferenceSample r0 = reference.sample(loop.t0);
+  const ArmPlant::State x0 = ArmPlant::state(r0.q, r0.qd);
+  const JointGains gains = controller.gains();
+  if (controller.kind == ArmControllerKind::kComputedTorque) {
+    ComputedTorque ctl(model, gains, controller.friction_compensation, controller.hold_compensation ? loop.dt : 0.0);
+    return sim::run(plant, ctl, reference, x0, loop);
+  }
+  PdGravity ctl(model, gains, r0.q, controller.friction_compensation);
+  return sim::run(plant, ctl, reference, x0, loop);
+}
+
 FeasibilityReport arm_path_feasibility(const ArmModel& arm, const ArmPathOptions& p, double duration, double dt) {
   validate(p, "trajectory");
   sim::SimulationOptions s;

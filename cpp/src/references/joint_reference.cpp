@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "mobman/dynamics/friction.hpp"
+#include "mobman/dynamics/rnea.hpp"
+#include "mobman/kinematics/forward_kinematics.hpp"
 #include "mobman/kinematics/jacobian.hpp"
 #include "mobman/kinematics/jacobian_derivative.hpp"
 #include "mobman/math/angles.hpp"
@@ -177,6 +179,39 @@ JointReference::JointReference(const ArmModel& model, const CartesianPath& path,
 
 JointReference::JointReference(const ArmModel& model, const CartesianPath& path, const JointReferenceOptions& options)
     : JointReference(model, path, options, report_) {}
+
+namespace {
+
+void require_finite_samples(const std::vector<Vector7d>& x, const char* name, size_t steps) {
+  if (x.size() != steps)
+    throw ModelError(std::string(name) + ": " + std::to_string(x.size()) + " samples, q_d has " +
+                     std::to_string(steps));
+  for (size_t k = 0; k < x.size(); ++k)
+    if (!x[k].allFinite()) throw ModelError(std::string(name) + ": sample " + std::to_string(k) + " is not finite");
+}
+
+}  // namespace
+
+JointReference::JointReference(const ArmModel& model, double t0, double dt, std::vector<Vector7d> q_d,
+                               std::vector<Vector7d> qd_d, std::vector<Vector7d> qdd_d)
+    : t0_(t0), dt_(dt), q_(std::move(q_d)), qd_(std::move(qd_d)), qdd_(std::move(qdd_d)) {
+  require_seven_joints(model, "JointReference");
+  if (!std::isfinite(t0)) throw ModelError("t0: must be finite, got " + std::to_string(t0));
+  if (!(dt > 0.0 && std::isfinite(dt))) throw ModelError("dt: must be finite and > 0, got " + std::to_string(dt));
+  if (q_.empty()) throw ModelError("q_d: needs at least one sample");
+  require_finite_samples(q_, "q_d", q_.size());
+  require_finite_samples(qd_, "qd_d", q_.size());
+  require_finite_samples(qdd_, "qdd_d", q_.size());
+  Checker check(model, report_);
+  VectorJ tau, F;
+  p_.reserve(q_.size());
+  for (size_t k = 0; k < q_.size(); ++k) {
+    rnea(model, q_[k], qd_[k], qdd_[k], tau);
+    friction(model, qd_[k], F, FrictionModel::kSmooth);
+    check.check(t0 + static_cast<double>(k) * dt, q_[k], qd_[k], qdd_[k], Vector7d(tau + F));
+    p_.push_back(forward_kinematics(model, q_[k]).p);
+  }
+}
 
 JointReferenceOptions ArmPathOptions::on_grid(double t0, double dt, sim::StepCount steps) const {
   JointReferenceOptions o;

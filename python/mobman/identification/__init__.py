@@ -6,7 +6,7 @@ parameters (QR with column pivoting), an exciting trajectory (Fourier series opt
 number), measurements of the simulated arm (quantised encoders, noisy torques, zero-phase filtering),
 ordinary, weighted and physically consistent (log-Cholesky) least squares with friction and confidence
 intervals, held-out validation, and the identified model written back as TOML and URDF; the arm's API is
-re-exported here. mobman.identification.base identifies the base (docs/identification-base.md).
+re-exported here. mobman.identification.base identifies the base (docs/identification.md, "The base").
 `mobman run identification --mode arm` runs the arm's pipeline.
 """
 from mobman.identification.arm import (ArmIdentification, BaseParameters, Estimate, ExcitationOptions,

@@ -409,41 +409,31 @@ class Measurement:
 
 def simulate(truth: Arm, model: Arm, trajectory: FourierTrajectory, duration: float, dt: float,
              natural_frequency, damping) -> dict:
-    """The true arm (mobman._core.plants.ArmPlant: smooth friction, RK4 at dt) following `trajectory` from its
-    initial state under computed torque (3.60)-(3.61), K_P = w^2, K_D = 2 zeta w, on `model`, the torque held
-    over each period (the law evaluated at mid-period, as the C++ ComputedTorque with hold_interval = dt).
-    Returns t (T,), q, qd, tau (T, n): the true state and the applied torque at each sample. A demanded torque beyond the peak (the plant would saturate it) is refused: the trajectory is too fast."""
-    plant = _core.plants.ArmPlant(truth)
+    """The true arm (the C++ ArmPlant: smooth friction, RK4 at dt) following `trajectory` from its initial state
+    under computed torque (3.60)-(3.61) with friction compensation on `model`, K_P = w^2, K_D = 2 zeta w, the torque
+    held over each period and the law evaluated at mid-period (control/arm/computed_torque.hpp): the sampled
+    reference's experiment of experiments/arm_tracking.hpp (run_arm_joint_tracking). Returns t (T,), q, qd,
+    tau (T, n): the true state and the applied torque at each sample. A demanded torque beyond the peak (the
+    plant would saturate it) is refused: the trajectory is too fast."""
     steps = int(round(duration / dt))
     t = np.arange(steps) * dt
-    q_d, qd_d, qdd_d = trajectory.sample(t)
-    kp, kd = np.asarray(natural_frequency) ** 2, 2 * np.asarray(damping) * np.asarray(natural_frequency)
-    x = np.concatenate([q_d[0], qd_d[0]])
-    n = truth.dof
-    log = {"t": t, "q": np.empty((steps, n)), "qd": np.empty((steps, n)), "tau": np.empty((steps, n))}
-    derivative = plant.derivative
-    h, h2 = dt / 2, dt * dt / 8
-    for k in range(steps):
-        q, qd = x[:n], x[n:]
-        # The law at the state predicted for the middle of the hold interval, as control/arm/computed_torque.cpp
-        # (its C++ step is not bound to Python): no O(dt) lag of the held feed-forward.
-        u = qdd_d[k] + kd * (qd_d[k] - qd) + kp * (q_d[k] - q)
-        q_m, qd_m = q + h * qd + h2 * u, qd + h * u
-        u = qdd_d[k] + kd * (qd_d[k] + h * qdd_d[k] - qd_m) + kp * (q_d[k] + h * qd_d[k] + h2 * qdd_d[k] - q_m)
-        tau = model.rnea(q_m, qd_m, u) + model.friction(qd_m, smooth=True)
-        log["q"][k], log["qd"][k], log["tau"][k] = q, qd, tau
-        tk = t[k]
-        k1 = derivative(x, tau, tk)
-        k2 = derivative(x + 0.5 * dt * k1, tau, tk + 0.5 * dt)
-        k3 = derivative(x + 0.5 * dt * k2, tau, tk + 0.5 * dt)
-        k4 = derivative(x + dt * k3, tau, tk + dt)
-        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    over = np.abs(log["tau"]) > truth.torque_limits
+    controller = _core.experiments.ArmControllerOptions.from_dict(
+        {"kind": "computed_torque", "natural_frequency": list(np.broadcast_to(natural_frequency, truth.dof)),
+         "damping": list(np.broadcast_to(damping, truth.dof)), "friction_compensation": True,
+         "hold_compensation": True}, "run")
+    run = _core.experiments.run_arm_joint_tracking(truth, model, *trajectory.sample(t), t0=0.0, dt=dt,
+                                                   controller=controller,
+                                                   simulation=_core.sim.SimulationOptions.from_dict(
+                                                       {"duration": duration, "dt": dt}, "run"))
+    if run.status != "ok":
+        raise ValueError(f"run: the simulation diverged (non-finite state) by t = {run.t_end:.3f} s")
+    log = run.log
+    over = np.abs(log["tau_demand"]) > truth.torque_limits
     if over.any():
         k, j = np.argwhere(over)[0]
-        raise ValueError(f"trajectory: {truth.joint_names[j]} demands {log['tau'][k, j]:.4g} N m beyond its peak "
-                         f"{truth.torque_limits[j]:.4g} N m at t = {t[k]:.3f} s")
-    return log
+        raise ValueError(f"trajectory: {truth.joint_names[j]} demands {log['tau_demand'][k, j]:.4g} N m beyond its "
+                         f"peak {truth.torque_limits[j]:.4g} N m at t = {log['t'][k]:.3f} s")
+    return {key: log[key] for key in ("t", "q", "qd", "tau")}
 
 
 def sense(log: dict, sensors: Sensors) -> dict:

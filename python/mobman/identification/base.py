@@ -1,10 +1,10 @@
-"""Identification of the skid-steer base's dynamic parameters from logged runs (docs/identification-base.md).
+"""Identification of the skid-steer base's dynamic parameters from logged runs (docs/identification.md, "The base").
 
 The base (RMP400, data/rmp400.toml) is driven along a slalom by the seed's adaptive velocity controller (the
 MRAC of docs/mrac.md, consistent design) on the free-body plant (plants/free_body_plant.hpp: friction from
 each wheel's contact velocity, no kinematic constraint). The sensors are the armature currents, the wheel
 encoders (quantised angles), an IMU (yaw rate, lateral acceleration) and a pose, each with noise
-(data/identification_base.toml). The signals are low-passed at zero phase and differentiated; the lateral
+(data/identification.toml). The signals are low-passed at zero phase and differentiated; the lateral
 velocity v_y (body frame) comes from a complementary filter of the pose (slow) and the integrated lateral
 acceleration (fast). From them, with the geometry, the drive constants and the friction's structure known:
 
@@ -482,7 +482,7 @@ def _truth_x_icr(log: Mapping, keep: np.ndarray) -> float:
 
 
 def identify_base(config: Mapping) -> BaseIdentification:
-    """The whole study on the [base] table of data/identification_base.toml: the identification run and the held-out
+    """The whole study on the [base] table of data/identification.toml: the identification run and the held-out
     run (free-body plant under the MRAC, sensors with noise), the batch estimate with its confidence intervals
     against the truth, the held-out torque prediction, the MRAC's online estimates and the batch estimate on the
     data up to t. Errors name the key ('base.filter.cutoff: must be ...')."""

@@ -6,6 +6,9 @@ Modes:
         computed torque (quantised encoders, noisy torques, zero-phase filtering), OLS / WLS / physically
         consistent estimates with friction and confidence intervals, held-out validation, the identified model
         written back as TOML and URDF and tracked with (mobman.identification.arm).
+  base  the RMP400: m, I, the friction coefficients and x_ICR from logged runs of the free-body plant (currents,
+        encoders, IMU, pose with noise), weighted least squares on the reduced dynamics (3.121), held-out
+        validation, and the MRAC's online estimates on the same run (mobman.identification.base).
 The modes are named variants of data/identification.toml ([modes.*]).
 """
 from __future__ import annotations
@@ -18,12 +21,13 @@ from mobman import _core, plots
 from mobman.arm import Arm
 from mobman.config import defaults
 from mobman.identification import arm as ida
+from mobman.identification import base as idb
 from mobman.scenarios import Result
 
 NAME = "identification"
 DEFAULTS = "identification.toml"
 DEFAULT_MODE = "arm"
-MODES = ("arm",)
+MODES = ("arm", "base")
 CONSISTENT = "physically consistent"  # the estimate that is written back
 
 
@@ -31,6 +35,8 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     mode = mode or DEFAULT_MODE
     if mode == "arm":
         return run_arm(config["arm"], out)
+    if mode == "base":
+        return run_base(config["base"], out)
     raise ValueError(f"mode: unknown {mode!r}; known: {list(MODES)}")
 
 
@@ -103,6 +109,12 @@ def run_arm(settings: dict, out: Path) -> Result:
                 f"{100 * result.heldout_rel_rms[CONSISTENT][worst]:.2f} % (joint {worst + 1}), "
                 f"physically consistent: {metrics['physically_consistent']}")
     return Result(f"{NAME}-arm", metrics, [str(f) for f in figures if f is not None], headline)
+
+
+def run_base(settings: dict, out: Path) -> Result:
+    result = idb.identify_base(settings)
+    return Result(f"{NAME}-base", dict(result.metrics, mode="base"), plots.identification_base_figures(result, out),
+                  result.headline())
 
 
 def figures_of(result: ida.ArmIdentification, arm: Arm, out: Path) -> list:

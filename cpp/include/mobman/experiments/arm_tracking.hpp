@@ -91,6 +91,17 @@ ArmModel believed_arm(const ArmModel& truth, const ArmTrackingOptions& options);
 // runs when the reference is complete. Throws ModelError on bad options.
 ArmTrackingResult run_arm_tracking(const ArmModel& arm, const ArmTrackingOptions& options);
 
+// The true arm following a sampled joint reference (JointReference's second
+// constructor) under `controller`'s law on the controller's `model`, from
+// the reference's first sample: the identification's measured runs
+// (python/mobman/identification/arm.py), whose sensors are the caller's, so
+// the plant has no disturbance and no noise. The loop runs on the reference's
+// grid (its t0 and dt; simulation.dt must equal it) for simulation.duration,
+// at most the reference's length. Throws ModelError on bad options.
+sim::RunResult run_arm_joint_tracking(const ArmModel& truth, const ArmModel& model, const JointReference& reference,
+                                      const ArmControllerOptions& controller,
+                                      const sim::SimulationOptions& simulation);
+
 // The feasibility of a flange path sampled every dt over duration.
 FeasibilityReport arm_path_feasibility(const ArmModel& arm, const ArmPathOptions& path, double duration, double dt);
 

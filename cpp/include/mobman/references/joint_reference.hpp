@@ -114,6 +114,14 @@ class JointReference {
                  FeasibilityReport& report);
   // The same, keeping the report (report()).
   JointReference(const ArmModel& model, const CartesianPath& path, const JointReferenceOptions& options);
+  // A reference given by its samples on the grid t0 + k dt (an exciting
+  // trajectory of the identification, a recorded motion): q_d, qd_d, qdd_d of
+  // equal length >= 1, every value finite; the flange position by the FK of
+  // `model`, the report's joint position, velocity, acceleration and torque
+  // limits as above (reach and conditioning belong to a path). Throws
+  // ModelError (naming q_d, qd_d, qdd_d, t0 or dt) on bad samples.
+  JointReference(const ArmModel& model, double t0, double dt, std::vector<Vector7d> q_d,
+                 std::vector<Vector7d> qd_d, std::vector<Vector7d> qdd_d);
   const FeasibilityReport& report() const noexcept { return report_; }
 
   // The grid sample nearest to t (clamped to the grid). noexcept, no allocation.
@@ -123,6 +131,8 @@ class JointReference {
   void channels(sim::Log& log) const;
   void record(sim::LogRow& row, const Sample& r) const noexcept;
   sim::StepCount steps() const noexcept { return static_cast<sim::StepCount>(q_.size()); }
+  double t0() const noexcept { return t0_; }
+  double dt() const noexcept { return dt_; }
   const std::vector<Vector7d>& q() const noexcept { return q_; }
   const std::vector<Vector7d>& qd() const noexcept { return qd_; }
   const std::vector<Vector7d>& qdd() const noexcept { return qdd_; }
