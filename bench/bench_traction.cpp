@@ -3,6 +3,7 @@
 // coordinated cut, the log recorded), the configuration of data/traction.toml.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <limits>
 
 #include "mobman/base/tyre_model.hpp"
@@ -28,6 +29,22 @@ void BM_TyreForces4_UniTire(benchmark::State& s) { tyre_forces(s, TyreModel::uni
 BENCHMARK(BM_TyreForces4_Burckhardt);
 BENCHMARK(BM_TyreForces4_MagicFormula);
 BENCHMARK(BM_TyreForces4_UniTire);
+
+// The floor of an exact Magic Formula: only its library calls per wheel (the slip angle's tan, the
+// resultant slip's sqrt, atan and sin; TyreModel::forces), on the same four wheels.
+void BM_MagicFormulaLibmCalls4(benchmark::State& state) {
+  Eigen::Vector4d kappa(0.01, 0.05, -0.2, 0.6), alpha(0.0, 0.02, -0.1, 0.3);
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      const double sy = std::tan(alpha(i)), s = std::sqrt(kappa(i) * kappa(i) + sy * sy);
+      sum += std::sin(1.401 * std::atan(17.16 * s));
+    }
+    benchmark::DoNotOptimize(sum);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_MagicFormulaLibmCalls4);
 
 void BM_SplitMu100s(benchmark::State& state) {
   std::string u = MOBMAN_LWA3_URDF;
