@@ -21,14 +21,20 @@ option(MOBMAN_NATIVE "Compile with -march=native (local benchmarks only)" OFF)
 # UndefinedBehaviorSanitizer, in a build of their own (build/sanitize). Every
 # target is instrumented (a static library and the tests, so the checks see
 # both sides of each call); -fno-sanitize-recover makes any undefined
-# behaviour fatal, so a finding fails ctest. -O1 keeps the instrumented suite
-# fast enough for CI; the Makefile picks the Debug build type, so that
-# assertions (Eigen's index checks among them) stay on.
+# behaviour fatal, so a finding fails ctest. -O2 keeps the instrumented suite
+# fast (measured: the whole suite 4.3 min CPU at -O2, the closed-loop tests
+# alone ~5 min each at -O1); the Makefile picks the Debug build type, so that
+# assertions (Eigen's index checks among them) stay on. Eigen decides from
+# __SANITIZE_ADDRESS__ that malloc is not 16-byte aligned and switches to its
+# own aligned allocator, while Debian's KDL (an oracle of the tests) was built
+# with glibc's: memory allocated on one side and freed on the other was a
+# bad free (four KDL tests). glibc's and ASan's malloc are both 16-byte aligned
+# on 64-bit Linux (Eigen asserts it in Debug), so every side uses malloc.
 option(MOBMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(MOBMAN_SANITIZE)
   set(MOBMAN_SANITIZERS -fsanitize=address,undefined)
-  add_compile_options(${MOBMAN_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -O1)
-  add_compile_definitions(MOBMAN_SANITIZE)
+  add_compile_options(${MOBMAN_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -O2)
+  add_compile_definitions(MOBMAN_SANITIZE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(${MOBMAN_SANITIZERS})
 endif()
 

@@ -465,10 +465,29 @@ void check_text(const std::string& x) {
 
 }  // namespace
 
+namespace {
+
+// urdfdom's links own their children (shared pointers): in a URDF with a cycle
+// (refused by require_tree) the links of the cycle own each other and outlive
+// the model. Releasing every link's children when the model goes breaks it.
+struct ParsedUrdf {
+  urdf::ModelInterfaceSharedPtr model;
+  ~ParsedUrdf() {
+    if (!model) return;
+    for (auto& named : model->links_) {
+      named.second->child_links.clear();
+      named.second->child_joints.clear();
+    }
+  }
+};
+
+}  // namespace
+
 ArmModel load_urdf_string(const std::string& xml, const std::string& base_link, const std::string& tip_link,
                           const UrdfOptions& options) {
   check_text(xml);
-  urdf::ModelInterfaceSharedPtr m;
+  ParsedUrdf parsed;
+  urdf::ModelInterfaceSharedPtr& m = parsed.model;
   {
     ErrorCollector errors;
     m = urdf::parseURDF(xml);
