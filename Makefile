@@ -1,6 +1,6 @@
 # make demo: set up everything, then run every seed experiment into mobman-out/.
-# make test: set up everything, then ctest (C++) and pytest (Python).
-# make sanitize: the C++ tests under AddressSanitizer and UBSan.
+# make test: set up everything, then ctest (C++, under AddressSanitizer and UBSan) and pytest (Python).
+# make sanitize: the C++ tests under AddressSanitizer and UBSan (make test's ctest).
 # make fuzz: each fuzz harness (fuzz/) for FUZZ_TIME seconds.
 # make mutate: the mutation suite (tests/mutation/mutants.toml, docs/testing.md).
 # Set-up: Debian packages (when missing), .venv, the package with its test extras.
@@ -63,10 +63,10 @@ demo: install
 # The C++ builds find ProxSuite (a build requirement, pyproject.toml) in .venv.
 CMAKE_PY := -DPython_EXECUTABLE=$(abspath $(VENV))/bin/python
 
-cpp-test: system-deps $(BUILD_DEPS_STAMP)
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON $(CMAKE_PY)
-	cmake --build $(BUILD) -j $(JOBS)
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+# The C++ tests run in the sanitized build (below; docs/design.md, "Build"):
+# its library is the one build of the C++ core besides the package's, and the
+# C++ examples build against the pip-installed package in .venv, as a user's.
+cpp-test: install sanitize
 
 # The oracles (Pinocchio, PyKDL) are installed above: a missing one fails
 # the run instead of skipping its tests (tests/python/conftest.py); the
@@ -81,8 +81,9 @@ test: install cpp-test py-test
 SANITIZE_BUILD := build/sanitize
 SANITIZE_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1 \
                 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-sanitize: system-deps $(BUILD_DEPS_STAMP)
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DMOBMAN_SANITIZE=ON -DMOBMAN_BUILD_TESTS=ON $(CMAKE_PY)
+sanitize: install
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DMOBMAN_SANITIZE=ON -DMOBMAN_BUILD_TESTS=ON \
+	  -DMOBMAN_EXAMPLE_PREFIX=$(abspath $(VENV)) $(CMAKE_PY)
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS)
 

@@ -10,23 +10,28 @@ include(GoogleTest)
 gtest_discover_tests(mobman_tests DISCOVERY_TIMEOUT 60)
 
 # The C++ example is built against the installed package (find_package(mobman)),
-# exactly as a user would: install into the build tree, configure, build, run.
-# Not in the sanitized build (make sanitize): the example is compiled without
-# the sanitizers, so it cannot link the instrumented library, and what it
-# tests (the installed package) is the same in both builds.
-if(MOBMAN_SANITIZE)
+# exactly as a user would: configure, build, run. MOBMAN_EXAMPLE_PREFIX names
+# an installed package (make test: the pip-installed one in .venv); without it
+# this build is installed into the build tree first. The sanitized build needs
+# the former: the example is compiled without the sanitizers (its own CMake
+# project), so it cannot link this build's instrumented library.
+set(MOBMAN_EXAMPLE_PREFIX "" CACHE PATH "Installed mobman package the C++ example tests build against")
+if(MOBMAN_EXAMPLE_PREFIX)
+  set(MOBMAN_TEST_PREFIX ${MOBMAN_EXAMPLE_PREFIX})
+elseif(MOBMAN_SANITIZE)
   return()
+else()
+  set(MOBMAN_TEST_PREFIX ${PROJECT_BINARY_DIR}/test-install)
+  add_test(NAME example_install
+    COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${MOBMAN_TEST_PREFIX})
+  set_tests_properties(example_install PROPERTIES FIXTURES_SETUP example_installed)
 endif()
-set(MOBMAN_TEST_PREFIX ${PROJECT_BINARY_DIR}/test-install)
-add_test(NAME example_install
-  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${MOBMAN_TEST_PREFIX})
 add_test(NAME example_configure
   COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR}/examples/cpp -B ${PROJECT_BINARY_DIR}/example
           -DCMAKE_PREFIX_PATH=${MOBMAN_TEST_PREFIX} -DCMAKE_BUILD_TYPE=Release)
 add_test(NAME example_build COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}/example)
 add_test(NAME example_run
   COMMAND ${PROJECT_BINARY_DIR}/example/lwa3_example ${MOBMAN_TEST_PREFIX}/share/mobman/lwa3.urdf)
-set_tests_properties(example_install PROPERTIES FIXTURES_SETUP example_installed)
 set_tests_properties(example_configure PROPERTIES FIXTURES_REQUIRED example_installed FIXTURES_SETUP example_configured)
 set_tests_properties(example_build PROPERTIES FIXTURES_REQUIRED example_configured FIXTURES_SETUP example_built)
 set_tests_properties(example_run PROPERTIES FIXTURES_REQUIRED example_built PASS_REGULAR_EXPRESSION "flange at q=0: +0 +0 +1.2902")
