@@ -11,11 +11,16 @@ ArmModel believed_arm(const ArmModel& truth, const ArmTrackingOptions& o) { retu
 
 namespace {
 
-template <class Controller>
-sim::RunResult run_with(const ArmPlant& plant, Controller& controller, const JointReference& ref,
-                        const ArmTrackingOptions& o, const sim::LoopSettings& loop) {
-  const ArmReferenceSample r0 = ref.sample(loop.t0);
-  return sim::run(plant, controller, ref, ArmPlant::state(r0.q - o.initial_error, r0.qd), loop);
+// The plant from x0 along ref under the controller of `c` on the controller's model `belief`.
+sim::RunResult run_controlled(const ArmPlant& plant, const ArmModel& belief, const ArmControllerOptions& c,
+                              const JointReference& ref, const ArmPlant::State& x0, const sim::LoopSettings& loop) {
+  const JointGains gains = c.gains();
+  if (c.kind == ArmControllerKind::kComputedTorque) {
+    ComputedTorque ctl(belief, gains, c.friction_compensation, c.hold_compensation ? loop.dt : 0.0);
+    return sim::run(plant, ctl, ref, x0, loop);
+  }
+  PdGravity ctl(belief, gains, ref.sample(loop.t0).q, c.friction_compensation);
+  return sim::run(plant, ctl, ref, x0, loop);
 }
 
 }  // namespace
@@ -30,15 +35,8 @@ ArmTrackingResult run_arm_tracking(const ArmModel& arm, const ArmTrackingOptions
   const JointReference ref(truth, path, o.trajectory.on_grid(loop.t0, loop.dt, loop.steps), res.report);
   if (!res.report.complete) return res;
   const ArmPlant plant(truth, o.plant.disturbance, o.noise);
-  const JointGains gains = o.controller.gains();
-  if (o.controller.kind == ArmControllerKind::kComputedTorque) {
-    ComputedTorque ctl(belief, gains, o.controller.friction_compensation,
-                       o.controller.hold_compensation ? loop.dt : 0.0);
-    res.run = run_with(plant, ctl, ref, o, loop);
-  } else {
-    PdGravity ctl(belief, gains, ref.sample(loop.t0).q, o.controller.friction_compensation);
-    res.run = run_with(plant, ctl, ref, o, loop);
-  }
+  const ArmReferenceSample r0 = ref.sample(loop.t0);
+  res.run = run_controlled(plant, belief, o.controller, ref, ArmPlant::state(r0.q - o.initial_error, r0.qd), loop);
   return res;
 }
 
@@ -57,14 +55,7 @@ sim::RunResult run_arm_joint_tracking(const ArmModel& truth, const ArmModel& mod
   loop.t0 = reference.t0();
   const ArmPlant plant(truth);
   const ArmReferenceSample r0 = reference.sample(loop.t0);
-  const ArmPlant::State x0 = ArmPlant::state(r0.q, r0.qd);
-  const JointGains gains = controller.gains();
-  if (controller.kind == ArmControllerKind::kComputedTorque) {
-    ComputedTorque ctl(model, gains, controller.friction_compensation, controller.hold_compensation ? loop.dt : 0.0);
-    return sim::run(plant, ctl, reference, x0, loop);
-  }
-  PdGravity ctl(model, gains, r0.q, controller.friction_compensation);
-  return sim::run(plant, ctl, reference, x0, loop);
+  return run_controlled(plant, model, controller, reference, ArmPlant::state(r0.q, r0.qd), loop);
 }
 
 FeasibilityReport arm_path_feasibility(const ArmModel& arm, const ArmPathOptions& p, double duration, double dt) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mobman/base/slip.hpp"
+#include "mobman/base/wheel_friction.hpp"
 #include "mobman/math/angles.hpp"
 
 namespace mobman {
@@ -18,7 +19,7 @@ TractionBasePlant::TractionBasePlant(const BaseParams& vehicle, const TractionBa
   const double m = vehicle.mass, L = vehicle.wheelbase();
   wx_ << -a, b, b, -a;
   wy_ << c, c, -c, -c;
-  fz0_ << vehicle.rear_wheel_load(), vehicle.front_wheel_load(), vehicle.front_wheel_load(), vehicle.rear_wheel_load();
+  fz0_ = wheel_normal_loads(vehicle);  // (3.94)
   // Braking (a_x < 0) loads the front; turning left (a_y > 0) loads the right.
   load_x_ << 1.0, -1.0, -1.0, 1.0;
   load_x_ *= m * h / (2.0 * L);

@@ -40,6 +40,7 @@ import scipy.stats
 from mobman import _core
 from mobman.base import SkidSteer
 from mobman.config import Domain, integer, number, renamed, settings, vector
+from mobman.identification.arm import torque_rel_rms
 from mobman.scenarios import require_ok
 
 PARAMETERS = ("m", "I", "mu_longitudinal", "mu_lateral")       # the physical parameters identified (with x_ICR)
@@ -470,8 +471,8 @@ def _check_tables(base: Mapping, where: str) -> None:
 
 
 def _rel_rms(measured: np.ndarray, predicted: np.ndarray) -> list[float]:
-    """Relative RMS error per column: rms(predicted - measured) / rms(measured)."""
-    return [float(v) for v in np.sqrt(np.mean((predicted - measured) ** 2, axis=0) / np.mean(measured ** 2, axis=0))]
+    """Relative RMS error per column, rms(predicted - measured) / rms(measured): the arm's formula."""
+    return torque_rel_rms(predicted, measured).tolist()
 
 
 def _truth_x_icr(log: Mapping, keep: np.ndarray) -> float:

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mobman/base/slip.hpp"
+#include "mobman/base/wheel_friction.hpp"
 #include "mobman/math/angles.hpp"
 #include "mobman/model/model_error.hpp"
 
@@ -37,8 +38,7 @@ TractionBaseController::TractionBaseController(const BaseParams& vehicle, const 
           WheelPi(opt_.pi, dt, "controller.pi"), WheelPi(opt_.pi, dt, "controller.pi")},
       speed_loop_(body_loop(vehicle.mass, opt_.body_bandwidth), dt, "controller"),
       yaw_loop_(body_loop(vehicle.yaw_inertia, opt_.body_bandwidth), dt, "controller"),
-      fz0_(vehicle.rear_wheel_load(), vehicle.front_wheel_load(), vehicle.front_wheel_load(),
-           vehicle.rear_wheel_load()) {
+      fz0_(wheel_normal_loads(vehicle)) {
   last_limit_.setConstant(opt_.slip_limit);
   if (opt_.slip_limit_kind != SlipLimitKind::kEstimated) return;
   const WheelDynamics dynamics{wheel.wheel_inertia, wheel.wheel_damping, vehicle.wheel_radius};
