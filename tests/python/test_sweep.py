@@ -122,7 +122,11 @@ def test_a_killed_dask_worker_loses_no_sample(serial, tmp_path):
 
 
 def test_an_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path):
-    study = _study(tmp_path, samples=20)
+    # 200 samples of ~10-40 ms: the run lasts seconds after its second part (a part per 0.5 s), so the kill
+    # lands mid-run on a fast machine too (40 samples once finished between two polls).
+    draws = 100
+    total = 2 * draws
+    study = _study(tmp_path, samples=draws)
     out = tmp_path / "out"
     command = [sys.executable, "-m", "mobman.cli", "sweep", str(study), "--workers", "1", "--out", str(out), "--quiet"]
     proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
@@ -133,9 +137,9 @@ def test_an_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path):
     proc.wait()
     assert not (out / "samples.parquet").exists(), "the run finished before it was killed: nothing tested"
     written = sum(pq.read_table(p).num_rows for p in (out / "parts").glob("part-*.parquet"))
-    assert 0 < written < 40
+    assert 0 < written < total
     resumed = subprocess.run(command, capture_output=True, text=True, check=True)
-    assert f"{40 - written} samples run" in resumed.stdout
+    assert f"{total - written} samples run" in resumed.stdout
     expected = sweep.run(study, tmp_path / "uninterrupted", executor="local", workers=2, figures_too=False)
     table = pq.read_table(out / "samples.parquet")
     assert _reproducible(table) == _reproducible(expected.table)
