@@ -30,13 +30,13 @@ from pathlib import Path
 import numpy as np
 import scipy.linalg
 import scipy.optimize
-import scipy.signal
 import scipy.stats
 import threadpoolctl
 import tomli_w
 
 from mobman import _core
 from mobman.arm import Arm
+from mobman.identification.filtering import zero_phase_low_pass
 
 INERTIAL_NAMES = ("m", "mx", "my", "mz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz")  # regressor.hpp's order
 FRICTION_NAMES = ("viscous", "coulomb", "static")  # b_v, b_d, b_s of (3.57)
@@ -467,11 +467,9 @@ def process(recorded: dict, sensors: Sensors, period: float) -> Measurement:
     per = int(round(period / dt))
     if per < 2 or len(t) % per:
         raise ValueError(f"period: {len(t)} samples of {dt:g} s are not a whole number of periods of {period} s")
-    if sensors.cutoff_hz >= 0.5 / dt:
-        raise ValueError(f"cutoff_hz: must be below the Nyquist frequency {0.5 / dt:g} Hz, got {sensors.cutoff_hz}")
     q_avg, tau_avg = (x.reshape(-1, per, x.shape[1]).mean(axis=0) for x in (q, tau))
-    sos = scipy.signal.butter(sensors.filter_order, sensors.cutoff_hz, fs=1 / dt, output="sos")
-    q_f, tau_f = (scipy.signal.sosfiltfilt(sos, np.tile(x, (3, 1)), axis=0)[per:2 * per] for x in (q_avg, tau_avg))
+    q_f, tau_f = (zero_phase_low_pass(np.tile(x, (3, 1)), dt, sensors.cutoff_hz, sensors.filter_order,
+                                      "cutoff_hz")[per:2 * per] for x in (q_avg, tau_avg))
     qd = (np.roll(q_f, -1, axis=0) - np.roll(q_f, 1, axis=0)) / (2 * dt)
     qdd = (np.roll(q_f, -1, axis=0) - 2 * q_f + np.roll(q_f, 1, axis=0)) / dt ** 2
     keep = slice(0, per, sensors.decimation)

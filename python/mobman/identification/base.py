@@ -34,13 +34,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.integrate
 import scipy.linalg
-import scipy.signal
 import scipy.stats
 
 from mobman import _core
 from mobman.base import SkidSteer
 from mobman.config import Domain, integer, number, renamed, settings, vector
 from mobman.identification.arm import torque_rel_rms
+from mobman.identification.filtering import zero_phase_low_pass
 from mobman.scenarios import require_ok
 
 PARAMETERS = ("m", "I", "mu_longitudinal", "mu_lateral")       # the physical parameters identified (with x_ICR)
@@ -200,18 +200,6 @@ def _times(t) -> tuple[np.ndarray, float]:
     return t, dt
 
 
-def _low_pass(x: np.ndarray, dt: float, cutoff: float, key: str, order: int) -> np.ndarray:
-    """Zero-phase Butterworth low-pass along time (sosfiltfilt: forward and backward), cut-off `cutoff` [Hz]."""
-    if cutoff >= 0.5 / dt:
-        raise ValueError(f"filter.{key}: must be < the Nyquist frequency {0.5 / dt:g} Hz of the samples, "
-                         f"got {cutoff:g}")
-    sos = scipy.signal.butter(order, cutoff, fs=1.0 / dt, output="sos")
-    pad = 3 * (2 * len(sos) + 1)
-    if len(x) <= pad:
-        raise ValueError(f"t: needs more than {pad} samples for the filter of order {order}, got {len(x)}")
-    return scipy.signal.sosfiltfilt(sos, x, axis=0)
-
-
 def signals(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, vehicle: SkidSteer,
             s: Settings) -> Signals:
     """The signals of the regression from the measurements at the uniformly sampled times t (N,) [s]: pose (N, 3)
@@ -224,14 +212,14 @@ def signals(t, pose, wheel_angle, yaw_rate, lateral_acceleration, current, vehic
                _measured(yaw_rate, "yaw_rate", None, t), _measured(lateral_acceleration, "lateral_acceleration",
                                                                   None, t), _measured(current, "current", 2, t)]
     p = vehicle.params
-    f = _low_pass(np.column_stack(columns), dt, s.cutoff, "cutoff", s.order)
+    f = zero_phase_low_pass(np.column_stack(columns), dt, s.cutoff, s.order, "filter.cutoff")
     d = lambda x: np.gradient(x, dt, axis=0)  # noqa: E731
     q_dot = d(f[:, 0:3])
     v = p["wheel_radius"] * d(f[:, 3:5]).mean(axis=1)      # (3.86): no longitudinal slip (3.77)
     omega = f[:, 5]
     v_y_pose = -np.sin(f[:, 2]) * q_dot[:, 0] + np.cos(f[:, 2]) * q_dot[:, 1]  # (3.76) inverted
     v_y_imu = scipy.integrate.cumulative_trapezoid(f[:, 6] - v * omega, dx=dt, initial=0.0)  # a_y = v_y_dot + v omega
-    slow = lambda x: _low_pass(x, dt, s.pose_cutoff, "pose_cutoff", s.order)  # noqa: E731
+    slow = lambda x: zero_phase_low_pass(x, dt, s.pose_cutoff, s.order, "filter.pose_cutoff")  # noqa: E731
     v_y = slow(v_y_pose) + v_y_imu - slow(v_y_imu)
     tau = 2 * p["gear_ratio"] * p["torque_constant"] * f[:, 7:9]  # (3.70)
     force = np.column_stack([tau.sum(axis=1), p["half_track"] * (tau[:, 1] - tau[:, 0])]) / p["wheel_radius"]
@@ -253,7 +241,7 @@ def _regression_samples(x: np.ndarray, dt: float, s: Settings) -> np.ndarray:
     Gautier, "Model identification", Springer Handbook of Robotics, ch. 6): the equation is linear in theta, so
     it stays exact, while the torque noise and the friction's nonlinearity at noisy velocities are averaged."""
     keep = _keep(len(x), dt, s)
-    y = _low_pass(x.reshape(len(x), -1), dt, s.regression_cutoff, "regression_cutoff", s.order)
+    y = zero_phase_low_pass(x.reshape(len(x), -1), dt, s.regression_cutoff, s.order, "filter.regression_cutoff")
     return y.reshape(x.shape)[keep]
 
 
