@@ -30,10 +30,13 @@ option(MOBMAN_NATIVE "Compile with -march=native (local benchmarks only)" OFF)
 # with glibc's: memory allocated on one side and freed on the other was a
 # bad free (four KDL tests). glibc's and ASan's malloc are both 16-byte aligned
 # on 64-bit Linux (Eigen asserts it in Debug), so every side uses malloc.
+# -g1 (after Debug's -g, so it wins): line tables for the reports' stack
+# traces, no variable info, which costs make test's build a quarter of its
+# time (one controller: 14.2 s at -g, 10.3 s at -g1).
 option(MOBMAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(MOBMAN_SANITIZE)
   set(MOBMAN_SANITIZERS -fsanitize=address,undefined)
-  add_compile_options(${MOBMAN_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -O2)
+  add_compile_options(${MOBMAN_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer -O2 -g1)
   add_compile_definitions(MOBMAN_SANITIZE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(${MOBMAN_SANITIZERS})
 endif()
