@@ -145,6 +145,44 @@ def test_a_trajectory_that_does_not_move_a_joint_is_reported_with_its_unidentifi
     ida.excitation(basis, moving, SETTINGS["estimation"]["rank_tolerance"])  # moving: no error
 
 
+@pytest.mark.parametrize("section, key, value, message", [
+    ("base_parameters", "samples", 0, r"must be an integer in \[1, 1000000\], got 0"),
+    ("base_parameters", "tolerance", 1.0, r"must be in \(0, 1\), got 1"),
+    ("excitation", "harmonics", 2.5, "expected an integer"),
+    ("excitation", "limit_fraction", 0.0, r"must be in \(0, 1\], got 0"),
+    ("excitation", "home", [0.0] * 6, "needs 7 entries, got 6"),
+    ("workspace", "min_radius", -0.1, "must be >= 0"),
+    ("run", "periods", 0, r"must be an integer in \[1, 10000\]"),
+    ("run", "damping", [1.0] * 6 + [float("nan")], "entry 6 must be > 0, got nan"),
+    ("sensors", "torque_noise_fraction", 1.0, r"must be in \[0, 1\), got 1"),
+    ("sensors", "filter_order", True, "expected an integer"),
+    ("estimation", "prior_weight", -1.0, "must be >= 0, got -1"),  # was sqrt's 'math domain error'
+    ("estimation", "max_evaluations", 0, r"must be an integer in \[1, 10000000\]"),  # was scipy's max_nfev
+    ("estimation", "max_relative_std", -1.0, "must be > 0"),  # was accepted: nothing identifiable
+    ("validation", "seed", -3, "must be an integer >= 0"),
+    ("write_back", "tracking_factor", 0.5, "must be >= 1"),
+])
+def test_every_setting_is_refused_out_of_its_domain_naming_its_key(prior, section, key, value, message):
+    table = {**SETTINGS, section: {**SETTINGS[section], key: value}}
+    with pytest.raises(ValueError, match=rf"^arm\.{section}\.{key}: ({message})"):
+        ida.read_settings(table, prior.dof)
+    with pytest.raises(ValueError, match=rf"^arm\.{section}\.{key}: "):  # before any part of the pipeline runs
+        ida.identify(prior, prior, table)
+
+
+def test_a_missing_or_unknown_setting_is_refused_naming_it(prior):
+    excitation = dict(SETTINGS["excitation"])
+    del excitation["maxiter"]
+    with pytest.raises(ValueError, match=r"^arm\.excitation\.maxiter: missing"):
+        ida.read_settings({**SETTINGS, "excitation": excitation}, prior.dof)
+    with pytest.raises(ValueError, match=r"^arm\.sensors\.cutoff: unknown key; allowed: \['cutoff_hz'"):
+        ida.read_settings({**SETTINGS, "sensors": {**SETTINGS["sensors"], "cutoff": 5.0}}, prior.dof)
+    with pytest.raises(ValueError, match=r"^arm\.run: expected a table, got float"):
+        ida.read_settings({**SETTINGS, "run": 1.0}, prior.dof)
+    read = ida.read_settings(SETTINGS, prior.dof)  # the defaults pass, converted
+    assert read["run"]["natural_frequency"].shape == (7,) and isinstance(read["excitation"]["period"], float)
+
+
 def test_inertia_key_of_the_toml_layout_is_checked():
     cfg = config.defaults("lwa3.toml")
     cfg["joints"][2]["inertia"] = [[1.0, 0.0], [0.0, 1.0]]

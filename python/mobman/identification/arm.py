@@ -24,6 +24,7 @@ import functools
 import math
 import os
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -36,11 +37,77 @@ import tomli_w
 
 from mobman import _core
 from mobman.arm import Arm
+from mobman.config import Domain, integer, join, number, settings
 from mobman.identification.filtering import zero_phase_low_pass
 
 INERTIAL_NAMES = ("m", "mx", "my", "mz", "Ixx", "Ixy", "Iyy", "Ixz", "Iyz", "Izz")  # regressor.hpp's order
 FRICTION_NAMES = ("viscous", "coulomb", "static")  # b_v, b_d, b_s of (3.57)
 _I10 = len(INERTIAL_NAMES)
+
+
+_UNIT_OPEN = Domain(0.0, 1.0, lower_open=True, upper_open=True)
+# The [arm] table of data/identification.toml: each key's domain, declared once. read_settings checks a table
+# against them, and the options dataclasses below (Workspace, ExcitationOptions, Sensors) their fields.
+_SECTIONS = {
+    "base_parameters": {"samples": integer(Domain.between(1, 1e6)), "tolerance": number(_UNIT_OPEN)},
+    "excitation": {"period": number(Domain.positive()), "harmonics": integer(Domain.between(1, 100)),
+                   "samples": integer(Domain.between(2, 1e6)),
+                   "limit_fraction": number(Domain(0.0, 1.0, lower_open=True)),
+                   "maxiter": integer(Domain.between(1, 1e6))},
+    "workspace": {"min_height": number(Domain.finite()), "min_radius": number(Domain.non_negative())},
+    "run": {"periods": integer(Domain.between(1, 1e4)), "dt": number(Domain.positive()),
+            "friction_smoothing_velocity": number(Domain.positive())},
+    "sensors": {"encoder_resolution": number(Domain.positive()),
+                "torque_noise_fraction": number(Domain(0.0, 1.0, upper_open=True)),
+                "filter_order": integer(Domain.between(1, 10)), "cutoff_hz": number(Domain.positive()),
+                "decimation": integer(Domain.between(1, 1e6))},
+    "estimation": {"rank_tolerance": number(_UNIT_OPEN), "confidence": number(_UNIT_OPEN),
+                   "prior_weight": number(Domain.non_negative()),
+                   "max_evaluations": integer(Domain.between(1, 1e7)),
+                   "max_relative_std": number(Domain.positive())},
+    "validation": {"seed": integer(Domain.non_negative())},
+    "write_back": {"tracking_factor": number(Domain.at_least(1.0))},
+}
+_JOINT_VECTORS = {"excitation": {"home": Domain.finite()},  # one entry per joint
+                  "run": {"natural_frequency": Domain.positive(), "damping": Domain.positive()}}
+_SEED = integer(Domain.non_negative())
+
+
+def _check_keys(table, allowed: set, where: str) -> None:
+    """table is a table holding exactly the keys `allowed` (ValueError naming the missing or unknown one)."""
+    if not isinstance(table, Mapping):
+        raise ValueError(f"{where}: expected a table, got {type(table).__name__}")
+    missing, unknown = sorted(allowed - set(table)), sorted(set(table) - allowed)
+    if missing:
+        raise ValueError(f"{join(where, missing[0])}: missing (the table needs {sorted(allowed)})")
+    if unknown:
+        raise ValueError(f"{join(where, unknown[0])}: unknown key; allowed: {sorted(allowed)}")
+
+
+def read_settings(table: Mapping, dof: int, where: str = "arm") -> dict:
+    """The [arm] table of data/identification.toml (at `where`) checked key by key against its declarations
+    (ValueError 'arm.excitation.harmonics: must be ...'), the joint vectors of `dof` entries; its values
+    converted (numbers to float, joint vectors to arrays). [arm.truth] is read by mobman.ModelScaling."""
+    _check_keys(table, {"seed", "truth", *_SECTIONS}, where)
+    out = {"seed": _SEED.read(table["seed"], join(where, "seed")), "truth": table["truth"]}
+    out.update({name: read_section(table[name], name, dof, where) for name in _SECTIONS})
+    return out
+
+
+def read_section(table: Mapping, name: str, dof: int, where: str = "arm") -> dict:
+    """One table of [arm] (`name`: base_parameters, excitation, ..., write_back) checked as read_settings does."""
+    declared, vectors, at = _SECTIONS[name], _JOINT_VECTORS.get(name, {}), join(where, name)
+    _check_keys(table, set(declared) | set(vectors), at)
+    out = settings(table, declared, at)
+    out.update({k: d.vector(table[k], join(at, k), dof) for k, d in vectors.items()})
+    return out
+
+
+def _fields(options, section: str) -> None:
+    """The fields of a frozen options dataclass named as in [arm.<section>], checked and converted in place."""
+    declared = {k: d for k, d in _SECTIONS[section].items() if hasattr(options, k)}
+    for key, value in settings({k: getattr(options, k) for k in declared}, declared).items():
+        object.__setattr__(options, key, value)
 
 
 def parameter_names(arm: Arm) -> list[str]:
@@ -65,6 +132,17 @@ def _positive(value, name: str) -> float:
     if x.ndim != 0 or not x > 0:
         raise ValueError(f"{name}: expected one finite number > 0, got {value!r}")
     return float(x)
+
+
+def _argument(declared, value, name: str):
+    """A number argument through the boundary's conversion (TypeError for a wrong type, numpy scalars and 0-d
+    arrays accepted), then its declared domain (_SECTIONS)."""
+    if declared.kind == "integer":
+        return declared.read(value, name)
+    x = _core._real_array(value, name)
+    if x.ndim != 0:
+        raise ValueError(f"{name}: expected one number, got shape {x.shape}")
+    return declared.read(float(x), name)
 
 
 def _finite_result(name: str, *arrays) -> None:
@@ -136,9 +214,8 @@ class BaseParameters:
 def random_states(arm: Arm, samples: int, seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(q, qd, qdd), each (samples, n): uniform inside the position (at most +-pi), velocity and acceleration
     limits (velocities down to zero, where the Stribeck term acts)."""
-    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 1:
-        raise ValueError(f"samples: expected an integer >= 1, got {samples!r}")
-    rng = np.random.default_rng(seed)
+    samples = _argument(_SECTIONS["base_parameters"]["samples"], samples, "samples")
+    rng = np.random.default_rng(_argument(_SEED, seed, "seed"))
     lower, upper = arm.joint_limits
     shape = (int(samples), arm.dof)
     q = rng.uniform(np.maximum(lower, -np.pi), np.minimum(upper, np.pi), shape)
@@ -149,8 +226,7 @@ def base_parameters(arm: Arm, samples: int, seed: int, tolerance: float) -> Base
     """The base parameters of `arm` (Gautier 1991): QR with column pivoting (scipy.linalg.qr) of the regressor
     (smooth friction, as simulated) stacked at `samples` random states (random_states); a column whose |R_ii|
     is at most tolerance |R_00| is a combination of the pivots before it. tolerance in (0, 1)."""
-    if not _positive(tolerance, "tolerance") < 1.0:
-        raise ValueError(f"tolerance: expected a number in (0, 1), got {tolerance!r}")
+    tolerance = _argument(_SECTIONS["base_parameters"]["tolerance"], tolerance, "tolerance")
     W = _rows(arm.regressor(*random_states(arm, samples, seed), smooth=True))
     if W.shape[0] < W.shape[1]:
         raise ValueError(f"samples: {samples} states give {W.shape[0]} rows for {W.shape[1]} parameters; "
@@ -221,10 +297,7 @@ class Workspace:
     min_radius: float  # flange distance from the base's z axis > min_radius [m]
 
     def __post_init__(self):
-        for key in ("min_height", "min_radius"):
-            value = getattr(self, key)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise ValueError(f"{key}: expected a finite number [m], got {value!r}")
+        _fields(self, "workspace")
 
     def margins(self, arm: Arm, q: np.ndarray) -> np.ndarray:
         """(T, 2): height - min_height and radius - min_radius of the flange at configurations q (T, n)."""
@@ -287,12 +360,9 @@ class ExcitationOptions:
     home: tuple             # q_0 of the initial guess [rad]
 
     def __post_init__(self):
-        if not (0.0 < self.limit_fraction <= 1.0):
-            raise ValueError(f"limit_fraction: expected a number in (0, 1], got {self.limit_fraction!r}")
-        for key in ("harmonics", "samples", "maxiter"):
-            value = getattr(self, key)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ValueError(f"{key}: expected an integer >= 1, got {value!r}")
+        _fields(self, "excitation")
+        home = _core._real_array(self.home, "home")
+        object.__setattr__(self, "home", tuple(_JOINT_VECTORS["excitation"]["home"].vector(home, "home", home.size)))
 
 
 def random_trajectory(arm: Arm, options: ExcitationOptions, workspace: Workspace, seed: int) -> FourierTrajectory:
@@ -301,7 +371,7 @@ def random_trajectory(arm: Arm, options: ExcitationOptions, workspace: Workspace
     home = np.asarray(options.home, dtype=float)
     if home.shape != (arm.dof,):
         raise ValueError(f"home: expected {arm.dof} joint angles, got {options.home!r}")
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(_argument(_SEED, seed, "seed"))
     L = options.harmonics
     traj = FourierTrajectory(options.period, home, rng.uniform(-1, 1, (arm.dof, L)) / np.arange(1, L + 1),
                              rng.uniform(-1, 1, (arm.dof, L)) / np.arange(1, L + 1))
@@ -385,16 +455,11 @@ class Sensors:
     seed: int                     # of the torque noise
 
     def __post_init__(self):
-        for key in ("encoder_resolution", "cutoff_hz"):
-            value = getattr(self, key)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{key}: expected a finite number > 0, got {value!r}")
-        for key in ("filter_order", "decimation"):
-            value = getattr(self, key)
-            if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ValueError(f"{key}: expected an integer >= 1, got {value!r}")
-        if not (np.all(np.isfinite(self.torque_noise_std)) and np.all(np.asarray(self.torque_noise_std) >= 0)):
-            raise ValueError(f"torque_noise_std: expected finite numbers >= 0 [N m], got {self.torque_noise_std!r}")
+        _fields(self, "sensors")
+        std = _core._real_array(self.torque_noise_std, "torque_noise_std")
+        object.__setattr__(self, "torque_noise_std", tuple(Domain.non_negative().vector(std, "torque_noise_std",
+                                                                                        std.size)))
+        object.__setattr__(self, "seed", _SEED.read(self.seed, "seed"))
 
 
 @dataclass(frozen=True)
@@ -490,7 +555,7 @@ def excitation(basis: BaseParameters, Y_b: np.ndarray, tolerance: float) -> np.n
     """Singular values of the column-equilibrated base regressor (each column over its norm), relative to the
     largest. Raises RankDeficientError if one is at most `tolerance` (or a column is zero): those directions of
     pi_b do not change the torques along the trajectory, so no estimate of them is returned."""
-    tolerance = _positive(tolerance, "tolerance")
+    tolerance = _argument(_SECTIONS["estimation"]["rank_tolerance"], tolerance, "tolerance")
     Y_b = _core._real_array(Y_b, "Y_b")
     if Y_b.ndim < 2 or Y_b.shape[-1] != basis.count or Y_b.size < basis.count ** 2:
         raise ValueError(f"Y_b: expected (..., n, {basis.count}) with at least {basis.count} rows, got {Y_b.shape}")
@@ -543,9 +608,7 @@ def _covariance_estimate(method, A, b, x, row_joint, n, confidence, weights_std,
 def least_squares(Y_b: np.ndarray, tau: np.ndarray, joint_std: np.ndarray | None, confidence: float) -> Estimate:
     """Ordinary (joint_std None) or weighted least squares of tau (N, n) = Y_b (N, n, n_b) pi_b, each joint's rows
     divided by its noise std joint_std (n,) (Gautier 1997)."""
-    confidence = _positive(confidence, "confidence")
-    if not confidence < 1.0:
-        raise ValueError(f"confidence: expected a number in (0, 1), got {confidence!r}")
+    confidence = _argument(_SECTIONS["estimation"]["confidence"], confidence, "confidence")
     Y_b, tau = _core._real_array(Y_b, "Y_b"), _core._real_array(tau, "tau")
     if Y_b.ndim != 3 or tau.shape != Y_b.shape[:2] or Y_b.shape[0] * Y_b.shape[1] <= Y_b.shape[2]:
         raise ValueError(f"Y_b, tau: expected (N, n, n_b) and (N, n) with N n > n_b, got {Y_b.shape} and {tau.shape}")
@@ -660,6 +723,10 @@ def consistent_estimate(prior: Arm, basis: BaseParameters, Y: np.ndarray, tau: n
     scipy.optimize.least_squares (trust-region reflective), started from and regularised towards the `prior`
     model (the directions the data do not determine stay at the prior). Its base parameters' confidence
     intervals are those of the linearised weighted problem."""
+    declared = _SECTIONS["estimation"]
+    prior_weight = _argument(declared["prior_weight"], prior_weight, "prior_weight")
+    confidence = _argument(declared["confidence"], confidence, "confidence")
+    max_evaluations = _argument(declared["max_evaluations"], max_evaluations, "max_evaluations")
     n = prior.dof
     N = Y.shape[0]
     row_joint = np.tile(np.arange(n), N)
@@ -786,10 +853,8 @@ class ArmIdentification:
 
 def sensors_of(arm: Arm, table: dict, seed: int) -> Sensors:
     """Sensors from a [sensors] table: the torque noise as torque_noise_fraction of each joint's nominal torque."""
-    table = dict(table)
+    table = read_section(table, "sensors", arm.dof, "")
     fraction = table.pop("torque_noise_fraction")
-    if isinstance(fraction, bool) or not isinstance(fraction, (int, float)) or not (0 <= fraction < 1):
-        raise ValueError(f"sensors.torque_noise_fraction: expected a number in [0, 1), got {fraction!r}")
     return Sensors(torque_noise_std=tuple(fraction * arm.nominal_torque_limits), seed=seed, **table)
 
 
@@ -797,6 +862,7 @@ def measure(truth: Arm, model: Arm, trajectory: FourierTrajectory, workspace: Wo
             sensors: Sensors) -> Measurement:
     """check_trajectory, then simulate 1 + run["periods"] periods, drop the first (the loop's transient from the
     model error) and process what the sensors record of the others."""
+    run = read_section(run, "run", truth.dof, "")
     check_trajectory(truth, trajectory, workspace, run["dt"])
     log = simulate(truth, model, trajectory, (1 + run["periods"]) * trajectory.period, run["dt"],
                    run["natural_frequency"], run["damping"])
@@ -809,7 +875,8 @@ def measure(truth: Arm, model: Arm, trajectory: FourierTrajectory, workspace: Wo
 def identify(truth: Arm, prior: Arm, settings: dict) -> ArmIdentification:
     """The whole arm pipeline of this module on the simulated `truth`, the `prior` (nominal) model being what the
     engineer starts from (its friction velocities, the controller of the runs, the consistent estimate's start).
-    settings: the [arm] table of data/identification.toml."""
+    settings: the [arm] table of data/identification.toml (read_settings)."""
+    settings = read_settings(settings, prior.dof)
     timings, clock = {}, time.perf_counter
     start = clock()
     bp = settings["base_parameters"]
@@ -849,6 +916,7 @@ def identify(truth: Arm, prior: Arm, settings: dict) -> ArmIdentification:
 def tracking_errors(truth: Arm, models: dict, trajectory: FourierTrajectory, run: dict) -> dict:
     """name -> max |q_d - q| per joint [rad] of computed torque on each model driving `truth` along `trajectory`
     for one period (simulate)."""
+    run = read_section(run, "run", truth.dof, "")
     out = {}
     for name, model in models.items():
         log = simulate(truth, model, trajectory, trajectory.period, run["dt"], run["natural_frequency"], run["damping"])

@@ -63,6 +63,7 @@ def write_back(prior: Arm, pi: np.ndarray, out: Path, smoothing: float) -> tuple
 
 
 def run_arm(settings: dict, out: Path) -> Result:
+    settings = ida.read_settings(settings, Arm.lwa3().dof)
     truth, prior = models(settings)
     result = ida.identify(truth, prior, settings)
     consistent = result.estimates[CONSISTENT]
