@@ -66,6 +66,11 @@ TEST_P(WholeBodyDynamicsTest, MassMatrixIsTheRneaColumnsAndPositiveDefinite) {
     }
     EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-13);
     EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues()(0), 0.0);
+    // M alone carries only the planar rows into B (ArmBaseRows::kPlanar); with the momentum matrix, all of them.
+    WholeBodyMassMatrix M_full;
+    MomentumMatrix A;
+    whole_body_mass_matrix(mm, s.q, M_full, A);
+    EXPECT_LT((M - M_full).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
 

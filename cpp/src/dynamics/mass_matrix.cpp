@@ -144,6 +144,37 @@ struct Composite {
   }
 };
 
+// The parts of the columns (link-0 frame, by rows) and of Ic_0 that a planar
+// base reads (ArmBaseRows::kPlanar), moved into the parent frame by X: rows
+// f_x, f_y and n_z of the columns; m, h and the zz entry of
+// spatial::to_parent(X, Ic_0), r_z^T I r_z + 2 p.y + m |p|^2 - 2 w_z p_z
+// (r_z = R's row z, y = R h, w = y + m p / 2). A third of the full transform's
+// flops.
+template <int kCap>
+void planar_rows_to_parent(const Pose& X, int n, const double (&Fn)[3][kCap], const double (&Ff)[3][kCap],
+                           const Composite& Ic, ArmBaseForces& out) noexcept {
+  const Matrix3d& R = X.R;
+  const Vector3d& p = X.p;
+  for (int i = 0; i < n; ++i) {
+    const double fx = R(0, 0) * Ff[0][i] + R(0, 1) * Ff[1][i] + R(0, 2) * Ff[2][i];
+    const double fy = R(1, 0) * Ff[0][i] + R(1, 1) * Ff[1][i] + R(1, 2) * Ff[2][i];
+    const double nz = R(2, 0) * Fn[0][i] + R(2, 1) * Fn[1][i] + R(2, 2) * Fn[2][i];
+    double* col = out.columns.col(i).data();
+    col[0] = fx, col[1] = fy;
+    col[5] = nz + p(0) * fy - p(1) * fx;
+  }
+  double y[3], rIr = 0.0;
+  for (int r = 0; r < 3; ++r) {
+    y[r] = R(r, 0) * Ic.h[0] + R(r, 1) * Ic.h[1] + R(r, 2) * Ic.h[2];
+    for (int k = 0; k < 3; ++k) rIr += R(2, r) * Ic.I[r][k] * R(2, k);
+  }
+  out.composite.m = Ic.m;
+  out.composite.h << y[0] + Ic.m * p(0), y[1] + Ic.m * p(1), y[2] + Ic.m * p(2);
+  const double w_z = y[2] + 0.5 * Ic.m * p(2);
+  out.composite.I(2, 2) =
+      rIr + 2.0 * (p(0) * y[0] + p(1) * y[1] + p(2) * y[2]) + Ic.m * p.squaredNorm() - 2.0 * w_z * p(2);
+}
+
 // The CRBA for the kernel K (chain.hpp's dispatch: joint count fixed at
 // compile time so that the loops unroll; placements about x or general), all
 // sines and cosines first, in one backward sweep: at link j the composite
@@ -155,9 +186,10 @@ struct Composite {
 // (the chain's rotation about the base z axis): its sine and cosine are not
 // taken (187 -> 180 ns).
 // With kBase, also the columns' forces and Ic_0 expressed in the frame in
-// which the arm's base has pose `parent` (BaseForces).
+// which the arm's base has pose `parent` (BaseForces); with kPlanar only the
+// parts a planar base reads (ArmBaseRows).
 // M: n x n, written entry by entry (a MatrixJ, or the arm's block of a larger matrix).
-template <class K, bool kBase, class Out>
+template <class K, bool kBase, bool kPlanar, class Out>
 void crba(const ArmModel& model, const double* q, Out&& M, const Pose* parent, ArmBaseForces* out) noexcept {
   constexpr int kCap = chain::kCapacity<K::N>;
   const int n = chain::dof<K::N>(model);
@@ -188,6 +220,10 @@ void crba(const ArmModel& model, const double* q, Out&& M, const Pose* parent, A
     // Link 0 in the parent frame, X = parent P_0 Rz(q_0): every column and Ic_0 moved there.
     const Pose X = *parent * rotate_z(model.joint(0).placement, c[0], s[0]);
     out->columns.resize(6, n);
+    if constexpr (kPlanar) {
+      planar_rows_to_parent(X, n, Fn, Ff, Ic, *out);
+      return;
+    }
     const Matrix3d& R = X.R;
     const Vector3d& p = X.p;
     for (int i = 0; i < n; ++i) {
@@ -215,13 +251,18 @@ void crba(const ArmModel& model, const double* q, Out&& M, const Pose* parent, A
 void mass_matrix(const ArmModel& model, const VectorRef& q, MatrixJ& M) noexcept {
   assert(q.size() == model.dof());
   M.resize(model.dof(), model.dof());
-  chain::dispatch(model, [&](auto K) { crba<decltype(K), false>(model, q.data(), M, nullptr, nullptr); });
+  chain::dispatch(model, [&](auto K) { crba<decltype(K), false, false>(model, q.data(), M, nullptr, nullptr); });
 }
 
 void mass_matrix(const ArmModel& model, const VectorRef& q, ArmMassBlock M, const Pose& parent,
-                 ArmBaseForces& base) noexcept {
+                 ArmBaseForces& base, ArmBaseRows rows) noexcept {
   assert(q.size() == model.dof() && M.rows() == model.dof() && M.cols() == model.dof());
-  chain::dispatch(model, [&](auto K) { crba<decltype(K), true>(model, q.data(), M, &parent, &base); });
+  chain::dispatch(model, [&](auto K) {
+    if (rows == ArmBaseRows::kPlanar)
+      crba<decltype(K), true, true>(model, q.data(), M, &parent, &base);
+    else
+      crba<decltype(K), true, false>(model, q.data(), M, &parent, &base);
+  });
 }
 
 }  // namespace mobman

@@ -16,13 +16,16 @@ void crba(const MobileManipulator& model, const VectorRef& q, WholeBodyMassMatri
   const int n = model.arm_dof();
   assert(q.size() == n + 3);
   M.resize(n + 3, n + 3);
-  ArmBaseForces arm;  // the arm's CRBA carried on into B through the mount
-  mass_matrix(model.arm(), q.tail(n), M.bottomRightCorner(n, n), model.mount(), arm);
+  ArmBaseForces arm;  // the arm's CRBA carried on into B through the mount (for M alone: its planar rows)
+  mass_matrix(model.arm(), q.tail(n), M.bottomRightCorner(n, n), model.mount(), arm,
+              kMomentum ? ArmBaseRows::kAll : ArmBaseRows::kPlanar);
   // The columns' (f_x, f_y, n_z) in B are the coupling.
-  M.block(0, 3, 1, n) = arm.columns.row(0);
-  M.block(1, 3, 1, n) = arm.columns.row(1);
-  M.block(2, 3, 1, n) = arm.columns.row(5);
-  M.block(3, 0, n, 3) = M.block(0, 3, 3, n).transpose();
+  for (int i = 0; i < n; ++i) {
+    const double* column = arm.columns.col(i).data();
+    M(0, 3 + i) = M(3 + i, 0) = column[0];
+    M(1, 3 + i) = M(3 + i, 1) = column[1];
+    M(2, 3 + i) = M(3 + i, 2) = column[5];
+  }
   if constexpr (kMomentum) A->rightCols(n) = arm.columns;
   BodyInertia composite = arm.composite;
   composite += model.base_inertia();

@@ -18,9 +18,14 @@ struct ArmBaseForces {
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxDof> columns;
   BodyInertia composite;
 };
+// Which parts of ArmBaseForces the sweep writes: all of them (the momentum
+// matrix), or what a planar base's rows of the coupled M read: rows f_x, f_y
+// and n_z of `columns`, composite.m, .h and .I(2, 2) (the other entries are
+// left as they were).
+enum class ArmBaseRows { kAll, kPlanar };
 // M (dof x dof, sized by the caller) may be the arm's block of a larger matrix.
 using ArmMassBlock = Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
 void mass_matrix(const ArmModel& model, const VectorRef& q, ArmMassBlock M, const Pose& parent,
-                 ArmBaseForces& base) noexcept;
+                 ArmBaseForces& base, ArmBaseRows rows = ArmBaseRows::kAll) noexcept;
 
 }  // namespace mobman
