@@ -102,10 +102,14 @@ fuzz: install
 # MUTANTS="id ..." runs only those. Not part of make test: each C++ mutant
 # recompiles what includes its file (minutes). Report: build/mutation/.
 MUTANTS ?=
+# mutmut (Python, tests/mutation/mutmut.toml) runs after the listed mutants,
+# unless MUTANTS selects some of those; it is installed here, not in the test extras.
+MUTMUT_VERSION := 3.10.0
 mutate: install
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DMOBMAN_BUILD_TESTS=ON $(CMAKE_PY)
 	cmake --build $(BUILD) -j $(JOBS) --target mobman_tests
 	$(VENV)/bin/python tests/mutation/run.py --build $(BUILD) $(if $(MUTANTS),--only $(MUTANTS))
+	$(if $(MUTANTS),,$(VENV)/bin/pip install -q mutmut==$(MUTMUT_VERSION) && $(VENV)/bin/python tests/mutation/mutmut_run.py)
 
 # Pinocchio's C++ headers come from the pin wheel in .venv (header-only, so
 # they are compiled with mobman's flags); two builds: portable -O3 (as the

@@ -243,3 +243,57 @@ def test_renamed_keeps_the_type_of_a_type_error():
     with pytest.raises(TypeError, match=r"^controller\.gain: expected real numbers"):
         with config.renamed({"gain": "controller.gain"}):
             raise TypeError("gain: expected real numbers")
+
+
+# ---- the loader's parts on small tables with known answers (make mutate's mutmut part runs these) ----------
+def test_inherited_tables_are_filled_recursively_and_what_the_file_sets_wins():
+    own = {"a": {"x": 1, "deep": {"p": 1}}, "c": 4}
+    inherited = {"a": {"x": 0, "y": 2, "deep": {"p": 0, "q": 5}}, "b": 3}
+    assert config._filled(own, inherited) == {"a": {"x": 1, "y": 2, "deep": {"p": 1, "q": 5}}, "b": 3, "c": 4}
+    assert config._filled(5, {"a": 1}) == 5 and config._filled({"a": 1}, 5) == {"a": 1}
+    # a data file that sets part of an inherited table: mobile_manipulation.toml's controller.base
+    mm, mrac = config.defaults("mobile_manipulation.toml"), config.defaults("mrac.toml")
+    base = mm["controller"]["base"]
+    assert {k: base[k] for k in mrac["consistent"]["controller"]} == mrac["consistent"]["controller"]
+    assert base["estimator"]["gamma"] == [20.0, 50.0]  # its own
+
+
+def test_a_mode_that_does_not_exist_is_refused_with_the_modes_there_are():
+    modes = config.modes("mrac.toml")
+    assert modes[:2] == ["seed", "seed-exact"] and len(modes) == len(set(modes)) > 5  # file order
+    with pytest.raises(ValueError, match=re.escape(f"mrac.toml: --mode must be one of {modes}, got 'nope'")):
+        config.load("mrac.toml", mode="nope")
+    with pytest.raises(ValueError, match=re.escape("arm_hold.toml: has no modes, got --mode 'x'")):
+        config.load("arm_hold.toml", mode="x")
+    assert config.modes("arm_hold.toml") == []
+
+
+def test_merge_applies_tables_and_names_the_wrong_key():
+    base = {"a": {"b": 1.0, "v": [1.0]}, "s": "x"}
+    config.merge(base, {"a": {"b": 2.0, "v": [3.0, 4.0]}})
+    assert base == {"a": {"b": 2.0, "v": [3.0, 4.0]}, "s": "x"}
+    with pytest.raises(ValueError, match=re.escape("config: unknown key 'zz'; allowed: ['a', 's']")):
+        config.merge(base, {"zz": 1})
+    with pytest.raises(ValueError, match=re.escape("config: unknown key 'p.a.zz'; allowed: ['b', 'v']")):
+        config.merge(base, {"a": {"zz": 1}}, "p.")
+    with pytest.raises(ValueError, match=re.escape("config: 'a' must be a table")):
+        config.merge(base, {"a": 1.0})
+    with pytest.raises(ValueError, match=re.escape("config: 'v' must be a list of float, got ['x']")):
+        config.merge({"v": [1.0]}, {"v": ["x"]})  # the kind of the default's entries
+
+
+def test_every_source_of_a_key_is_given_and_applied_in_order(tmp_path):
+    user = tmp_path / "user.toml"
+    user.write_text("[consistent]\nduration = 7.0\n")
+    cfg = config.load("mrac.toml", user, "consistent-slalom", {"consistent": {"dt": 0.002}, "plant": {"mass": 160.0}})
+    assert cfg.given == {"variant.design", "variant.slalom", "consistent.duration", "consistent.dt", "plant.mass"}
+    assert (cfg["consistent"]["duration"], cfg["consistent"]["dt"], cfg["plant"]["mass"]) == (7.0, 0.002, 160.0)
+    mode = config.defaults("mrac.toml")["modes"]["consistent-slalom"]["variant"]
+    assert {k: cfg["variant"][k] for k in mode} == mode
+    with pytest.raises(ValueError, match=re.escape("config: unknown key 'modes.consistent-slalom.zz'")):
+        config.merge(config.defaults("mrac.toml"), {"zz": 1}, "modes.consistent-slalom.")
+    with pytest.raises(ValueError, match=re.escape("config: unknown key 'zz'")):
+        config.load("mrac.toml", overrides={"zz": 1})
+    config.refuse_override({"plant": {}}, "plant.mass", "here")  # a plain table: nothing given, nothing refused
+    with pytest.raises(ValueError, match=re.escape("plant.mass: not used by the test; remove it")):
+        config.refuse_override(cfg, "plant.mass", "by the test")

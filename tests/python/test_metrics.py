@@ -4,6 +4,7 @@ maxima of the scenario metrics (issue 23: a metric that reports the first
 entry into a band, or the wrong window, must fail here, not only move a
 headline number)."""
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -37,12 +38,25 @@ def test_convergence_time_edges():
     assert metrics.convergence_time(T + 7.0, np.full(T.size, -2.0), truth) == 7.0  # t[0], not 0
 
 
+def test_rms_and_time_in_band_on_known_arrays():
+    assert metrics.rms(np.array([3.0, -4.0])) == pytest.approx(math.sqrt(12.5))
+    assert metrics.rms(np.array([[1.0, 1.0], [-1.0, 1.0]])) == 1.0  # every entry
+    assert metrics.rms(np.array([3_000_000_000, 4_000_000_000])) == pytest.approx(math.sqrt(12.5) * 1e9)  # ints:
+    with warnings.catch_warnings():                                            # squared as floats, no overflow
+        warnings.simplefilter("error")
+        assert math.isnan(metrics.rms(np.array([])))  # nan for no samples, without numpy's empty-mean warning
+    assert metrics.time_in_band(np.array([2.0]), np.array([True])) == 2.0  # one sample, inside
+    assert math.isnan(metrics.time_in_band(np.array([2.0]), np.array([False])))
+    assert math.isnan(metrics.time_in_band(np.array([]), np.array([], dtype=bool)))
+
+
 def test_reconvergence_counts_from_the_payload_time():
     truth = np.where(T < 5.0, 100.0, 130.0)
     est = np.where(T < 5.0, 100.0, 110.0)
     est[T >= 7.5] = 130.0
     assert metrics.reconvergence_time(T, est, truth, 5.0) == pytest.approx(2.5)
     assert metrics.reconvergence_time(T, np.where(T < 5.0, 100.0, 130.0), truth, 5.0) == 0.0
+    assert metrics.reconvergence_time(T, est, truth, 5.0, tol=0.2) == 0.0  # 110 is within 20 % of 130
 
 
 def test_reconvergence_within_a_window():
