@@ -52,7 +52,8 @@ def workspace(points: np.ndarray, manipulability: np.ndarray, path: Path) -> Pat
 
 def draw_robot(ax, model, q) -> np.ndarray:
     """The model at configuration q as the replay page draws it (mobman.viewer's scene: the same
-    shapes and sizes), on a 3-D axis; returns the drawn points (k, 3), for the axis limits."""
+    shapes and sizes), on a 3-D axis; returns the drawn points (k, 3), for the axis limits, which the
+    caller sets (_equal_box): the axis is not autoscaled to them."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     from mobman.viewer import scene
@@ -70,8 +71,11 @@ def draw_robot(ax, model, q) -> np.ndarray:
             light = np.ones(len(polygons)) if shape.unlit else _lambert(polygons)
             faces += polygons
             colours.append(colour * light[:, None])
-    # One collection: mplot3d orders the faces by depth within a collection, not across them.
-    ax.add_collection3d(Poly3DCollection(faces, facecolors=np.concatenate(colours), edgecolors="none"))
+    # One collection: mplot3d orders the faces by depth within a collection, not across them. No
+    # autoscale: on a fresh axis it overflowed inside mplot3d (a RuntimeWarning in 2 of 21 runs of the
+    # suite, docs/testing.md), and the caller sets the limits anyway.
+    ax.add_collection3d(Poly3DCollection(faces, facecolors=np.concatenate(colours), edgecolors="none"),
+                        autolim=False)
     return np.concatenate(faces)
 
 
