@@ -126,14 +126,6 @@ def _one_blas_thread(function):
     return limited
 
 
-def _positive(value, name: str) -> float:
-    """A finite number > 0 through the boundary's conversion (TypeError / ValueError naming `name`)."""
-    x = _core._real_array(value, name)
-    if x.ndim != 0 or not x > 0:
-        raise ValueError(f"{name}: expected one finite number > 0, got {value!r}")
-    return float(x)
-
-
 def _argument(declared, value, name: str):
     """A number argument through the boundary's conversion (TypeError for a wrong type, numpy scalars and 0-d
     arrays accepted), then its declared domain (_SECTIONS)."""
@@ -310,7 +302,7 @@ def check_trajectory(arm: Arm, trajectory: FourierTrajectory, workspace: Workspa
     velocity or acceleration limits of the model or the workspace, sampled every dt over one period."""
     if trajectory.offset.size != arm.dof:
         raise ValueError(f"trajectory: {trajectory.offset.size} joints, the arm has {arm.dof}")
-    dt = _positive(dt, "dt")
+    dt = _argument(_SECTIONS["run"]["dt"], dt, "dt")
     if trajectory.period / dt > 1e7:
         raise ValueError(f"dt: {dt:g} s gives more than 1e7 samples of the {trajectory.period:g} s period")
     t = np.arange(0.0, trajectory.period, dt)
@@ -526,7 +518,7 @@ def process(recorded: dict, sensors: Sensors, period: float) -> Measurement:
     if len(t) < 2 or not np.allclose(np.diff(t), t[1] - t[0], rtol=1e-6, atol=0):
         raise ValueError("measurement: t must have at least 2 samples at a constant period")
     dt = float(t[1] - t[0])
-    period = _positive(period, "period")
+    period = _argument(_SECTIONS["excitation"]["period"], period, "period")
     if period / dt > len(t):
         raise ValueError(f"period: {period:g} s is longer than the {len(t)} samples of {dt:g} s")
     per = int(round(period / dt))
