@@ -129,11 +129,13 @@ def test_an_interrupted_study_resumes_to_the_uninterrupted_table(tmp_path):
     study = _study(tmp_path, samples=draws)
     out = tmp_path / "out"
     command = [sys.executable, "-m", "mobman.cli", "sweep", str(study), "--workers", "1", "--out", str(out), "--quiet"]
-    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    # Its own process group, killed whole: the pool's workers die with the run (killed alone, they were left
+    # behind idle, ~100 MB each, one set per run of the suite).
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
     deadline = time.monotonic() + 120
     while not len(list((out / "parts").glob("part-*.parquet"))) >= 2 and time.monotonic() < deadline:
         time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
+    os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
     assert not (out / "samples.parquet").exists(), "the run finished before it was killed: nothing tested"
     written = sum(pq.read_table(p).num_rows for p in (out / "parts").glob("part-*.parquet"))
