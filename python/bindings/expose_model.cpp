@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "expose.hpp"
+#include "mobman/model/joint_limits.hpp"
 #include "mobman/model/model_scaling.hpp"
 #include "options.hpp"
 #include "mobman/dynamics/environment.hpp"
@@ -246,6 +247,17 @@ void expose_model(py::module_& m, PyArm& arm, PyMobileManipulator& mm) {
       .def_property_readonly("base_link", &ArmModel::base_link)
       .def_property_readonly("tip_link", &ArmModel::tip_link)
       .def_property_readonly("dof", &ArmModel::dof, "Number of joints.")
+      .def(
+          "require_within_limits",
+          [](const ArmModel& a, py::handle q, const std::string& name) {
+            const Array v = as_float_array(q, name.c_str());
+            if (v.ndim() != 1) throw py::value_error(name + ": must have shape (" + std::to_string(a.dof()) +
+                                                      ",), got " + shape_str(v));
+            require_within_limits(a, Eigen::Map<const Eigen::VectorXd>(v.data(), v.shape(0)), name);
+          },
+          py::arg("q"), py::arg("name") = "q",
+          "ValueError 'name: joint i (its name) at q rad is outside its limits [lower, upper]' unless the "
+          "configuration q (dof,) [rad] is within the joint position limits.")
       .def_property_readonly("mass", &ArmModel::total_mass, "Total mass of the moving links [kg].")
       .def_property_readonly("stretched_reach", &ArmModel::stretched_reach,
                              "Base-to-tip distance with the chain stretched along a line [m].")

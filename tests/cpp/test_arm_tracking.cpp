@@ -6,6 +6,9 @@
 // in the loop, bad settings refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "alloc_counter.hpp"
 #include "mobman/dynamics/coriolis_matrix.hpp"
 #include "mobman/dynamics/gravity.hpp"
@@ -13,6 +16,7 @@
 #include "mobman/dynamics/rnea.hpp"
 #include "mobman/kinematics/jacobian.hpp"
 #include "mobman/kinematics/jacobian_derivative.hpp"
+#include "mobman/model/joint_limits.hpp"
 #include "mobman/model/model_scaling.hpp"
 #include "mobman/experiments/arm_tracking.hpp"
 #include "test_support.hpp"
@@ -318,6 +322,28 @@ TEST(ArmTracking, BadSettingsRefusedNamingTheField) {
   CartesianPath bad = feasible_path();
   bad.orientation(0, 0) = 2.0;
   EXPECT_THROW(check_feasibility(test::lwa3(), bad, grid(1.0)), ModelError);
+}
+
+// A configuration outside the joint limits is refused with the joint, its value and its limits;
+// the limits themselves (6.25 rad on the LWA3's joint 1, data/lwa3.toml) pass.
+TEST(JointLimits, ConfigurationOutsideTheLimitsIsRefusedNamingTheJoint) {
+  const ArmModel& arm = test::lwa3();
+  Vector7d q = Vector7d::Zero();
+  EXPECT_NO_THROW(require_within_limits(arm, q, "q"));
+  q(0) = arm.joint(0).limits.upper;
+  EXPECT_NO_THROW(require_within_limits(arm, q, "q"));
+  q(0) = std::nextafter(arm.joint(0).limits.upper, 10.0);
+  try {
+    require_within_limits(arm, q, "initial_error");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("initial_error: joint 1 (" + arm.joint(0).name + ") at ", 0), 0u)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside its limits [-6.25, 6.25]"), std::string::npos) << e.what();
+  }
+  q(0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(require_within_limits(arm, q, "q"), ModelError);
+  EXPECT_THROW(require_within_limits(arm, Eigen::VectorXd::Zero(6), "q"), ModelError);
 }
 
 // The sampled reference (the identification's exciting trajectories) against the path's own: the same

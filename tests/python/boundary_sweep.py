@@ -234,6 +234,7 @@ E.update({
     "Arm.to_mjcf": lambda c: (c.arm.to_mjcf, [], {}),
     "Arm._scaled": lambda c: (c.arm._scaled, [_core.ModelScaling(mass_scale=1.1, inertia_scale=0.9, friction_scale=1.0)], {}),
     "Arm._with_friction_smoothing": lambda c: (c.arm._with_friction_smoothing, [0.05], {}),
+    "Arm.require_within_limits": lambda c: (c.arm.require_within_limits, [c.q], {"name": "q"}),
     "SkidSteer.__init__": lambda c: (_core.SkidSteer, [c.base], {}),
     "SkidSteer.keys": lambda c: (_core.SkidSteer.keys, [], {}),
     "SkidSteer.from_dict": lambda c: (_core.SkidSteer.from_dict, [c.base.to_dict()], {}),

@@ -140,3 +140,21 @@ def test_bad_data_file_keys_are_named():
     cfg["joints"][2]["d"] = "far"
     with pytest.raises(ValueError, match=r"joints\[2\]\.d: expected a finite number"):
         mobman.Arm.from_dh_config(cfg)
+
+
+def test_require_within_limits_names_the_joint_and_its_limits(lwa3):
+    lower, upper = lwa3.joint_limits
+    lwa3.require_within_limits(upper, "q")
+    lwa3.require_within_limits(lower.tolist())
+    q = np.zeros(7)
+    q[3] = np.nextafter(lower[3], -np.inf)
+    with pytest.raises(ValueError, match=r"^pose_q: joint 4 \(joint_4\) at .* rad is outside its limits \[") as err:
+        lwa3.require_within_limits(q, "pose_q")
+    assert f"{upper[3]:g}" in str(err.value)
+    for bad in (np.full(7, np.nan), np.full(7, np.inf)):
+        with pytest.raises(ValueError, match="^q: joint 1"):
+            lwa3.require_within_limits(bad)
+    with pytest.raises(ValueError, match=r"^q: must have shape \(7,\)"):
+        lwa3.require_within_limits(np.zeros((2, 7)))
+    with pytest.raises(ValueError, match="^q: must have 7 entries, got 6"):
+        lwa3.require_within_limits(np.zeros(6))

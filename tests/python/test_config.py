@@ -52,6 +52,18 @@ WRONG_KEY_CASES = [
     ("mrac", "seed-direct", "[controller]\nwn = nan", "controller.wn"),
     ("mrac", "seed-direct", "[mass_estimator]\nlower = 300.0", "mass_estimator.lower"),
     ("mrac", "seed-direct", "[step]\nduration = 1.0e-5", "step.duration"),
+    # Angles and positions beyond their declared domains (finite but meaningless: 1e300 rad, 30 rad of roll).
+    ("kinematics", None, "pose_q = [1.0e300, 0.6, -0.4, 1.2, 0.5, -0.8, 0.2]", "pose_q"),
+    ("kinematics", None, "pose_q = [0.3, 0.6, -0.4, 1.2, 0.5, -0.8, 7.0]", "pose_q"),
+    ("arm-hold", None, "initial_error = [1.0e300, 0.05, 0.05, 0.05, 0.05, 0.05, 0.05]", "initial_error"),
+    ("arm-hold", None, "[hold]\nposition = [-1.0e300, -0.1, 0.25]", "hold.position"),
+    ("arm-hold", None, "[hold]\norientation_rpy = [1.0e300, 0.0, 0.0]", "hold.orientation_rpy"),
+    ("arm-hold", None, "[hold]\ninitial_guess = [1.0e300, 0.5, 0.0, 1.2, 0.0, 1.2, 0.0]", "hold.initial_guess"),
+    ("arm-tracking", None, "initial_error = [0.02, 0.02, 0.02, 0.02, 0.02, 0.02, 1.0e300]", "initial_error"),
+    ("arm-tracking", None, "[trajectory]\ninitial_guess = [1.0e300, 0.5, 0.0, 1.2, 0.0, 1.2, 0.0]",
+     "trajectory.initial_guess"),
+    ("arm-tracking", None, "[trajectory]\norientation_rpy = [0.0, 30.0, 0.0]", "trajectory.orientation_rpy"),
+    ("whole-body", "corner", "[task.corner]\norientation_rpy = [0.0, 30.0, 0.0]", "task.corner.orientation_rpy"),
 ]
 
 

@@ -1,5 +1,7 @@
 #include "mobman/experiments/arm_tracking.hpp"
 
+#include "mobman/model/joint_limits.hpp"
+
 namespace mobman {
 
 ArmModel true_arm(const ArmModel& arm, const ArmTrackingOptions& o) {
@@ -36,7 +38,9 @@ ArmTrackingResult run_arm_tracking(const ArmModel& arm, const ArmTrackingOptions
   if (!res.report.complete) return res;
   const ArmPlant plant(truth, o.plant.disturbance, o.noise);
   const ArmReferenceSample r0 = ref.sample(loop.t0);
-  res.run = run_controlled(plant, belief, o.controller, ref, ArmPlant::state(r0.q - o.initial_error, r0.qd), loop);
+  const Vector7d q0 = r0.q - o.initial_error;
+  require_within_limits(truth, q0, "initial_error: q(0) = q_d(0) - initial_error");
+  res.run = run_controlled(plant, belief, o.controller, ref, ArmPlant::state(q0, r0.qd), loop);
   return res;
 }
 

@@ -24,9 +24,12 @@ PLANT = {"friction_smoothing_velocity": number(Domain.positive())}
 def _reference(arm: Arm, config: dict, steps: int) -> references.JointReference:
     """The joint reference of the held pose: a path that does not move."""
     hold = settings(config["hold"], HOLD, "hold")
-    path = references.ArmPathOptions(centre=hold["position"], velocity=[0.0] * 3, amplitude=[0.0] * 3,
-                                     phase=[0.0] * 3, angular_frequency=0.0, orientation_rpy=hold["orientation_rpy"],
-                                     initial_guess=hold["initial_guess"], ik_weights=[1.0] * 7)
+    with renamed({"centre": "hold.position", "orientation_rpy": "hold.orientation_rpy",
+                  "initial_guess": "hold.initial_guess"}):
+        path = references.ArmPathOptions(centre=hold["position"], velocity=[0.0] * 3, amplitude=[0.0] * 3,
+                                         phase=[0.0] * 3, angular_frequency=0.0,
+                                         orientation_rpy=hold["orientation_rpy"], initial_guess=hold["initial_guess"],
+                                         ik_weights=[1.0] * 7)
     reference = references.JointReference(arm, path, 0.0, config["dt"], steps)
     if not reference.report["complete"]:
         raise ValueError(f"hold: the pose is out of reach: {reference.report['summary']}")
@@ -46,6 +49,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     plant = plants.ArmPlant(truth, disturbance)
     with renamed({"natural_frequency": "controller.natural_frequency", "damping": "controller.damping"}):
         controller = control.PdGravity(truth, c["natural_frequency"], c["damping"], q_d, c["friction_compensation"])
+    arm.require_within_limits(q_d - initial_error, "initial_error: q(0) = q_d - initial_error")
     x0 = plants.ArmPlant.state(q_d - initial_error, np.zeros(7))
     result = sim.run(plant, controller, reference, x0, loop)
     require_ok(result, NAME, "reduce dt or raise plant.friction_smoothing_velocity")

@@ -37,6 +37,7 @@ def run(config: dict, out: Path, mode: str | None) -> Result:
     s = settings(config, SETTINGS)
     samples = s["samples"]
     arm = Arm.lwa3()
+    arm.require_within_limits(s["pose_q"], "pose_q")
     rng = np.random.default_rng(s["seed"])
     lo, hi = arm.joint_limits
     Q = rng.uniform(np.maximum(lo, -np.pi), np.minimum(hi, np.pi), size=(samples, arm.dof))

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "mobman/model/arm_model.hpp"
+#include "mobman/model/model_domain.hpp"
 #include "mobman/options.hpp"
 
 namespace mobman {
@@ -35,6 +36,11 @@ struct CartesianPath {
   Eigen::Vector3d acceleration(double t) const noexcept;
 };
 
+// The domains of a pose as the data files give it: a position within the
+// model's lengths, roll, pitch and yaw within one turn either way.
+inline options::Domain position_domain() { return options::between(-model_domain::kLength, model_domain::kLength); }
+inline options::Domain rpy_domain() { return options::between(-2 * 3.141592653589793, 2 * 3.141592653589793); }
+
 // A CartesianPath as the data files give it (orientation as roll, pitch, yaw).
 struct CartesianPathOptions {
   Eigen::Vector3d centre = Eigen::Vector3d::Constant(kUnset);           // [m]
@@ -46,12 +52,12 @@ struct CartesianPathOptions {
   static auto fields() {
     using S = CartesianPathOptions;
     using namespace options;
-    return std::make_tuple(option("centre", &S::centre, finite(), "c [m], base frame"),
+    return std::make_tuple(option("centre", &S::centre, position_domain(), "c [m], base frame"),
                            option("velocity", &S::velocity, finite(), "drift v [m/s]"),
                            option("amplitude", &S::amplitude, finite(), "amplitude per axis [m]"),
                            option("phase", &S::phase, finite(), "phase per axis [rad]"),
                            option("angular_frequency", &S::angular_frequency, non_negative(), "w [rad/s]"),
-                           option("orientation_rpy", &S::orientation_rpy, finite(),
+                           option("orientation_rpy", &S::orientation_rpy, rpy_domain(),
                                   "flange orientation Rz(yaw) Ry(pitch) Rx(roll) [rad]"));
   }
   CartesianPath path() const;

@@ -79,7 +79,9 @@ struct JointReferenceOptions {
     return std::make_tuple(option("t0", &S::t0, declared_domain<sim::LoopSettings>("t0"), "first sample [s]"),
                            option("dt", &S::dt, declared_domain<sim::LoopSettings>("dt"), "grid step [s]"),
                            option("steps", &S::steps, declared_domain<sim::LoopSettings>("steps"), "samples"),
-                           option("initial_guess", &S::initial_guess, finite(), "ik_nearest's start at t0 [rad]"),
+                           option("initial_guess", &S::initial_guess,
+                                  between(-model_domain::kPosition, model_domain::kPosition),
+                                  "ik_nearest's start at t0 [rad]"),
                            option("ik_weights", &S::weights, non_negative(), "ik_nearest's joint weights"));
   }
 };

@@ -37,14 +37,14 @@ struct CornerPathOptions {
     using S = CornerPathOptions;
     using namespace options;
     return std::make_tuple(
-        option("start", &S::start, finite(), "start of the path, world [m]"),
+        option("start", &S::start, position_domain(), "start of the path, world [m]"),
         option("heading", &S::heading, finite(), "direction of the first line about z [rad]"),
         option("speed", &S::speed, positive(), "speed along the path [m/s]"),
         option("straight_length", &S::straight_length, non_negative(), "length of each line [m]"),
         option("radius", &S::radius, positive(), "radius of the arc [m]"),
         option("turn_angle", &S::turn_angle, between(-2 * 3.141592653589793, 2 * 3.141592653589793),
                "turn of the arc, + left [rad]"),
-        option("orientation_rpy", &S::orientation_rpy, finite(),
+        option("orientation_rpy", &S::orientation_rpy, rpy_domain(),
                "gripper orientation at the start, Rz(yaw) Ry(pitch) Rx(roll) [rad]"));
   }
   double length() const noexcept;  // of the whole path [m]
