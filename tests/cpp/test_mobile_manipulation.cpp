@@ -18,7 +18,7 @@ MobileManipulationControllerOptions controller_options(BaseParameterSource sourc
   o.parameters = source;
   o.natural_frequency = Vector7d::Constant(20.0);
   o.damping = Vector7d::Ones();
-  o.x_icr = 0.29;
+  o.x_icr = 0.21;
   o.resolver = test::resolver_options();
   o.kinematic = {2.0, 50.0, 10.0};
   o.base.settling_time_v = 0.4;
@@ -28,7 +28,7 @@ MobileManipulationControllerOptions controller_options(BaseParameterSource sourc
   GradientEstimatorOptions& e = o.base.estimator;
   e.gamma = ParameterVector::Constant(2, 20.0);
   e.initial = ParameterVector::Constant(2, 100.0);
-  e.initial(1) = 23.88;
+  e.initial(1) = 19.88;
   e.lower = ParameterVector::Constant(2, 5.0);
   e.upper = ParameterVector::Constant(2, 300.0);
   e.alpha = 1.0;

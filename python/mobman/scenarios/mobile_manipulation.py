@@ -71,6 +71,7 @@ def metrics_of(log: dict, mm: MobileManipulator, config: dict) -> dict:
     ends = [events[1], float(t[-1]) + 1e-9]
     band = settings(config, _DECLARED)["reconverge_band"]
     step_ns = log["step_ns"]
+    v_y, omega = log["nu"][late, 1], log["nu"][late, 2]  # B's lateral velocity and yaw rate
     return {
         "sim_time_s": float(log["t_end"]),
         "max_ee_position_error_m": float(ee[late].max()),
@@ -84,6 +85,9 @@ def metrics_of(log: dict, mm: MobileManipulator, config: dict) -> dict:
         "reconverge_time_s": [reconvergence_time(t, m_hat, m, a, b, band) for a, b in zip(events, ends)],
         "payload_events_s": events,
         "m_range_kg": [float(m.min()), float(m.max())],
+        # where the plant's base really turned: the least-squares x of v_y = -x omega (3.87), against the
+        # controller's controller.x_icr
+        "plant_x_icr_m": float(-np.dot(v_y, omega) / np.dot(omega, omega)),
         "I_range_kg_m2": [float(I.min()), float(I.max())],
         "max_joint_torque_ratio": float(np.max(np.abs(log["joint_torque"]) / mm.arm.torque_limits)),
         # the two motors of a side share its current (3.68)-(3.70)
