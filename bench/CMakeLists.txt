@@ -52,6 +52,9 @@ foreach(src ${MOBMAN_BENCH_SOURCES})
   endif()
 endforeach()
 
+# Not a Google Benchmark: a 1 kHz loop of fixed work, the machine's noise floor.
+add_executable(realtime_noise_floor realtime_noise_floor.cpp)
+
 # The whole-body benchmarks: the robot's parts written by Python (rewritten
 # when a data file or the script changes), and Pinocchio's URDF parser. The
 # parser is the one compiled part of Pinocchio used here

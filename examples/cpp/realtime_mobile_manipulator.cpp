@@ -4,10 +4,18 @@
 // measurement, then the plant advances one period (RK4), then the thread sleeps until the next
 // period's start (clock_nanosleep, TIMER_ABSTIME). Reports the step's compute time (p50, p99, p99.9,
 // max), the wake-up jitter, and the heap allocations after the start (counted; must be 0).
-//   realtime_mobile_manipulator SHARE_DIR [SECONDS] [RESOLVER]
+//   realtime_mobile_manipulator SHARE_DIR [SECONDS] [RESOLVER] [WAIT]
 // SHARE_DIR: the installed share/mobman (lwa3.urdf, rmp400.toml); RESOLVER: pinv (default), wpinv,
-// dls, priority, rg, pg or qp. The configuration below is the
+// dls, priority, rg, pg or qp. WAIT: how the thread waits for the next period —
+//   sleep  (default) clock_nanosleep to the period's start: the core idles in between;
+//   hybrid clock_nanosleep to 200 us before it, then polls the clock: the wake-up's latency is
+//          absorbed before the period starts;
+//   spin   polls the clock the whole time: the core never idles, so the caches, the branch
+//          predictors and the core's clock stay warm, at the price of a whole core.
+// The memory is locked (mlockall) when the process may, so that no page fault lands in a period.
+// The configuration below is the
 // values of python/mobman/data/mobile_manipulation.toml, set in code as a C++ user would.
+#include <sys/mman.h>
 #include <time.h>
 
 #include <algorithm>
@@ -84,7 +92,7 @@ MobileManipulationControllerOptions controller_options(ResolverKind kind) {
   o.resolver_kind = kind;
   o.natural_frequency = Vector7d::Constant(20.0);
   o.damping = Vector7d::Ones();
-  o.x_icr = 0.29;
+  o.x_icr = 0.21;
   WholeBodyResolverOptions& r = o.resolver;
   r.position_gain = r.orientation_gain = 5.0;
   r.null_space_gain = 1.0;
@@ -123,7 +131,7 @@ MobileManipulationControllerOptions controller_options(ResolverKind kind) {
   e.gamma = ParameterVector::Constant(2, 20.0);
   e.gamma(1) = 50.0;
   e.initial = ParameterVector::Constant(2, 100.0);
-  e.initial(1) = 23.88;
+  e.initial(1) = 19.88;
   e.lower = ParameterVector::Constant(2, 50.0);
   e.lower(1) = 5.0;
   e.upper = ParameterVector::Constant(2, 300.0);
@@ -150,6 +158,27 @@ long long now_ns() {
   return ts.tv_sec * 1000000000LL + ts.tv_nsec;
 }
 
+enum class Wait { kSleep, kHybrid, kSpin };
+
+// Returns at the absolute time `deadline` [ns] of CLOCK_MONOTONIC.
+void wait_until(long long deadline, Wait wait) {
+  constexpr long long kSpinMargin = 200000;  // [ns] hybrid: the last part of the wait is polled
+  if (wait != Wait::kSpin) {
+    const long long wake = wait == Wait::kHybrid ? deadline - kSpinMargin : deadline;
+    const timespec ts{static_cast<time_t>(wake / 1000000000LL), static_cast<long>(wake % 1000000000LL)};
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+  }
+  while (now_ns() < deadline) {
+  }
+}
+
+// The plant advanced one period (two RK4 sub-steps) under u from t.
+void advance(const WholeBodyPlant& plant, WholeBodyPlant::State& x, const WholeBodyPlant::Input& u, double t,
+             double dt) noexcept {
+  const auto f = [&](const WholeBodyPlant::State& s, double ts) noexcept { return plant.derivative(s, u, ts); };
+  for (int j = 0; j < 2; ++j) x = sim::rk4_step(f, x, t + j * dt / 2, dt / 2);
+}
+
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1))))];
@@ -159,7 +188,7 @@ double percentile(std::vector<double> v, double p) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: realtime_mobile_manipulator SHARE_DIR [SECONDS] [RESOLVER]\n");
+    std::fprintf(stderr, "usage: realtime_mobile_manipulator SHARE_DIR [SECONDS] [RESOLVER] [WAIT]\n");
     return 2;
   }
   ResolverKind kind = ResolverKind::kPinv;
@@ -172,6 +201,14 @@ int main(int argc, char** argv) {
                    argv[3]);
       return 2;
     }
+  }
+  Wait wait = Wait::kSleep;
+  const char* wait_name = argc > 4 ? argv[4] : "sleep";
+  if (std::string(wait_name) == "hybrid") wait = Wait::kHybrid;
+  else if (std::string(wait_name) == "spin") wait = Wait::kSpin;
+  else if (std::string(wait_name) != "sleep") {
+    std::fprintf(stderr, "WAIT: must be one of sleep, hybrid, spin, got %s\n", wait_name);
+    return 2;
   }
   const double seconds = argc > 2 ? std::atof(argv[2]) : 60.0;
   if (!(seconds > 0.0 && seconds <= 3600.0)) {
@@ -193,30 +230,26 @@ int main(int argc, char** argv) {
   Eigen::Matrix<double, 10, 1> q0;
   q0 << 0.0, -0.15, M_PI / 2, 0.1343, -0.0692, -0.1169, 1.0968, -0.0342, 0.5428, -1.5495;
   WholeBodyPlant::State x = WholeBodyPlant::state(q0, Eigen::Matrix<double, 10, 1>::Zero());
-  std::vector<double> compute(steps), jitter(steps);  // [ns], reserved before the start
+  std::vector<double> compute(steps), jitter(steps), iterations(steps);  // [ns], [ns], qp; reserved before the start
+  const bool locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
 
   g_counting = true;
-  timespec next;
-  clock_gettime(CLOCK_MONOTONIC, &next);
   const long long period = 1000000;  // [ns]
+  long long next = now_ns();
   double max_error = 0.0;
   for (long k = 0; k < steps; ++k) {
     const long long wake = now_ns();
-    jitter[k] = static_cast<double>(wake - (next.tv_sec * 1000000000LL + next.tv_nsec));
+    jitter[k] = static_cast<double>(wake - next);
     const double t = static_cast<double>(k) * dt;
     const WholeBodyTaskSample r = task.sample(t);
     const long long start = now_ns();
     const WholeBodyPlant::Input u = controller.step(plant.measure(x), r, t);
     compute[k] = static_cast<double>(now_ns() - start);
-    const auto f = [&](const WholeBodyPlant::State& s, double ts) noexcept { return plant.derivative(s, u, ts); };
-    for (int j = 0; j < 2; ++j) x = sim::rk4_step(f, x, t + j * dt / 2, dt / 2);
+    advance(plant, x, u, t, dt);
     max_error = std::max(max_error, controller.resolver().report().pose_error.head<3>().norm());
-    next.tv_nsec += period;
-    while (next.tv_nsec >= 1000000000L) {
-      next.tv_nsec -= 1000000000L;
-      ++next.tv_sec;
-    }
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    iterations[k] = controller.resolver().report().iterations;
+    next += period;
+    wait_until(next, wait);
   }
   g_counting = false;
 
@@ -224,14 +257,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "the plant's state became non-finite\n");
     return 1;
   }
-  std::printf("periods: %ld at 1 kHz (%.1f s), resolver %s, payload %.1f kg held from %.1f to %.1f s\n", steps,
-              seconds, argc > 3 ? argv[3] : "pinv", payload.mass, payload.pick_time, payload.release_time);
+  std::printf("periods: %ld at 1 kHz (%.1f s), resolver %s, wait %s, memory %s, payload %.1f kg held from %.1f "
+              "to %.1f s\n",
+              steps, seconds, argc > 3 ? argv[3] : "pinv", wait_name, locked ? "locked" : "not locked", payload.mass,
+              payload.pick_time, payload.release_time);
   std::printf("control step [us]: p50 %.2f  p99 %.2f  p99.9 %.2f  max %.2f\n", percentile(compute, 0.5) / 1e3,
               percentile(compute, 0.99) / 1e3, percentile(compute, 0.999) / 1e3,
               *std::max_element(compute.begin(), compute.end()) / 1e3);
   std::printf("wake-up jitter [us]: p50 %.2f  p99 %.2f  p99.9 %.2f  max %.2f\n", percentile(jitter, 0.5) / 1e3,
               percentile(jitter, 0.99) / 1e3, percentile(jitter, 0.999) / 1e3,
               *std::max_element(jitter.begin(), jitter.end()) / 1e3);
+  if (kind == ResolverKind::kQp)
+    std::printf("qp iterations: p50 %.0f  p99 %.0f  p99.9 %.0f  max %.0f\n", percentile(iterations, 0.5),
+                percentile(iterations, 0.99), percentile(iterations, 0.999),
+                *std::max_element(iterations.begin(), iterations.end()));
   std::printf("m_hat %.2f kg, J_hat %.2f kg m^2; the reference's largest task error %.2e m\n",
               controller.estimates()(0), controller.estimates()(1), max_error);
   std::printf("heap allocations after the start: %ld\n", g_allocations.load());
