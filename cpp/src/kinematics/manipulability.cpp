@@ -18,11 +18,10 @@ double product(const Svd& svd, int rank) noexcept {
   return w;
 }
 
-// dJ/dq_i, column j: [z_i x J_j,lin; z_i x z_j] for i <= j, [z_j x J_i,lin; 0] for i > j.
-Eigen::Matrix<double, 6, 1> jacobian_column_derivative(const Jacobian& J, const Eigen::Vector3d& z_i, int i,
-                                                       int j) noexcept {
+// dJ/dq_i, column j: [z_i x J_j,lin; z_i x z_j] for i <= j, [z_j x J_i,lin; 0] for i > j (z: J's angular rows).
+Eigen::Matrix<double, 6, 1> jacobian_column_derivative(const Jacobian& J, int i, int j) noexcept {
   Eigen::Matrix<double, 6, 1> dJ;
-  const Eigen::Vector3d z_j = J.col(j).tail<3>();
+  const Eigen::Vector3d z_i = J.col(i).tail<3>(), z_j = J.col(j).tail<3>();
   if (i <= j) {
     dJ << z_i.cross(J.col(j).head<3>()), z_i.cross(z_j);
   } else {
@@ -38,21 +37,29 @@ Eigen::Matrix<double, 6, 1> jacobian_column_derivative(const Jacobian& J, const 
 // The Cholesky factor of J J^T when it is well conditioned (dof >= 6).
 bool well_conditioned_factor(const Jacobian& J, Eigen::LLT<Matrix6d>& llt) noexcept {
   if (J.cols() < 6) return false;
-  llt.compute(Matrix6d(J * J.transpose()));
+  llt.compute(Matrix6d(J.lazyProduct(J.transpose())));
   const auto d = llt.matrixLLT().diagonal();
   return llt.info() == Eigen::Success && d.minCoeff() > 1e-6 * d.maxCoeff();
 }
 
-bool gradient_by_cholesky(int n, const FrameArray& frames, const Jacobian& J, VectorJ& gradient,
-                          double& w) noexcept {
+bool gradient_by_cholesky(const Jacobian& J, VectorJ& gradient, double& w) noexcept {
+  const int n = static_cast<int>(J.cols());
   Eigen::LLT<Matrix6d> llt;
   if (!well_conditioned_factor(J, llt)) return false;
   w = llt.matrixLLT().diagonal().prod();
   const Jacobian M = llt.solve(J);
+  // sum_j <M_j, dJ_j/dq_i> with dJ/dq_i of jacobian_column_derivative, regrouped by u.(z x a) = z.(a x u):
+  // the columns j >= i give z_i . sum_{j>=i} (a_j x m_j + z_j x n_j), those j < i give a_i . sum_{j<i} m_j x z_j
+  // (a, z: J's linear and angular rows; m, n: M's), so two running sums instead of n^2 column derivatives.
   gradient.setZero(n);
+  Eigen::Vector3d later = Eigen::Vector3d::Zero(), earlier = Eigen::Vector3d::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    later += J.col(i).head<3>().cross(M.col(i).head<3>()) + J.col(i).tail<3>().cross(M.col(i).tail<3>());
+    gradient(i) = J.col(i).tail<3>().dot(later);
+  }
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d z_i = frames[static_cast<size_t>(i)].R.col(2);
-    for (int j = 0; j < n; ++j) gradient(i) += M.col(j).dot(jacobian_column_derivative(J, z_i, i, j));
+    gradient(i) += J.col(i).head<3>().dot(earlier);
+    earlier += M.col(i).head<3>().cross(J.col(i).tail<3>());
   }
   gradient *= w;
   return true;
@@ -70,13 +77,17 @@ double manipulability(const ArmModel& model, const VectorRef& q) noexcept {
 }
 
 double manipulability_gradient(const ArmModel& model, const VectorRef& q, VectorJ& gradient) noexcept {
-  const int n = model.dof(), rank = std::min(6, n);
   FrameArray frames;
   joint_frames(model, q, frames);
   Jacobian J;
-  jacobian_from_frames(n, frames, J, JacobianFrame::kBase);
+  jacobian_from_frames(model.dof(), frames, J, JacobianFrame::kBase);
+  return manipulability_gradient(J, gradient);
+}
+
+double manipulability_gradient(const Jacobian& J, VectorJ& gradient) noexcept {
+  const int n = static_cast<int>(J.cols()), rank = std::min(6, n);
   double w = 0.0;
-  if (gradient_by_cholesky(n, frames, J, gradient, w)) return w;
+  if (gradient_by_cholesky(J, gradient, w)) return w;
   const Svd svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
   // c_k = prod_{l != k} sigma_l, without dividing by a sigma that may be 0.
   Eigen::Matrix<double, 6, 1> c;
@@ -89,10 +100,9 @@ double manipulability_gradient(const ArmModel& model, const VectorRef& q, Vector
   const auto& V = svd.matrixV();
   gradient.setZero(n);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d z_i = frames[static_cast<size_t>(i)].R.col(2);
     // dJ/dq_i, column by column, contracted with u_k, v_k on the fly.
     for (int j = 0; j < n; ++j) {
-      const Eigen::Matrix<double, 6, 1> dJ = jacobian_column_derivative(J, z_i, i, j);
+      const Eigen::Matrix<double, 6, 1> dJ = jacobian_column_derivative(J, i, j);
       for (int k = 0; k < rank; ++k) gradient(i) += c(k) * U.col(k).dot(dJ) * V(j, k);
     }
   }

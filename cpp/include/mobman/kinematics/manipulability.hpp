@@ -20,4 +20,10 @@ double manipulability(const ArmModel& model, const VectorRef& q) noexcept;
 // Cholesky factor, dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F (five times cheaper).
 double manipulability_gradient(const ArmModel& model, const VectorRef& q, VectorJ& gradient) noexcept;
 
+// The same from the arm's geometric Jacobian at its tip (6 x dof, rows
+// linear then angular, in any one frame: its angular rows are the joint axes
+// z_i), for a caller that has it already (the whole-body resolvers: the arm's
+// columns of J_n, in the world frame).
+double manipulability_gradient(const Jacobian& J, VectorJ& gradient) noexcept;
+
 }  // namespace mobman

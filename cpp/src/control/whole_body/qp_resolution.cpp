@@ -75,7 +75,7 @@ struct QpResolution::Impl {
     if (options.heading_gain > 0) g(1) = -options.heading_gain * heading_angle(model, q, Jn, row);
     if (options.manipulability_gain > 0) {
       VectorJ dm;
-      manipulability_gradient(model.arm(), q.tail(dof), dm);
+      manipulability_gradient(Jacobian(Jn.rightCols(dof)), dm);  // J_n's arm columns are the arm's Jacobian
       g.segment(2, dof) = -options.manipulability_gain * dm;
     }
     for (int i = 0; i < dof; ++i) {

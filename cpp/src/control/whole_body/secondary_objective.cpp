@@ -54,7 +54,7 @@ double secondary_objective(const MobileManipulator& model, const SecondaryObject
   double H = 0.0;
   if (o.manipulability > 0) {
     VectorJ dm;
-    H += o.manipulability * manipulability_gradient(model.arm(), q_a, dm);
+    H += o.manipulability * manipulability_gradient(Jacobian(Jn.rightCols(dof)), dm);  // J_n's arm columns: J's
     gradient.tail(dof) += o.manipulability * dm;
   }
   if (o.joint_limits > 0) {

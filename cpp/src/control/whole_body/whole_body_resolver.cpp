@@ -26,7 +26,9 @@ struct RightInverse {
   Eigen::LLT<Matrix6d> llt;
   bool factor(const WholeBodyJacobian& J, const WholeBodyInputs& w_inv, double lambda2) noexcept {
     WJt = w_inv.asDiagonal() * J.transpose();
-    Matrix6d A = J * WJt;
+    // Coefficient-wise: a 6 x n times n x 6 product of run-time size goes through Eigen's blocked GEMM
+    // (packing included) above 20 summed dimensions, several times slower at this size.
+    Matrix6d A = J.lazyProduct(WJt);
     A.diagonal().array() += lambda2;
     llt.compute(A);
     return llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 1e-12 * std::sqrt(A.trace());
@@ -34,15 +36,9 @@ struct RightInverse {
   void solve(const Vector6d& rhs, WholeBodyInputs& eta) const noexcept { eta = WJt * llt.solve(rhs); }
   // (I - J^# J) s: the part of s that does not move the task.
   WholeBodyInputs projected(const WholeBodyJacobian& J, const WholeBodyInputs& s) const noexcept {
-    return s - WJt * llt.solve(J * s);
+    return s - WJt * llt.solve(Vector6d(J * s));
   }
 };
-
-double smallest_singular_value(const WholeBodyJacobian& J) noexcept {
-  const Matrix6d JJt = J * J.transpose();
-  Eigen::SelfAdjointEigenSolver<Matrix6d> eig(JJt, Eigen::EigenvaluesOnly);
-  return std::sqrt(std::max(0.0, eig.eigenvalues()(0)));
-}
 
 // Maciejewski and Klein's damping: 0 above eps, growing to lambda_max at s = 0.
 double damping_squared(double s, double eps, double lambda_max) noexcept {
@@ -125,7 +121,7 @@ const ResolverReport& WholeBodyResolver::step(const VectorRef& q, const Pose& de
   report_ = ResolverReport{};
   report_.pose_error = pose_error(desired, current);
   const Vector6d nu = task_command(report_.pose_error, desired_twist);
-  report_.min_singular_value = smallest_singular_value(Jn);
+  report_.min_singular_value = std::sqrt(std::max(0.0, smallest_eigenvalue_(Jn.lazyProduct(Jn.transpose()))));
   report_.singular = report_.min_singular_value < options_.singular_threshold;
   solve(q, Jn, nu, eta);
   if (!eta.allFinite()) {  // non-finite inputs: stop rather than pass NaN on
@@ -246,7 +242,8 @@ void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJaco
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs> JB(6, nb);
   columns_of(0, 6, JA);
   Eigen::PartialPivLU<Matrix6d> lu(JA);
-  if (!(lu.rcond() >= options_.rg.min_conditioning)) {
+  double rcond = lu.rcond();  // an estimate that costs several solves: taken once per factorisation
+  if (!(rcond >= options_.rg.min_conditioning)) {
     // Pick the 6 most independent columns (column-pivoting QR's order).
     const Eigen::ColPivHouseholderQR<WholeBodyJacobian> qr(Jn);
     const auto& perm = qr.colsPermutation().indices();
@@ -255,6 +252,7 @@ void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJaco
     std::sort(partition_.data() + 6, partition_.data() + n);
     columns_of(0, 6, JA);
     lu.compute(JA);
+    rcond = lu.rcond();
   }
   columns_of(6, nb, JB);
   WholeBodyInputs gradient;
@@ -263,7 +261,7 @@ void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJaco
   WholeBodyInputs gB(nb);
   for (int k = 0; k < 6; ++k) gA(k) = gradient(partition_(k));
   for (int k = 0; k < nb; ++k) gB(k) = gradient(partition_(6 + k));
-  if (!(lu.rcond() > 1e-12)) {  // every 6 columns singular: the damped solution
+  if (!(rcond > 1e-12)) {  // every 6 columns singular: the damped solution
     report_.damping = options_.max_damping;
     RightInverse inv;
     inv.factor(Jn, WholeBodyInputs::Ones(n), report_.damping * report_.damping);

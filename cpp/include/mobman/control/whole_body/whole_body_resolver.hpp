@@ -46,6 +46,7 @@
 #include <memory>
 
 #include "mobman/control/whole_body/secondary_objective.hpp"
+#include "mobman/math/smallest_eigenvalue.hpp"
 #include "mobman/model/mobile_manipulator.hpp"
 #include "mobman/options.hpp"
 #include "mobman/spatial/pose.hpp"
@@ -212,6 +213,7 @@ class WholeBodyResolver {
   WholeBodyInputs rate_limits_;
   Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxWholeBodyInputs, 1> partition_;
   std::unique_ptr<QpResolution> qp_;
+  SmallestEigenvalue smallest_eigenvalue_;  // of J_n J_n^T, warm-started from the last period
   ResolverReport report_;
 };
 
