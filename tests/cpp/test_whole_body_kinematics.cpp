@@ -175,6 +175,15 @@ TEST(Manipulability, IsSqrtDetOfJJtAndItsGradientMatchesFiniteDifferences) {
       const double w = manipulability_gradient(arm, q, g);
       EXPECT_NEAR(w, expected, 1e-12 * (1 + expected));
       EXPECT_EQ(w, manipulability(arm, q));
+      // From the Jacobian in another frame (both row blocks rotated, as J_n's arm columns are in the
+      // world): the same w and gradient.
+      const Eigen::Matrix3d R = rotation_from_roll_pitch_yaw(Eigen::Vector3d(0.3, -1.1, 2.0));
+      Jacobian Jr = J;
+      Jr.topRows<3>() = R * J.topRows<3>();
+      Jr.bottomRows<3>() = R * J.bottomRows<3>();
+      VectorJ gr;
+      EXPECT_NEAR(manipulability_gradient(Jr, gr), w, 1e-12 * (1 + w));
+      EXPECT_LT((gr - g).cwiseAbs().maxCoeff(), 1e-12 * (1 + g.cwiseAbs().maxCoeff()));
       for (int i = 0; i < arm.dof(); ++i) {
         const double h = 1e-6;
         Eigen::VectorXd qp = q, qm = q;
