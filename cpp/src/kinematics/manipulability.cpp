@@ -1,10 +1,12 @@
 #include "mobman/kinematics/manipulability.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cmath>
 
 #include "mobman/kinematics/jacobian.hpp"
+#include "mobman/math/gram_matrix.hpp"
+#include "mobman/math/ldlt.hpp"
 
 namespace mobman {
 namespace {
@@ -30,24 +32,27 @@ Eigen::Matrix<double, 6, 1> jacobian_column_derivative(const Jacobian& J, int i,
   return dJ;
 }
 
-// For dof >= 6 away from singularities: w = sqrt(det(J J^T)) = prod diag(L) of
-// the Cholesky factor J J^T = L L^T, and dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F
+// For dof >= 6 away from singularities: w = sqrt(det(J J^T)) = sqrt(prod d_i) of
+// the factor J J^T = L D L^T, and dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F
 // (the derivative of log det). Five times cheaper than the SVD; false where
 // J J^T is not numerically positive definite (the SVD handles that).
-// The Cholesky factor of J J^T when it is well conditioned (dof >= 6).
-bool well_conditioned_factor(const Jacobian& J, Eigen::LLT<Matrix6d>& llt) noexcept {
+// The factor of J J^T when it is well conditioned (dof >= 6): the Cholesky
+// factor's diagonal sqrt(d_i) within 1e-6 of its largest.
+bool well_conditioned_factor(const Jacobian& J, Ldlt<6>& ldlt) noexcept {
   if (J.cols() < 6) return false;
-  llt.compute(Matrix6d(J.lazyProduct(J.transpose())));
-  const auto d = llt.matrixLLT().diagonal();
-  return llt.info() == Eigen::Success && d.minCoeff() > 1e-6 * d.maxCoeff();
+  const Matrix6d JJt = gram_matrix(J);
+  if (!ldlt.compute(JJt)) return false;
+  const Vector6d d = ldlt.pivots();
+  return d.minCoeff() > 1e-12 * d.maxCoeff();
 }
 
 bool gradient_by_cholesky(const Jacobian& J, VectorJ& gradient, double& w) noexcept {
   const int n = static_cast<int>(J.cols());
-  Eigen::LLT<Matrix6d> llt;
-  if (!well_conditioned_factor(J, llt)) return false;
-  w = llt.matrixLLT().diagonal().prod();
-  const Jacobian M = llt.solve(J);
+  Ldlt<6> ldlt;
+  if (!well_conditioned_factor(J, ldlt)) return false;
+  w = std::sqrt(ldlt.determinant());
+  Jacobian M = J;
+  ldlt.solve_in_place(M);
   // sum_j <M_j, dJ_j/dq_i> with dJ/dq_i of jacobian_column_derivative, regrouped by u.(z x a) = z.(a x u):
   // the columns j >= i give z_i . sum_{j>=i} (a_j x m_j + z_j x n_j), those j < i give a_i . sum_{j<i} m_j x z_j
   // (a, z: J's linear and angular rows; m, n: M's), so two running sums instead of n^2 column derivatives.
@@ -70,8 +75,8 @@ bool gradient_by_cholesky(const Jacobian& J, VectorJ& gradient, double& w) noexc
 double manipulability(const ArmModel& model, const VectorRef& q) noexcept {
   Jacobian J;
   jacobian(model, q, J, JacobianFrame::kBase);
-  Eigen::LLT<Matrix6d> llt;
-  if (well_conditioned_factor(J, llt)) return llt.matrixLLT().diagonal().prod();
+  Ldlt<6> ldlt;
+  if (well_conditioned_factor(J, ldlt)) return std::sqrt(ldlt.determinant());
   const Svd svd(J);  // singular values only
   return product(svd, std::min(6, model.dof()));
 }

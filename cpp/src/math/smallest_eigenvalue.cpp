@@ -1,9 +1,9 @@
 #include "mobman/math/smallest_eigenvalue.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "mobman/math/ldlt.hpp"
 
 namespace mobman {
 namespace {
@@ -12,8 +12,8 @@ namespace {
 bool above(const SmallestEigenvalue::Matrix& A, double shift) noexcept {
   SmallestEigenvalue::Matrix S = A;
   S.diagonal().array() -= shift;
-  const Eigen::LLT<SmallestEigenvalue::Matrix> llt(S);
-  return llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 0.0;
+  const Ldlt<6> ldlt(S);
+  return ldlt.ok() && ldlt.pivots().minCoeff() > 0.0;  // Sylvester
 }
 
 }  // namespace
@@ -44,7 +44,11 @@ double SmallestEigenvalue::operator()(const Matrix& A) noexcept {
     if (k == kMaxIterations) break;
     Matrix S = A;
     S.diagonal().array() -= rho;
-    const Vector w = Eigen::LDLT<Matrix>(S).solve(v);  // (A - rho I) w = v: v's eigen-component amplified
+    // (A - rho I) w = v: v's eigen-component amplified. Unpivoted: a factor that fails or is inaccurate
+    // costs an iteration or the eigensolver, never a wrong result (the certificate decides).
+    const Ldlt<6> ldlt(S);
+    if (!ldlt.ok()) break;
+    const Vector w = ldlt.solve(v);
     const double norm = w.norm();
     if (!(norm > 0.0 && std::isfinite(norm))) break;
     v = w / norm;

@@ -1,7 +1,6 @@
 #include "mobman/control/whole_body/whole_body_resolver.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
@@ -12,31 +11,54 @@
 #include "mobman/control/whole_body/qp_resolution.hpp"
 #include "mobman/kinematics/whole_body_forward_kinematics.hpp"
 #include "mobman/kinematics/whole_body_jacobian.hpp"
+#include "mobman/math/gram_matrix.hpp"
+#include "mobman/math/ldlt.hpp"
 
 namespace mobman {
 namespace {
 
 using TaskByInput = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxWholeBodyInputs, 6>;  // n x 6
+using InputsByTwo = Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxWholeBodyInputs, 2>;  // n x 2
 
 // The weighted right pseudo-inverse W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 as
-// a solver of J eta = rhs: `w_inv` is diag(W^-1). Returns false when the
-// 6 x 6 system is not numerically positive definite.
+// a solver of J eta = rhs: `w_inv` is diag(W^-1). factor() returns false when
+// the 6 x 6 system is not numerically positive definite (a pivot of its
+// L D L^T at or below 1e-24 of its trace: the Cholesky factor's 1e-12).
 struct RightInverse {
-  TaskByInput WJt;                // W^-1 J^T
-  Eigen::LLT<Matrix6d> llt;
+  TaskByInput WJt;  // W^-1 J^T
+  Ldlt<6> ldlt;
+  // W = I, with the step's J J^T.
+  bool factor(const WholeBodyJacobian& J, const Matrix6d& JJt, double lambda2) noexcept {
+    WJt = J.transpose();
+    return factor_system(JJt, lambda2);
+  }
   bool factor(const WholeBodyJacobian& J, const WholeBodyInputs& w_inv, double lambda2) noexcept {
     WJt = w_inv.asDiagonal() * J.transpose();
-    // Coefficient-wise: a 6 x n times n x 6 product of run-time size goes through Eigen's blocked GEMM
-    // (packing included) above 20 summed dimensions, several times slower at this size.
-    Matrix6d A = J.lazyProduct(WJt);
-    A.diagonal().array() += lambda2;
-    llt.compute(A);
-    return llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > 1e-12 * std::sqrt(A.trace());
+    return factor_system(gram_matrix(J, w_inv), lambda2);
   }
-  void solve(const Vector6d& rhs, WholeBodyInputs& eta) const noexcept { eta = WJt * llt.solve(rhs); }
-  // (I - J^# J) s: the part of s that does not move the task.
-  WholeBodyInputs projected(const WholeBodyJacobian& J, const WholeBodyInputs& s) const noexcept {
-    return s - WJt * llt.solve(Vector6d(J * s));
+  // (I - J^# J) S: the part of S's columns that does not move the task.
+  template <class Columns>
+  Columns projected(const WholeBodyJacobian& J, const Columns& S) const noexcept {
+    Eigen::Matrix<double, 6, Columns::ColsAtCompileTime> Y = J * S;
+    ldlt.solve_in_place(Y);
+    return S - WJt * Y;
+  }
+  // J^# nu and (I - J^# J) s, from one two-column solve.
+  void solve(const WholeBodyJacobian& J, const Vector6d& nu, const WholeBodyInputs& s, WholeBodyInputs& task,
+             WholeBodyInputs& null) const noexcept {
+    Eigen::Matrix<double, 6, 2> Y;
+    Y.col(0) = nu;
+    Y.col(1) = J * s;
+    ldlt.solve_in_place(Y);
+    task = WJt * Y.col(0);
+    null = s - WJt * Y.col(1);
+  }
+  void solve(const Vector6d& rhs, WholeBodyInputs& eta) const noexcept { eta = WJt * ldlt.solve(rhs); }
+
+ private:
+  bool factor_system(Matrix6d A, double lambda2) noexcept {
+    A.diagonal().array() += lambda2;
+    return ldlt.compute(A) && ldlt.pivots().minCoeff() > 1e-24 * A.trace();
   }
 };
 
@@ -121,9 +143,10 @@ const ResolverReport& WholeBodyResolver::step(const VectorRef& q, const Pose& de
   report_ = ResolverReport{};
   report_.pose_error = pose_error(desired, current);
   const Vector6d nu = task_command(report_.pose_error, desired_twist);
-  report_.min_singular_value = std::sqrt(std::max(0.0, smallest_eigenvalue_(Jn.lazyProduct(Jn.transpose()))));
+  const Matrix6d JJt = gram_matrix(Jn);
+  report_.min_singular_value = std::sqrt(std::max(0.0, smallest_eigenvalue_(JJt)));
   report_.singular = report_.min_singular_value < options_.singular_threshold;
-  solve(q, Jn, nu, eta);
+  solve(q, Jn, JJt, nu, eta);
   if (!eta.allFinite()) {  // non-finite inputs: stop rather than pass NaN on
     eta.setZero(model_.input_size());
     report_.solved = false;
@@ -132,19 +155,23 @@ const ResolverReport& WholeBodyResolver::step(const VectorRef& q, const Pose& de
   return report_;
 }
 
-void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
-                              WholeBodyInputs& eta) noexcept {
+void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt,
+                              const Vector6d& nu, WholeBodyInputs& eta) noexcept {
   const int n = model_.input_size();
   const double alpha = options_.null_space_gain;
   const double dls2 =
       damping_squared(report_.min_singular_value, options_.singular_threshold, options_.max_damping);
-  WholeBodyInputs w_inv = WholeBodyInputs::Ones(n), gradient;
+  WholeBodyInputs w_inv = WholeBodyInputs::Ones(n), gradient, null;
+  const bool weighted = kind_ == ResolverKind::kWpinv;
   RightInverse inv;
+  const auto factor_with = [&](double lambda2) {
+    return weighted ? inv.factor(Jn, w_inv, lambda2) : inv.factor(Jn, JJt, lambda2);
+  };
   // Undamped where J J^T factors, the dls damping where it does not.
   const auto factor = [&](double lambda2) {
-    if (inv.factor(Jn, w_inv, lambda2)) return;
+    if (factor_with(lambda2)) return;
     report_.damping = std::sqrt(std::max(dls2, options_.singular_threshold * options_.singular_threshold));
-    inv.factor(Jn, w_inv, report_.damping * report_.damping);
+    factor_with(report_.damping * report_.damping);
   };
   switch (kind_) {
     case ResolverKind::kPinv:
@@ -154,8 +181,8 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
       report_.objective = secondary_objective(model_, H, q, Jn, gradient);
       if (kind_ == ResolverKind::kDls) report_.damping = std::sqrt(dls2);
       factor(report_.damping * report_.damping);
-      inv.solve(nu, eta);
-      eta += bounded_secondary(inv.projected(Jn, alpha * gradient));
+      inv.solve(Jn, nu, alpha * gradient, eta, null);
+      eta += bounded_secondary(null);
       return;
     }
     case ResolverKind::kWpinv: {
@@ -163,15 +190,15 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
       w_inv(0) = w_inv(1) = 1.0 / options_.wpinv.base_weight;
       for (int i = 0; i < model_.arm_dof(); ++i) w_inv(2 + i) = 1.0 / joint_weight(i, q(3 + i));
       factor(0.0);
-      inv.solve(nu, eta);
-      eta += bounded_secondary(inv.projected(Jn, alpha * w_inv.cwiseProduct(gradient)));
+      inv.solve(Jn, nu, alpha * w_inv.cwiseProduct(gradient), eta, null);
+      eta += bounded_secondary(null);
       return;
     }
     case ResolverKind::kPriority:
-      task_priority(q, Jn, nu, eta);
+      task_priority(q, Jn, JJt, nu, eta);
       return;
     case ResolverKind::kReducedGradient:
-      reduced_gradient(q, Jn, nu, eta);
+      reduced_gradient(q, Jn, JJt, nu, eta);
       return;
     case ResolverKind::kQp: {
       report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
@@ -187,13 +214,13 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
   }
 }
 
-void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
-                                      WholeBodyInputs& eta) noexcept {
+void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt,
+                                      const Vector6d& nu, WholeBodyInputs& eta) noexcept {
   const int n = model_.input_size();
   RightInverse inv;
-  if (!inv.factor(Jn, WholeBodyInputs::Ones(n), 0.0)) {
+  if (!inv.factor(Jn, JJt, 0.0)) {
     report_.damping = options_.max_damping;
-    inv.factor(Jn, WholeBodyInputs::Ones(n), report_.damping * report_.damping);
+    inv.factor(Jn, JJt, report_.damping * report_.damping);
   }
   inv.solve(nu, eta);
   // The second level: heading and the nearest obstacle inside d_0, as rows
@@ -217,10 +244,8 @@ void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobia
     nu2(1) = options_.priority.obstacle_gain * (o.obstacle_influence - d);
   }
   // J2 N1 (N1 = I - J^+ J, symmetric and idempotent) and its damped right inverse.
-  Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxWholeBodyInputs> J2N(2, n);
-  for (int r = 0; r < 2; ++r) {
-    J2N.row(r) = inv.projected(Jn, J2.row(r).transpose()).transpose();
-  }
+  const Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, kMaxWholeBodyInputs> J2N =
+      inv.projected(Jn, InputsByTwo(J2.transpose())).transpose();
   Eigen::Matrix2d A = J2N * J2N.transpose();
   A.diagonal().array() += options_.priority.damping * options_.priority.damping;
   const Eigen::LLT<Eigen::Matrix2d> llt(A);
@@ -232,8 +257,8 @@ void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobia
   eta += bounded_secondary(inv.projected(Jn, z));
 }
 
-void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
-                                         WholeBodyInputs& eta) noexcept {
+void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt,
+                                         const Vector6d& nu, WholeBodyInputs& eta) noexcept {
   const int n = model_.input_size(), nb = n - 6;
   const auto columns_of = [&](int first, int count, auto& out) {
     for (int k = 0; k < count; ++k) out.col(k) = Jn.col(partition_(first + k));
@@ -264,7 +289,7 @@ void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJaco
   if (!(rcond > 1e-12)) {  // every 6 columns singular: the damped solution
     report_.damping = options_.max_damping;
     RightInverse inv;
-    inv.factor(Jn, WholeBodyInputs::Ones(n), report_.damping * report_.damping);
+    inv.factor(Jn, JJt, report_.damping * report_.damping);
     inv.solve(nu, eta);
     return;
   }

@@ -200,10 +200,12 @@ class WholeBodyResolver {
   const Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxWholeBodyInputs, 1>& partition() const noexcept { return partition_; }
 
  private:
-  void solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu, WholeBodyInputs& eta) noexcept;
-  void reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
+  // JJt: J_n J_n^T, shared by the singularity report and the unweighted modes.
+  void solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt, const Vector6d& nu,
+             WholeBodyInputs& eta) noexcept;
+  void reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt, const Vector6d& nu,
                         WholeBodyInputs& eta) noexcept;
-  void task_priority(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu,
+  void task_priority(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt, const Vector6d& nu,
                      WholeBodyInputs& eta) noexcept;
 
   MobileManipulator model_;
