@@ -49,9 +49,10 @@ Eigen::VectorXd advance(const MobileManipulator& mm, const Eigen::VectorXd& q, c
 
 double objective(const MobileManipulator& mm, const SecondaryObjectiveOptions& o, const Eigen::VectorXd& q) {
   WholeBodyJacobian Jn;
-  whole_body_jacobian(mm, q, Jn);
+  Pose end_effector;
+  whole_body_jacobian(mm, q, Jn, end_effector);
   WholeBodyInputs g;
-  return secondary_objective(mm, o, q, Jn, g);
+  return secondary_objective(mm, o, q, end_effector.p, Jn, g);
 }
 
 TEST(NullSpace, BasisIsOrthonormalAndAnnihilatedByTheJacobian) {
@@ -92,7 +93,7 @@ TEST(SecondaryObjective, GradientIsTheRateOfTheObjectiveAlongTheMotion) {
     WholeBodyJacobian Jn;
     whole_body_jacobian(mm, q, Jn);
     WholeBodyInputs g;
-    secondary_objective(mm, o, q, Jn, g);
+    secondary_objective(mm, o, q, whole_body_forward_kinematics(mm, q).p, Jn, g);
     const Eigen::VectorXd eta = test::random_vector(9, rng, 1.0);
     const double h = 1e-6;
     const double fd = (objective(mm, o, advance(mm, q, eta, h)) - objective(mm, o, advance(mm, q, eta, -h))) / (2 * h);
@@ -114,7 +115,7 @@ TEST(SecondaryObjective, HeadingAndClearanceRowsAreTheirRates) {
       WholeBodyJacobian J;
       whole_body_jacobian(mm, x, J);
       WholeBodyRow r;
-      return heading_angle(mm, x, J, r);
+      return heading_angle(mm, x, whole_body_forward_kinematics(mm, x).p, J, r);
     };
     const auto clearance = [&](const Eigen::VectorXd& x) {
       WholeBodyRow r;
@@ -123,7 +124,7 @@ TEST(SecondaryObjective, HeadingAndClearanceRowsAreTheirRates) {
     WholeBodyJacobian Jn;
     whole_body_jacobian(mm, q, Jn);
     WholeBodyRow row;
-    const double phi = heading_angle(mm, q, Jn, row);
+    const double phi = heading_angle(mm, q, whole_body_forward_kinematics(mm, q).p, Jn, row);
     // phi is the angle from B's x axis to the end-effector, seen from B's origin.
     const Eigen::Vector3d p = whole_body_forward_kinematics(mm, q).p;
     const Eigen::Vector2d r_B = Eigen::Rotation2Dd(-q(2)) * Eigen::Vector2d(p.x() - q(0), p.y() - q(1));
@@ -189,7 +190,7 @@ TEST_P(EveryResolver, NullSpaceStepLeavesTheEndEffectorAndClimbsTheObjective) {
     SecondaryObjectiveOptions H = o.objective;
     if (kind == ResolverKind::kPinv) H.joint_limits = H.heading = H.obstacles = 0.0;
     WholeBodyInputs g;
-    secondary_objective(mm, H, q, Jn, g);
+    secondary_objective(mm, H, q, whole_body_forward_kinematics(mm, q).p, Jn, g);
     EXPECT_GE(g.dot(eta), -1e-12) << "trial " << trial;
   }
   EXPECT_GT(moved, 90);  // there was a secondary motion to check
@@ -289,7 +290,9 @@ TEST(WholeBodyResolver, ReducedGradientKeepsAWellConditionedPartition) {
     whole_body_jacobian(mm, q, Jn);
     Matrix6d JA;
     for (int k = 0; k < 6; ++k) JA.col(k) = Jn.col(r.partition()(k));
-    EXPECT_GE(Eigen::PartialPivLU<Matrix6d>(JA).rcond(), 1e-3);
+    const Matrix6d JA_inverse = JA.inverse();  // Eigen's, independent of math/lu.hpp
+    const auto norm1 = [](const Matrix6d& M) { return M.cwiseAbs().colwise().sum().maxCoeff(); };
+    EXPECT_GE(1.0 / (norm1(JA) * norm1(JA_inverse)), 1e-3);
     // A permutation of 0..8.
     std::vector<int> cols(r.partition().data(), r.partition().data() + 9);
     std::sort(cols.begin(), cols.end());
@@ -342,7 +345,7 @@ TEST(WholeBodyResolver, PriorityTurnsTheBaseTowardsTheEndEffector) {
     WholeBodyJacobian Jn;
     whole_body_jacobian(mm, q, Jn);
     WholeBodyRow row;
-    const double phi = heading_angle(mm, q, Jn, row);
+    const double phi = heading_angle(mm, q, whole_body_forward_kinematics(mm, q).p, Jn, row);
     // The second level is met (the task leaves 3 degrees of freedom for one row), up to its damping.
     EXPECT_NEAR(row.dot(eta), -o.priority.heading_gain * phi, 1e-4 * (1 + std::abs(phi))) << "trial " << trial;
   }

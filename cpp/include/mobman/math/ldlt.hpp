@@ -6,9 +6,10 @@
 // iteration needs from A - rho I (math/smallest_eigenvalue.hpp).
 //
 // Why not Eigen's LLT/LDLT for the 6 x 6 systems of the whole-body resolvers:
-// their triangular solves are out-of-line kernels of run-time size, ~0.5 us
-// for a factorisation and a 6 x 7 solve here, against ~0.1 us for these fully
-// unrolled loops (bench/RESULTS.md, "Whole-body redundancy resolution").
+// their triangular solves are out-of-line kernels of run-time size: a 6 x 6
+// factorisation and a 6 x 7 solve took 0.50 us here, against 0.16 us for these
+// unrolled loops, and with one right-hand side 0.21 against 0.05 us
+// (bench/RESULTS.md, "Whole-body redundancy resolution").
 // The pivots' reciprocals are taken once, at factorisation, so that solves
 // multiply only. Like math/cholesky.hpp, the factorisation is right-looking:
 // a column done, it updates the trailing triangle (independent updates, short
@@ -17,14 +18,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-// Complete unrolling of the fixed-trip loops (GCC and Clang leave the triangular ones rolled).
-#if defined(__clang__)
-#define MOBMAN_UNROLL _Pragma("unroll")
-#elif defined(__GNUC__)
-#define MOBMAN_UNROLL _Pragma("GCC unroll 16")
-#else
-#define MOBMAN_UNROLL
-#endif
+#include "mobman/math/unroll.hpp"
 
 namespace mobman {
 
@@ -110,5 +104,3 @@ class Ldlt {
 };
 
 }  // namespace mobman
-
-#undef MOBMAN_UNROLL

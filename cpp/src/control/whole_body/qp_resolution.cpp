@@ -66,13 +66,14 @@ struct QpResolution::Impl {
     return options.damper_gain * (rho - options.damper_stop) / (options.damper_influence - options.damper_stop);
   }
 
-  void update_problem(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu) noexcept {
+  void update_problem(const VectorRef& q, const Eigen::Vector3d& end_effector, const WholeBodyJacobian& Jn,
+                      const Vector6d& nu) noexcept {
     const int dof = model.arm_dof();
     A.leftCols(n) = Jn;
     b = nu;
     WholeBodyRow row;
     g.setZero();
-    if (options.heading_gain > 0) g(1) = -options.heading_gain * heading_angle(model, q, Jn, row);
+    if (options.heading_gain > 0) g(1) = -options.heading_gain * heading_angle(model, q, end_effector, Jn, row);
     if (options.manipulability_gain > 0) {
       VectorJ dm;
       manipulability_gradient(Jacobian(Jn.rightCols(dof)), dm);  // J_n's arm columns are the arm's Jacobian
@@ -119,10 +120,10 @@ QpResolution::QpResolution(const MobileManipulator& model, const QpOptions& opti
 
 QpResolution::~QpResolution() = default;
 
-bool QpResolution::solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu, WholeBodyInputs& eta,
-                         int& iterations) noexcept {
+bool QpResolution::solve(const VectorRef& q, const Eigen::Vector3d& end_effector, const WholeBodyJacobian& Jn,
+                         const Vector6d& nu, WholeBodyInputs& eta, int& iterations) noexcept {
   Impl& s = *impl_;
-  s.update_problem(q, Jn, nu);
+  s.update_problem(q, end_effector, Jn, nu);
   try {
     if (!s.initialised) {
       s.qp.init(s.H, s.g, s.A, s.b, s.C, s.l, s.u, s.l_box, s.u_box);

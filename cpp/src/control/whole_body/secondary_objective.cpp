@@ -4,7 +4,6 @@
 
 #include "mobman/base/skid_steer_kinematics.hpp"
 #include "mobman/kinematics/manipulability.hpp"
-#include "mobman/kinematics/whole_body_forward_kinematics.hpp"
 
 namespace mobman {
 
@@ -18,12 +17,11 @@ void SecondaryObjectiveOptions::check(const std::string& where) const {
                                format_value(obstacle(k)(2)));
 }
 
-double heading_angle(const MobileManipulator& model, const VectorRef& q, const WholeBodyJacobian& Jn,
-                     WholeBodyRow& row) noexcept {
+double heading_angle(const MobileManipulator& model, const VectorRef& q, const Eigen::Vector3d& end_effector,
+                     const WholeBodyJacobian& Jn, WholeBodyRow& row) noexcept {
   const int n = model.input_size();
   row.setZero(n);
-  const Eigen::Vector3d p = whole_body_forward_kinematics(model, q).p;
-  const double rx = p.x() - q(0), ry = p.y() - q(1), r2 = rx * rx + ry * ry;
+  const double rx = end_effector.x() - q(0), ry = end_effector.y() - q(1), r2 = rx * rx + ry * ry;
   if (r2 < 1e-12) return 0.0;
   // phi = atan2(r_y, r_x) - beta, r = p_E - p_B: phi' = (r_x r_y' - r_y r_x') / |r|^2 - omega.
   const Matrix32 S = velocity_map(q(2), model.base().x_icr);
@@ -47,7 +45,8 @@ double obstacle_clearance(const MobileManipulator& model, const Eigen::Vector3d&
 }
 
 double secondary_objective(const MobileManipulator& model, const SecondaryObjectiveOptions& o, const VectorRef& q,
-                           const WholeBodyJacobian& Jn, WholeBodyInputs& gradient) noexcept {
+                           const Eigen::Vector3d& end_effector, const WholeBodyJacobian& Jn,
+                           WholeBodyInputs& gradient) noexcept {
   const int dof = model.arm_dof();
   gradient.setZero(model.input_size());
   const auto q_a = q.tail(dof);
@@ -68,7 +67,7 @@ double secondary_objective(const MobileManipulator& model, const SecondaryObject
   }
   WholeBodyRow row;
   if (o.heading > 0) {
-    const double phi = heading_angle(model, q, Jn, row);
+    const double phi = heading_angle(model, q, end_effector, Jn, row);
     H -= 0.5 * o.heading * phi * phi;
     gradient -= o.heading * phi * row.transpose();
   }

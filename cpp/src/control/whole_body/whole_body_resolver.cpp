@@ -1,7 +1,6 @@
 #include "mobman/control/whole_body/whole_body_resolver.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include "mobman/kinematics/whole_body_jacobian.hpp"
 #include "mobman/math/gram_matrix.hpp"
 #include "mobman/math/ldlt.hpp"
+#include "mobman/math/lu.hpp"
 
 namespace mobman {
 namespace {
@@ -146,7 +146,7 @@ const ResolverReport& WholeBodyResolver::step(const VectorRef& q, const Pose& de
   const Matrix6d JJt = gram_matrix(Jn);
   report_.min_singular_value = std::sqrt(std::max(0.0, smallest_eigenvalue_(JJt)));
   report_.singular = report_.min_singular_value < options_.singular_threshold;
-  solve(q, Jn, JJt, nu, eta);
+  solve(Kinematics{q, current.p, Jn, JJt}, nu, eta);
   if (!eta.allFinite()) {  // non-finite inputs: stop rather than pass NaN on
     eta.setZero(model_.input_size());
     report_.solved = false;
@@ -155,8 +155,9 @@ const ResolverReport& WholeBodyResolver::step(const VectorRef& q, const Pose& de
   return report_;
 }
 
-void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt,
-                              const Vector6d& nu, WholeBodyInputs& eta) noexcept {
+void WholeBodyResolver::solve(const Kinematics& at, const Vector6d& nu, WholeBodyInputs& eta) noexcept {
+  const VectorRef& q = at.q;
+  const WholeBodyJacobian& Jn = at.Jn;
   const int n = model_.input_size();
   const double alpha = options_.null_space_gain;
   const double dls2 =
@@ -165,7 +166,7 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
   const bool weighted = kind_ == ResolverKind::kWpinv;
   RightInverse inv;
   const auto factor_with = [&](double lambda2) {
-    return weighted ? inv.factor(Jn, w_inv, lambda2) : inv.factor(Jn, JJt, lambda2);
+    return weighted ? inv.factor(Jn, w_inv, lambda2) : inv.factor(Jn, at.JJt, lambda2);
   };
   // Undamped where J J^T factors, the dls damping where it does not.
   const auto factor = [&](double lambda2) {
@@ -178,7 +179,7 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
     case ResolverKind::kProjectedGradient:
     case ResolverKind::kDls: {
       const SecondaryObjectiveOptions& H = kind_ == ResolverKind::kPinv ? manipulability_only_ : options_.objective;
-      report_.objective = secondary_objective(model_, H, q, Jn, gradient);
+      report_.objective = secondary_objective(model_, H, q, at.end_effector, Jn, gradient);
       if (kind_ == ResolverKind::kDls) report_.damping = std::sqrt(dls2);
       factor(report_.damping * report_.damping);
       inv.solve(Jn, nu, alpha * gradient, eta, null);
@@ -186,7 +187,7 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
       return;
     }
     case ResolverKind::kWpinv: {
-      report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
+      report_.objective = secondary_objective(model_, options_.objective, q, at.end_effector, Jn, gradient);
       w_inv(0) = w_inv(1) = 1.0 / options_.wpinv.base_weight;
       for (int i = 0; i < model_.arm_dof(); ++i) w_inv(2 + i) = 1.0 / joint_weight(i, q(3 + i));
       factor(0.0);
@@ -195,14 +196,14 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
       return;
     }
     case ResolverKind::kPriority:
-      task_priority(q, Jn, JJt, nu, eta);
+      task_priority(at, nu, eta);
       return;
     case ResolverKind::kReducedGradient:
-      reduced_gradient(q, Jn, JJt, nu, eta);
+      reduced_gradient(at, nu, eta);
       return;
     case ResolverKind::kQp: {
-      report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
-      report_.solved = qp_->solve(q, Jn, nu, eta, report_.iterations);
+      report_.objective = secondary_objective(model_, options_.objective, q, at.end_effector, Jn, gradient);
+      report_.solved = qp_->solve(q, at.end_effector, Jn, nu, eta, report_.iterations);
       if (report_.solved) return;
       // The dls solution within the limits, reported as not solved.
       report_.damping = std::sqrt(dls2);
@@ -214,13 +215,14 @@ void WholeBodyResolver::solve(const VectorRef& q, const WholeBodyJacobian& Jn, c
   }
 }
 
-void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt,
-                                      const Vector6d& nu, WholeBodyInputs& eta) noexcept {
+void WholeBodyResolver::task_priority(const Kinematics& at, const Vector6d& nu, WholeBodyInputs& eta) noexcept {
+  const VectorRef& q = at.q;
+  const WholeBodyJacobian& Jn = at.Jn;
   const int n = model_.input_size();
   RightInverse inv;
-  if (!inv.factor(Jn, JJt, 0.0)) {
+  if (!inv.factor(Jn, at.JJt, 0.0)) {
     report_.damping = options_.max_damping;
-    inv.factor(Jn, JJt, report_.damping * report_.damping);
+    inv.factor(Jn, at.JJt, report_.damping * report_.damping);
   }
   inv.solve(nu, eta);
   // The second level: heading and the nearest obstacle inside d_0, as rows
@@ -231,7 +233,7 @@ void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobia
   Eigen::Vector2d nu2 = Eigen::Vector2d::Zero();
   WholeBodyRow row;
   if (options_.priority.heading_gain > 0) {
-    const double phi = heading_angle(model_, q, Jn, row);
+    const double phi = heading_angle(model_, q, at.end_effector, Jn, row);
     J2.row(0) = row;
     nu2(0) = -options_.priority.heading_gain * phi;
   }
@@ -251,23 +253,30 @@ void WholeBodyResolver::task_priority(const VectorRef& q, const WholeBodyJacobia
   const Eigen::LLT<Eigen::Matrix2d> llt(A);
   // The third level: alpha grad H of the arm's objective, without what would move level 2.
   WholeBodyInputs gradient;
-  report_.objective = secondary_objective(model_, arm_objective_, q, Jn, gradient);
+  report_.objective = secondary_objective(model_, arm_objective_, q, at.end_effector, Jn, gradient);
   const WholeBodyInputs g = options_.null_space_gain * gradient;
   const WholeBodyInputs z = J2N.transpose() * llt.solve(nu2 - J2 * eta) + g - J2N.transpose() * llt.solve(J2N * g);
   eta += bounded_secondary(inv.projected(Jn, z));
 }
 
-void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt,
-                                         const Vector6d& nu, WholeBodyInputs& eta) noexcept {
+void WholeBodyResolver::reduced_gradient(const Kinematics& at, const Vector6d& nu, WholeBodyInputs& eta) noexcept {
+  const WholeBodyJacobian& Jn = at.Jn;
   const int n = model_.input_size(), nb = n - 6;
   const auto columns_of = [&](int first, int count, auto& out) {
     for (int k = 0; k < count; ++k) out.col(k) = Jn.col(partition_(first + k));
   };
   Matrix6d JA;
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs> JB(6, nb);
-  columns_of(0, 6, JA);
-  Eigen::PartialPivLU<Matrix6d> lu(JA);
-  double rcond = lu.rcond();  // an estimate that costs several solves: taken once per factorisation
+  PartialPivLu<6> lu;
+  Matrix6d JA_inverse = Matrix6d::Zero();
+  // rcond(J_A), exact from its inverse (0 where J_A is singular).
+  const auto factor_partition = [&] {
+    columns_of(0, 6, JA);
+    if (!lu.compute(JA)) return 0.0;
+    JA_inverse = lu.inverse();
+    return reciprocal_condition(JA, JA_inverse);
+  };
+  double rcond = factor_partition();
   if (!(rcond >= options_.rg.min_conditioning)) {
     // Pick the 6 most independent columns (column-pivoting QR's order).
     const Eigen::ColPivHouseholderQR<WholeBodyJacobian> qr(Jn);
@@ -275,13 +284,11 @@ void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJaco
     for (int i = 0; i < n; ++i) partition_(i) = perm(i);
     std::sort(partition_.data(), partition_.data() + 6);
     std::sort(partition_.data() + 6, partition_.data() + n);
-    columns_of(0, 6, JA);
-    lu.compute(JA);
-    rcond = lu.rcond();
+    rcond = factor_partition();
   }
   columns_of(6, nb, JB);
   WholeBodyInputs gradient;
-  report_.objective = secondary_objective(model_, options_.objective, q, Jn, gradient);
+  report_.objective = secondary_objective(model_, options_.objective, at.q, at.end_effector, Jn, gradient);
   Vector6d gA;
   WholeBodyInputs gB(nb);
   for (int k = 0; k < 6; ++k) gA(k) = gradient(partition_(k));
@@ -289,17 +296,17 @@ void WholeBodyResolver::reduced_gradient(const VectorRef& q, const WholeBodyJaco
   if (!(rcond > 1e-12)) {  // every 6 columns singular: the damped solution
     report_.damping = options_.max_damping;
     RightInverse inv;
-    inv.factor(Jn, JJt, report_.damping * report_.damping);
+    inv.factor(Jn, at.JJt, report_.damping * report_.damping);
     inv.solve(nu, eta);
     return;
   }
   // J_A^-1 J_B, then eta_B = alpha (g_B - (J_A^-1 J_B)^T g_A), eta_A = J_A^-1 (nu - J_B eta_B).
-  const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs> JAinvJB = lu.solve(JB);
+  const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxWholeBodyInputs> JAinvJB = JA_inverse * JB;
   WholeBodyInputs etaB = options_.null_space_gain * (gB - JAinvJB.transpose() * gA);
   double ratio = 0.0;
   for (int k = 0; k < nb; ++k) ratio = std::max(ratio, std::abs(etaB(k)) / rate_limits_(partition_(6 + k)));
   if (ratio > options_.null_space_share) etaB *= options_.null_space_share / ratio;
-  const Vector6d etaA = lu.solve(nu - JB * etaB);
+  const Vector6d etaA = JA_inverse * (nu - JB * etaB);
   eta.resize(n);
   for (int k = 0; k < 6; ++k) eta(partition_(k)) = etaA(k);
   for (int k = 0; k < nb; ++k) eta(partition_(6 + k)) = etaB(k);

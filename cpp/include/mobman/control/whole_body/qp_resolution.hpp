@@ -32,10 +32,11 @@ class QpResolution {
   QpResolution(const QpResolution&) = delete;
   QpResolution& operator=(const QpResolution&) = delete;
 
-  // eta from the task command nu at q (Jn = J_n(q)); false when ProxQP did
-  // not converge within its iterations (eta is then unchanged).
-  bool solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Vector6d& nu, WholeBodyInputs& eta,
-             int& iterations) noexcept;
+  // eta from the task command nu at q (Jn = J_n(q), end_effector the
+  // end-effector's position in the world at q); false when ProxQP did not
+  // converge within its iterations (eta is then unchanged).
+  bool solve(const VectorRef& q, const Eigen::Vector3d& end_effector, const WholeBodyJacobian& Jn, const Vector6d& nu,
+             WholeBodyInputs& eta, int& iterations) noexcept;
 
  private:
   struct Impl;

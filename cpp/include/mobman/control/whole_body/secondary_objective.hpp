@@ -56,16 +56,19 @@ struct SecondaryObjectiveOptions {
 
 // phi [rad] and its row dphi/dt = row . eta; 0 and a zero row when the
 // end-effector is within 1 um of the vertical through B's origin (phi is
-// undefined there).
-double heading_angle(const MobileManipulator& model, const VectorRef& q, const WholeBodyJacobian& Jn,
-                     WholeBodyRow& row) noexcept;
+// undefined there). end_effector: its position in the world at q [m], Jn:
+// J_n(q) (both from one pass of kinematics/whole_body_jacobian.hpp).
+double heading_angle(const MobileManipulator& model, const VectorRef& q, const Eigen::Vector3d& end_effector,
+                     const WholeBodyJacobian& Jn, WholeBodyRow& row) noexcept;
 
 // The clearance d_k [m] of obstacle (x, y, radius) and its row dd/dt = row . eta.
 double obstacle_clearance(const MobileManipulator& model, const Eigen::Vector3d& obstacle, double base_radius,
                           const VectorRef& q, WholeBodyRow& row) noexcept;
 
-// H(q), and T^T grad_q H into `gradient` (2 + dof). Jn is J_n(q).
+// H(q), and T^T grad_q H into `gradient` (2 + dof). end_effector and Jn as
+// for heading_angle.
 double secondary_objective(const MobileManipulator& model, const SecondaryObjectiveOptions& options,
-                           const VectorRef& q, const WholeBodyJacobian& Jn, WholeBodyInputs& gradient) noexcept;
+                           const VectorRef& q, const Eigen::Vector3d& end_effector, const WholeBodyJacobian& Jn,
+                           WholeBodyInputs& gradient) noexcept;
 
 }  // namespace mobman

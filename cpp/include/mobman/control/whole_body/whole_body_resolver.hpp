@@ -28,7 +28,8 @@
 //             of manipulability and joint limits in what is left.
 //   rg        reduced gradient (De Luca, Oriolo, Robuffo Giordano, ICRA 2006):
 //             J_n = [J_A J_B] with J_A 6 x 6 nonsingular (columns picked by
-//             column-pivoting QR, kept while rcond(J_A) >= rg.min_conditioning),
+//             column-pivoting QR, kept while rcond(J_A) >= rg.min_conditioning,
+//             the 1-norm reciprocal condition number, exact: math/lu.hpp),
 //             eta_B = alpha (grad_B H - (J_A^-1 J_B)^T grad_A H),
 //             eta_A = J_A^-1 (nu - J_B eta_B).
 //   pg        projected gradient (same paper): J_n^+ nu + (I - J_n^+ J_n) alpha grad H,
@@ -200,13 +201,18 @@ class WholeBodyResolver {
   const Eigen::Matrix<int, Eigen::Dynamic, 1, 0, kMaxWholeBodyInputs, 1>& partition() const noexcept { return partition_; }
 
  private:
-  // JJt: J_n J_n^T, shared by the singularity report and the unweighted modes.
-  void solve(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt, const Vector6d& nu,
-             WholeBodyInputs& eta) noexcept;
-  void reduced_gradient(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt, const Vector6d& nu,
-                        WholeBodyInputs& eta) noexcept;
-  void task_priority(const VectorRef& q, const WholeBodyJacobian& Jn, const Matrix6d& JJt, const Vector6d& nu,
-                     WholeBodyInputs& eta) noexcept;
+  // What step() computes once at q, for every mode: the end-effector's
+  // position in the world, J_n and J_n J_n^T (the singularity report's, and
+  // the unweighted modes' system).
+  struct Kinematics {
+    const VectorRef& q;
+    const Eigen::Vector3d& end_effector;
+    const WholeBodyJacobian& Jn;
+    const Matrix6d& JJt;
+  };
+  void solve(const Kinematics& k, const Vector6d& nu, WholeBodyInputs& eta) noexcept;
+  void reduced_gradient(const Kinematics& k, const Vector6d& nu, WholeBodyInputs& eta) noexcept;
+  void task_priority(const Kinematics& k, const Vector6d& nu, WholeBodyInputs& eta) noexcept;
 
   MobileManipulator model_;
   ResolverKind kind_;
