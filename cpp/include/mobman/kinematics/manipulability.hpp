@@ -17,7 +17,8 @@ double manipulability(const ArmModel& model, const VectorRef& q) noexcept;
 // for i > j, [z_j x J_i,lin; 0]). Defined everywhere the singular values are
 // distinct (exact for a repeated one only when it is the zero one alone).
 // For dof >= 6 with J J^T well conditioned the same gradient comes from its
-// Cholesky factor, dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F (five times cheaper).
+// factor J J^T = L D L^T (math/ldlt.hpp), w = sqrt(prod d_i),
+// dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F (five times cheaper).
 double manipulability_gradient(const ArmModel& model, const VectorRef& q, VectorJ& gradient) noexcept;
 
 // The same from the arm's geometric Jacobian at its tip (6 x dof, rows

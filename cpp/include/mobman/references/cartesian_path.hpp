@@ -10,6 +10,7 @@
 // amplitude (r, 0, r). The seed gives no orientation: R is a parameter.
 #include <Eigen/Core>
 
+#include "mobman/math/angles.hpp"
 #include "mobman/model/arm_model.hpp"
 #include "mobman/model/model_domain.hpp"
 #include "mobman/options.hpp"
@@ -37,9 +38,10 @@ struct CartesianPath {
 };
 
 // The domains of a pose as the data files give it: a position within the
-// model's lengths, roll, pitch and yaw within one turn either way.
+// model's lengths; an angle (roll, pitch, yaw, a path's turn) within one turn
+// either way.
 inline options::Domain position_domain() { return options::between(-model_domain::kLength, model_domain::kLength); }
-inline options::Domain rpy_domain() { return options::between(-2 * 3.141592653589793, 2 * 3.141592653589793); }
+inline options::Domain one_turn_domain() { return options::between(-kTwoPi, kTwoPi); }
 
 // A CartesianPath as the data files give it (orientation as roll, pitch, yaw).
 struct CartesianPathOptions {
@@ -57,7 +59,7 @@ struct CartesianPathOptions {
                            option("amplitude", &S::amplitude, finite(), "amplitude per axis [m]"),
                            option("phase", &S::phase, finite(), "phase per axis [rad]"),
                            option("angular_frequency", &S::angular_frequency, non_negative(), "w [rad/s]"),
-                           option("orientation_rpy", &S::orientation_rpy, rpy_domain(),
+                           option("orientation_rpy", &S::orientation_rpy, one_turn_domain(),
                                   "flange orientation Rz(yaw) Ry(pitch) Rx(roll) [rad]"));
   }
   CartesianPath path() const;

@@ -42,9 +42,8 @@ struct CornerPathOptions {
         option("speed", &S::speed, positive(), "speed along the path [m/s]"),
         option("straight_length", &S::straight_length, non_negative(), "length of each line [m]"),
         option("radius", &S::radius, positive(), "radius of the arc [m]"),
-        option("turn_angle", &S::turn_angle, between(-2 * 3.141592653589793, 2 * 3.141592653589793),
-               "turn of the arc, + left [rad]"),
-        option("orientation_rpy", &S::orientation_rpy, rpy_domain(),
+        option("turn_angle", &S::turn_angle, one_turn_domain(), "turn of the arc, + left [rad]"),
+        option("orientation_rpy", &S::orientation_rpy, one_turn_domain(),
                "gripper orientation at the start, Rz(yaw) Ry(pitch) Rx(roll) [rad]"));
   }
   double length() const noexcept;  // of the whole path [m]

@@ -1,6 +1,5 @@
 #include "mobman/control/whole_body/whole_body_resolver.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -250,12 +249,14 @@ void WholeBodyResolver::task_priority(const Kinematics& at, const Vector6d& nu, 
       inv.projected(Jn, InputsByTwo(J2.transpose())).transpose();
   Eigen::Matrix2d A = J2N * J2N.transpose();
   A.diagonal().array() += options_.priority.damping * options_.priority.damping;
-  const Eigen::LLT<Eigen::Matrix2d> llt(A);
+  const Ldlt<2> second(A);  // positive definite: damping > 0 (its failure: a non-finite J_n)
   // The third level: alpha grad H of the arm's objective, without what would move level 2.
   WholeBodyInputs gradient;
   report_.objective = secondary_objective(model_, arm_objective_, q, at.end_effector, Jn, gradient);
   const WholeBodyInputs g = options_.null_space_gain * gradient;
-  const WholeBodyInputs z = J2N.transpose() * llt.solve(nu2 - J2 * eta) + g - J2N.transpose() * llt.solve(J2N * g);
+  // z = (J2N)^# (nu2 - J2 eta) + (I - (J2N)^# J2N) g, in one solve.
+  WholeBodyInputs z = g;
+  if (second.ok()) z += J2N.transpose() * second.solve(nu2 - J2 * eta - J2N * g);
   eta += bounded_secondary(inv.projected(Jn, z));
 }
 
