@@ -32,10 +32,6 @@ Eigen::Matrix<double, 6, 1> jacobian_column_derivative(const Jacobian& J, int i,
   return dJ;
 }
 
-// For dof >= 6 away from singularities: w = sqrt(det(J J^T)) = sqrt(prod d_i) of
-// the factor J J^T = L D L^T, and dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F
-// (the derivative of log det). Five times cheaper than the SVD; false where
-// J J^T is not numerically positive definite (the SVD handles that).
 // The factor of J J^T when it is well conditioned (dof >= 6): the Cholesky
 // factor's diagonal sqrt(d_i) within 1e-6 of its largest.
 bool well_conditioned_factor(const Jacobian& J, Ldlt<6>& ldlt) noexcept {
@@ -46,7 +42,11 @@ bool well_conditioned_factor(const Jacobian& J, Ldlt<6>& ldlt) noexcept {
   return d.minCoeff() > 1e-12 * d.maxCoeff();
 }
 
-bool gradient_by_cholesky(const Jacobian& J, VectorJ& gradient, double& w) noexcept {
+// For dof >= 6 away from singularities: w = sqrt(det(J J^T)) = sqrt(prod d_i) of
+// the factor J J^T = L D L^T, and dw/dq_i = w <(J J^T)^-1 J, dJ/dq_i>_F
+// (the derivative of log det). Five times cheaper than the SVD; false where
+// J J^T is not numerically positive definite (the SVD handles that).
+bool gradient_by_factor(const Jacobian& J, VectorJ& gradient, double& w) noexcept {
   const int n = static_cast<int>(J.cols());
   Ldlt<6> ldlt;
   if (!well_conditioned_factor(J, ldlt)) return false;
@@ -92,7 +92,7 @@ double manipulability_gradient(const ArmModel& model, const VectorRef& q, Vector
 double manipulability_gradient(const Jacobian& J, VectorJ& gradient) noexcept {
   const int n = static_cast<int>(J.cols()), rank = std::min(6, n);
   double w = 0.0;
-  if (gradient_by_cholesky(J, gradient, w)) return w;
+  if (gradient_by_factor(J, gradient, w)) return w;
   const Svd svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
   // c_k = prod_{l != k} sigma_l, without dividing by a sigma that may be 0.
   Eigen::Matrix<double, 6, 1> c;
