@@ -70,9 +70,12 @@ cpp-test: install sanitize
 
 # The oracles (Pinocchio, PyKDL) are installed above: a missing one fails
 # the run instead of skipping its tests (tests/python/conftest.py); the
-# hypothesis profile "ci" draws the same examples on every run.
+# hypothesis profile "ci" draws the same examples on every run. One pytest
+# worker per CPU (pytest-xdist), each given whole test files (--dist loadfile),
+# so that a module's fixture (an experiment run once for its file's tests) still
+# runs once: 6.1 min on one worker, 3.2-3.8 min on two (2 vCPU).
 py-test: install
-	MOBMAN_REQUIRE_ORACLES=1 HYPOTHESIS_PROFILE=ci $(VENV)/bin/python -m pytest -q
+	MOBMAN_REQUIRE_ORACLES=1 HYPOTHESIS_PROFILE=ci $(VENV)/bin/python -m pytest -q -n $(JOBS) --dist loadfile
 
 test: install cpp-test py-test
 
