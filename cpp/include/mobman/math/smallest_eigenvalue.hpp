@@ -16,9 +16,9 @@ class SmallestEigenvalue {
   // lambda_min(A), A symmetric positive semi-definite. An iterate's Rayleigh
   // quotient rho of a unit vector v is an upper bound of lambda_min; it is
   // returned when A - (rho - t) I is positive definite (every pivot of its
-  // L D L^T, math/ldlt.hpp, is positive: Sylvester), a lower bound rho - t with t = 1e-9 rho + 1e-13 trace(A). So the
-  // result is within 1e-9 rho + 1e-13 trace(A) of lambda_min, whichever path
-  // produced it.
+  // L D L^T, math/ldlt.hpp, is positive: Sylvester), a lower bound rho - t
+  // with t = 1e-9 rho + 1e-13 trace(A). So the result is within
+  // 1e-9 rho + 1e-13 trace(A) of lambda_min, whichever path produced it.
   double operator()(const Matrix& A) noexcept;
   // Rayleigh-quotient iterations of the last call; -1: the eigensolver's result.
   int iterations() const noexcept { return iterations_; }

@@ -41,9 +41,10 @@
 // Every mode but qp then scales eta_d uniformly (the direction kept) into the
 // joint-rate, base-speed, yaw-rate and wheel-speed limits; the qp has them as
 // constraints. Where J J^T is numerically singular (a pivot of its
-// L D L^T, math/ldlt.hpp, at or below 1e-24 of its trace), the undamped modes use the dls damping instead and say so: a
-// singular or unreachable task never gives NaN. step() is real-time safe
-// (noexcept, no allocation; the qp's solver is allocated at construction).
+// L D L^T, math/ldlt.hpp, at or below 1e-24 of its trace), the undamped
+// modes use the dls damping instead and say so: a singular or unreachable
+// task never gives NaN. step() is real-time safe (noexcept, no allocation;
+// the qp's solver is allocated at construction).
 #include <memory>
 
 #include "mobman/control/whole_body/secondary_objective.hpp"
