@@ -95,6 +95,24 @@ def test_resolver_refuses_bad_kinds_options_and_inputs():
         r.step(q, MM.fk(q), np.zeros(5))
 
 
+@pytest.mark.parametrize("t", [0.0, 0.01, 0.05, 0.1, 0.2, 0.5])
+def test_dls_damps_by_its_law_only_below_the_threshold(t):
+    """dls (Maciejewski and Klein 1988): eta = J_n^T (J_n J_n^T + lambda^2 I)^-1 nu with
+    lambda^2 = (1 - (s / eps)^2) lambda_max^2 for s = sigma_min(J_n) below eps, 0 above; against numpy's
+    SVD and solve, along a line from the singular q_a = 0 (the arm straight up) out of the threshold."""
+    eps, lambda_max = 0.02, 0.05
+    r = mobman.WholeBodyResolver("dls", MM, null_space_gain=0.0, singular_threshold=eps, max_damping=lambda_max)
+    q = np.r_[0.5, -0.2, 0.3, t * np.array([0.7, -0.5, 0.3, 0.9, -0.4, 0.8, 0.2])]
+    twist = np.array([0.01, 0.02, -0.01, 0.02, 0.01, 0.03])
+    eta = r.step(q, MM.fk(q), twist)
+    J = MM.jacobian(q)
+    s = np.linalg.svd(J, compute_uv=False)[-1]
+    lambda2 = (1.0 - (s / eps) ** 2) * lambda_max ** 2 if s < eps else 0.0
+    assert r.report["rate_scale"] == 1.0  # nothing scaled: eta is the law's
+    assert r.report["damping"] == pytest.approx(np.sqrt(lambda2), abs=1e-12)
+    np.testing.assert_allclose(eta, J.T @ np.linalg.solve(J @ J.T + lambda2 * np.eye(6), twist), atol=1e-9)
+
+
 @pytest.mark.parametrize("kind", KINDS)
 def test_singular_and_unreachable_targets_give_finite_rates_within_the_limits(kind):
     r = mobman.WholeBodyResolver(kind, MM)
